@@ -1,0 +1,58 @@
+cmake_minimum_required(VERSION 3.25)
+project(dimple VERSION 0.1 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(DIMPLE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(DIMPLE_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
+pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
+find_package(glfw3 3.3 REQUIRED)
+find_package(glm REQUIRED)
+find_package(PNG REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(meshoptimizer QUIET)
+find_package(GTest REQUIRED)
+find_package(benchmark REQUIRED)
+find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(DIMPLE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+include(cmake/shaders.cmake)
+
+# Each layer is one library; a layer links only the ones beneath it.
+file(GLOB CONFIGURE_DEPENDS CORE_SOURCES src/core/*.cpp src/scene/*.cpp src/sim/*.cpp)
+add_library(dimple_core STATIC ${CORE_SOURCES})
+target_include_directories(dimple_core PUBLIC src shaders)
+target_compile_definitions(dimple_core PUBLIC GLM_FORCE_XYZW_ONLY
+  DIMPLE_ASSET_DIR="${CMAKE_CURRENT_SOURCE_DIR}/assets")
+target_link_libraries(dimple_core PUBLIC glm::glm nlohmann_json::nlohmann_json fmt::fmt PNG::PNG)
+
+file(GLOB CONFIGURE_DEPENDS GL_SOURCES src/gl/*.cpp src/render/*.cpp)
+add_library(dimple_gl STATIC ${GL_SOURCES} ${DIMPLE_SHADER_CPP})
+add_dependencies(dimple_gl dimple_shaders_checked)
+target_link_libraries(dimple_gl PUBLIC dimple_core PkgConfig::EPOXY PkgConfig::EGL)
+
+set(IMGUI_BACKENDS /usr/share/doc/libimgui-dev/examples/backends)
+file(GLOB CONFIGURE_DEPENDS APP_SOURCES src/app/*.cpp)
+add_library(dimple_app STATIC ${APP_SOURCES})
+target_link_libraries(dimple_app PUBLIC dimple_gl glfw)
+
+file(GLOB CONFIGURE_DEPENDS CLI_SOURCES src/cli/*.cpp)
+add_executable(dimple ${CLI_SOURCES})
+target_link_libraries(dimple PRIVATE dimple_app CLI11::CLI11)
+
+enable_testing()
+add_subdirectory(tests)
+add_subdirectory(bench)

@@ -1,0 +1,42 @@
+#pragma once
+// Errors the user caused travel as values: a loader returns Result<T>, and
+// main turns the message into one line and exit status 2.
+
+#include <string>
+#include <utility>
+#include <variant>
+
+namespace dimple {
+
+struct Error {
+    std::string message; // "FILE: what is wrong", without the "dimple: error: " prefix
+};
+
+template <typename T>
+class [[nodiscard]] Result {
+public:
+    Result(T value) : state_(std::move(value)) {}
+    Result(Error error) : state_(std::move(error)) {}
+
+    bool ok() const { return std::holds_alternative<T>(state_); }
+    explicit operator bool() const { return ok(); }
+
+    T& value() & { return std::get<T>(state_); }
+    const T& value() const& { return std::get<T>(state_); }
+    T&& value() && { return std::get<T>(std::move(state_)); }
+    T& operator*() & { return value(); }
+    const T& operator*() const& { return value(); }
+    T* operator->() { return &value(); }
+    const T* operator->() const { return &value(); }
+
+    const Error& error() const { return std::get<Error>(state_); }
+
+private:
+    std::variant<T, Error> state_;
+};
+
+// For operations that produce nothing but may fail.
+struct Ok {};
+using Status = Result<Ok>;
+
+} // namespace dimple

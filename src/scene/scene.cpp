@@ -1,0 +1,63 @@
+#include "scene/scene.h"
+
+#include <glm/gtc/constants.hpp>
+#include <glm/gtc/quaternion.hpp>
+
+#include <cmath>
+
+namespace dimple {
+
+glm::vec3 objectCenterAt(const Object& object, double timeS) {
+    if (!object.orbit) return object.center;
+    const Orbit& orbit = *object.orbit;
+    // fmod first: at large t a float angle would lose the fraction of a turn.
+    const double turns = std::fmod(timeS / static_cast<double>(orbit.periodS), 1.0);
+    const float angle = static_cast<float>(turns) * glm::two_pi<float>();
+    // A positive angle about the axis is counter-clockwise seen from its tip.
+    const glm::quat spin = glm::angleAxis(angle, glm::normalize(orbit.axis));
+    return orbit.center + spin * (object.center - orbit.center);
+}
+
+float boundingRadius(const Object& object) {
+    switch (object.shape) {
+    case Shape::Plane: return 0.5f * std::hypot(object.size.x, object.size.z);
+    case Shape::Box: return 0.5f * glm::length(object.size);
+    case Shape::Sphere: return object.radius;
+    }
+    return 0.0f;
+}
+
+Scene demoScene() {
+    Scene scene;
+    auto add = [&scene](Shape shape, glm::vec3 center, glm::vec3 size, float radius, glm::vec3 color) -> Object& {
+        Object o;
+        o.shape = shape;
+        o.center = center;
+        o.size = size;
+        o.radius = radius;
+        o.color = color;
+        scene.objects.push_back(o);
+        return scene.objects.back();
+    };
+    Object& floor = add(Shape::Plane, {0, 0, 0}, {24, 0, 24}, 0, {0.82f, 0.82f, 0.8f});
+    floor.checker = Checker{{0.22f, 0.22f, 0.25f}, 1.0f};
+    // Close to the surface (within one radius), so the centre approximation visibly fails.
+    add(Shape::Box, {1.9f, 0.45f, 0.6f}, {0.9f, 0.9f, 0.9f}, 0, {0.9f, 0.2f, 0.2f});
+    add(Shape::Sphere, {-1.7f, 0.5f, 0.9f}, {}, 0.5f, {0.2f, 0.75f, 0.3f});
+    add(Shape::Box, {0.2f, 0.3f, -1.8f}, {0.6f, 0.6f, 0.6f}, 0, {0.95f, 0.8f, 0.15f});
+    // Farther out, all around, so every cube face has something to show.
+    add(Shape::Box, {4.5f, 1.0f, -3.0f}, {1.2f, 2.0f, 1.2f}, 0, {0.25f, 0.35f, 0.9f});
+    add(Shape::Sphere, {-4.0f, 1.2f, -3.5f}, {}, 1.2f, {0.85f, 0.4f, 0.85f});
+    add(Shape::Box, {-5.0f, 0.75f, 3.0f}, {1.5f, 1.5f, 1.5f}, 0, {0.95f, 0.55f, 0.15f});
+    // Behind the default camera, so the mirror shows what the viewer cannot.
+    add(Shape::Box, {0.0f, 1.5f, 9.0f}, {2.0f, 3.0f, 0.5f}, 0, {0.15f, 0.75f, 0.8f}).unlit = true;
+    add(Shape::Sphere, {3.0f, 2.6f, 3.0f}, {}, 0.4f, {1.0f, 1.0f, 1.0f}).unlit = true;
+    // Two orbiting objects, one of them grazing the ball.
+    Object& moon = add(Shape::Sphere, {0.0f, 1.0f, 1.75f}, {}, 0.3f, {0.95f, 0.95f, 0.3f});
+    moon.orbit = Orbit{{0.0f, 1.0f, 0.0f}, {0.2f, 1.0f, 0.0f}, 8.0f};
+    Object& cube = add(Shape::Box, {3.0f, 0.4f, 0.0f}, {0.5f, 0.5f, 0.5f}, 0, {0.3f, 0.9f, 0.9f});
+    cube.orbit = Orbit{{0.0f, 0.4f, 0.0f}, {0.0f, 1.0f, 0.0f}, 14.0f};
+    return scene;
+}
+
+} // namespace dimple
