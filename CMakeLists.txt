@@ -32,26 +32,29 @@ endif()
 include(cmake/shaders.cmake)
 
 # Each layer is one library; a layer links only the ones beneath it.
-file(GLOB CONFIGURE_DEPENDS CORE_SOURCES src/core/*.cpp src/scene/*.cpp src/sim/*.cpp)
+file(GLOB CORE_SOURCES CONFIGURE_DEPENDS src/core/*.cpp src/scene/*.cpp src/sim/*.cpp)
 add_library(dimple_core STATIC ${CORE_SOURCES})
 target_include_directories(dimple_core PUBLIC src shaders)
-target_compile_definitions(dimple_core PUBLIC GLM_FORCE_XYZW_ONLY
+target_compile_definitions(dimple_core PUBLIC
   DIMPLE_ASSET_DIR="${CMAKE_CURRENT_SOURCE_DIR}/assets")
 target_link_libraries(dimple_core PUBLIC glm::glm nlohmann_json::nlohmann_json fmt::fmt PNG::PNG)
 
-file(GLOB CONFIGURE_DEPENDS GL_SOURCES src/gl/*.cpp src/render/*.cpp)
+file(GLOB GL_SOURCES CONFIGURE_DEPENDS src/gl/*.cpp src/render/*.cpp)
 add_library(dimple_gl STATIC ${GL_SOURCES} ${DIMPLE_SHADER_CPP})
 add_dependencies(dimple_gl dimple_shaders_checked)
 target_link_libraries(dimple_gl PUBLIC dimple_core PkgConfig::EPOXY PkgConfig::EGL)
 
 set(IMGUI_BACKENDS /usr/share/doc/libimgui-dev/examples/backends)
-file(GLOB CONFIGURE_DEPENDS APP_SOURCES src/app/*.cpp)
+file(GLOB APP_SOURCES CONFIGURE_DEPENDS src/app/*.cpp)
 add_library(dimple_app STATIC ${APP_SOURCES})
 target_link_libraries(dimple_app PUBLIC dimple_gl glfw)
 
-file(GLOB CONFIGURE_DEPENDS CLI_SOURCES src/cli/*.cpp)
-add_executable(dimple ${CLI_SOURCES})
-target_link_libraries(dimple PRIVATE dimple_app CLI11::CLI11)
+file(GLOB CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
+list(REMOVE_ITEM CLI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/main.cpp)
+add_library(dimple_cli STATIC ${CLI_SOURCES})
+target_link_libraries(dimple_cli PUBLIC dimple_app CLI11::CLI11)
+add_executable(dimple src/cli/main.cpp)
+target_link_libraries(dimple PRIVATE dimple_cli)
 
 enable_testing()
 add_subdirectory(tests)

@@ -3,12 +3,12 @@
 # by glslangValidator there, and embedded from the expanded text, so what is
 # validated is exactly what the driver sees.
 
-file(GLOB CONFIGURE_DEPENDS DIMPLE_SHADER_STAGES
+file(GLOB DIMPLE_SHADER_STAGES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/*.vert
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/*.frag
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/*.geom
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/*.comp)
-file(GLOB CONFIGURE_DEPENDS DIMPLE_SHADER_INCLUDES
+file(GLOB DIMPLE_SHADER_INCLUDES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/*.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/*.h)
 

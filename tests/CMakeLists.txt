@@ -1,27 +1,27 @@
 include(GoogleTest)
 
 # Shared test code: the reference ray tracer, image comparison, temp dirs.
-file(GLOB CONFIGURE_DEPENDS SUPPORT_SOURCES support/*.cpp)
+file(GLOB SUPPORT_SOURCES CONFIGURE_DEPENDS support/*.cpp)
 add_library(dimple_test_support STATIC ${SUPPORT_SOURCES})
 target_include_directories(dimple_test_support PUBLIC .)
 target_link_libraries(dimple_test_support PUBLIC dimple_core GTest::gtest)
 
 # Pure CPU logic.
-file(GLOB CONFIGURE_DEPENDS CPU_TESTS *_test.cpp)
+file(GLOB CPU_TESTS CONFIGURE_DEPENDS *_test.cpp)
 add_executable(dimple_tests ${CPU_TESTS})
 target_link_libraries(dimple_tests PRIVATE dimple_test_support GTest::gtest_main)
 gtest_discover_tests(dimple_tests DISCOVERY_TIMEOUT 60)
 
 # Needs the headless EGL context (Mesa llvmpipe in CI).
-file(GLOB CONFIGURE_DEPENDS GL_TESTS *_gltest.cpp)
-add_executable(dimple_gltests ${GL_TESTS})
-target_link_libraries(dimple_gltests PRIVATE dimple_test_support dimple_gl GTest::gtest_main)
-gtest_discover_tests(dimple_gltests DISCOVERY_TIMEOUT 60
-  PROPERTIES ENVIRONMENT "DIMPLE_BIN=$<TARGET_FILE:dimple>")
-add_dependencies(dimple_gltests dimple)
+file(GLOB GL_TESTS CONFIGURE_DEPENDS *_gltest.cpp)
+if(GL_TESTS)
+  add_executable(dimple_gltests ${GL_TESTS} gl/gl_fixture.cpp)
+  target_link_libraries(dimple_gltests PRIVATE dimple_test_support dimple_app GTest::gtest_main)
+  gtest_discover_tests(dimple_gltests DISCOVERY_TIMEOUT 60)
+endif()
 
 # Drives the real `dimple` binary: command line, exit codes, files written.
-file(GLOB CONFIGURE_DEPENDS CLI_TESTS *_clitest.cpp)
+file(GLOB CLI_TESTS CONFIGURE_DEPENDS *_clitest.cpp)
 if(CLI_TESTS)
   add_executable(dimple_clitests ${CLI_TESTS})
   target_link_libraries(dimple_clitests PRIVATE dimple_test_support GTest::gtest_main)

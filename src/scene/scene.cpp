@@ -51,9 +51,9 @@ Scene demoScene() {
     add(Shape::Box, {-5.0f, 0.75f, 3.0f}, {1.5f, 1.5f, 1.5f}, 0, {0.95f, 0.55f, 0.15f});
     // Behind the default camera, so the mirror shows what the viewer cannot.
     add(Shape::Box, {0.0f, 1.5f, 9.0f}, {2.0f, 3.0f, 0.5f}, 0, {0.15f, 0.75f, 0.8f}).unlit = true;
-    add(Shape::Sphere, {3.0f, 2.6f, 3.0f}, {}, 0.4f, {1.0f, 1.0f, 1.0f}).unlit = true;
+    add(Shape::Sphere, {2.2f, 3.2f, -1.5f}, {}, 0.4f, {1.0f, 1.0f, 1.0f}).unlit = true;
     // Two orbiting objects, one of them grazing the ball.
-    Object& moon = add(Shape::Sphere, {0.0f, 1.0f, 1.75f}, {}, 0.3f, {0.95f, 0.95f, 0.3f});
+    Object& moon = add(Shape::Sphere, {-1.24f, 1.0f, -1.24f}, {}, 0.3f, {0.95f, 0.95f, 0.3f});
     moon.orbit = Orbit{{0.0f, 1.0f, 0.0f}, {0.2f, 1.0f, 0.0f}, 8.0f};
     Object& cube = add(Shape::Box, {3.0f, 0.4f, 0.0f}, {0.5f, 0.5f, 0.5f}, 0, {0.3f, 0.9f, 0.9f});
     cube.orbit = Orbit{{0.0f, 0.4f, 0.0f}, {0.0f, 1.0f, 0.0f}, 14.0f};

@@ -1,0 +1,44 @@
+// Binding points and attribute locations, shared by C++ and GLSL (both read
+// this file, so it may hold only #defines). Nothing is looked up by name.
+#ifndef DIMPLE_BINDINGS_H
+#define DIMPLE_BINDINGS_H
+
+// Vertex attributes of scene/mesh.h's Vertex.
+#define ATTR_POSITION 0
+#define ATTR_NORMAL 1
+#define ATTR_TANGENT 2
+#define ATTR_UV 3
+// Per-instance attributes of a scene object (render/object_instances.h).
+#define ATTR_INSTANCE_CENTER 4  // xyz centre, w checker cell size (0: no checker)
+#define ATTR_INSTANCE_SCALE 5   // xyz scale of the unit mesh, w 1 when unlit
+#define ATTR_INSTANCE_COLOR 6   // rgb linear albedo (sRGB as given, when unlit)
+#define ATTR_INSTANCE_CHECKER 7 // rgb linear checker colour
+
+// Vertex buffer binding indices of a VAO.
+#define VBO_MESH 0
+#define VBO_INSTANCES 1
+
+// Uniform blocks.
+#define UBO_VIEW 0   // the camera of the pass being drawn
+#define UBO_SCENE 1  // sky and light
+#define UBO_MIRROR 2 // the mirror's transform and shading parameters
+#define UBO_STAMP 3  // one crater being stamped
+
+// Texture units.
+#define TEX_ENVIRONMENT 0 // cube map captured around the mirror: rgb linear, a distance
+#define TEX_NORMAL_MAP 1  // tangent-space normals (rgb) and height (a)
+#define TEX_SOURCE 2      // whatever a full-screen pass reads
+
+// Sky pixels in the environment's alpha: farther than anything in a scene,
+// and still finite in half floats (max 65504).
+#define SKY_DISTANCE 60000.0
+
+// Mirror view modes.
+#define VIEW_SHADED 0
+#define VIEW_NORMALS 1
+
+// Reflection modes.
+#define REFLECT_CENTRE 0
+#define REFLECT_CORRECTED 1
+
+#endif

@@ -1,0 +1,30 @@
+// Declarations every pass shares. std140 layouts mirror render/uniforms.h.
+#include "bindings.h"
+
+layout(std140, binding = UBO_VIEW) uniform View {
+    mat4 viewProj;
+    mat4 invViewProj;
+    mat4 view;
+    vec4 eye; // xyz camera position
+} u_view;
+
+layout(std140, binding = UBO_SCENE) uniform SceneBlock {
+    vec4 skyTop;     // sRGB
+    vec4 skyBottom;  // sRGB
+    vec4 toLight;    // unit vector towards the light
+    vec4 lightColor; // linear rgb, w ambient
+} u_scene;
+
+vec3 srgbToLinear(vec3 c) {
+    return mix(c / 12.92, pow((c + 0.055) / 1.055, vec3(2.4)), greaterThan(c, vec3(0.04045)));
+}
+
+vec3 linearToSrgb(vec3 c) {
+    return mix(c * 12.92, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, greaterThan(c, vec3(0.0031308)));
+}
+
+// Mixed in sRGB, as the scene format says, then taken to linear light.
+vec3 skyRadiance(vec3 dir) {
+    float t = clamp(0.5 * (normalize(dir).y + 1.0), 0.0, 1.0);
+    return srgbToLinear(mix(u_scene.skyBottom.rgb, u_scene.skyTop.rgb, t));
+}

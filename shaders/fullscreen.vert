@@ -1,0 +1,11 @@
+#version 450 core
+// One triangle that covers the viewport; no vertex buffer needed.
+
+out vec2 v_ndc;
+
+void main() {
+    vec2 p = vec2((gl_VertexID << 1) & 2, gl_VertexID & 2) * 2.0 - 1.0;
+    v_ndc = p;
+    // z = 1 puts it on the far plane, so sky passes drawn last only fill what objects left.
+    gl_Position = vec4(p, 1.0, 1.0);
+}

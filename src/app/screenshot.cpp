@@ -1,0 +1,34 @@
+#include "app/screenshot.h"
+
+#include "scene/png_image.h"
+
+#include <fmt/chrono.h>
+#include <fmt/format.h>
+
+#include <ctime>
+#include <filesystem>
+
+namespace dimple::app {
+
+std::string screenshotFileName() {
+    const std::time_t now = std::time(nullptr);
+    const std::string stem = fmt::format("dimple-{:%Y%m%d-%H%M%S}", fmt::localtime(now));
+    std::string name = stem + ".png";
+    for (int i = 2; std::filesystem::exists(name); ++i) name = fmt::format("{}-{}.png", stem, i);
+    return name;
+}
+
+Status saveScreenshot(const std::string& path, const render::RenderTarget& target) {
+    const auto rgba = render::readPixels(target);
+    Image16 image;
+    image.width = target.width;
+    image.height = target.height;
+    image.channels = 3;
+    image.sourceBitDepth = 8;
+    image.pixels.resize(std::size_t(target.width) * std::size_t(target.height) * 3);
+    for (std::size_t i = 0, n = std::size_t(target.width) * std::size_t(target.height); i < n; ++i)
+        for (std::size_t c = 0; c < 3; ++c) image.pixels[3 * i + c] = std::uint16_t(rgba[4 * i + c] * 257);
+    return writePngAtomic(path, image, 8);
+}
+
+} // namespace dimple::app

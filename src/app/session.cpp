@@ -1,0 +1,41 @@
+#include "app/session.h"
+
+#include "scene/scene_json.h"
+
+#include <fmt/format.h>
+
+namespace dimple::app {
+
+Result<Session> loadSession(const SceneOptions& options, int maxTextureSize) {
+    Session session;
+    if (options.scenePath.empty()) {
+        session.scene = demoScene();
+    } else {
+        auto scene = loadSceneFile(options.scenePath);
+        if (!scene) return scene.error();
+        session.scene = std::move(scene).value();
+    }
+    Scene& scene = session.scene;
+    if (options.reflections) scene.ball.reflections = *options.reflections;
+    if (options.cameraPosition) scene.camera.position = *options.cameraPosition;
+    if (options.cameraTarget) scene.camera.target = *options.cameraTarget;
+    if (scene.camera.position == scene.camera.target)
+        return Error{fmt::format("camera target equals its position ({}, {}, {}): there is no view direction",
+                                 scene.camera.position.x, scene.camera.position.y, scene.camera.position.z)};
+
+    session.normalMapPath = options.normalMapPath.empty() ? scene.ball.normalMap : options.normalMapPath;
+    if (session.normalMapPath.empty()) {
+        session.normalMap = flatNormalMap(kDefaultNormalMapWidth, kDefaultNormalMapWidth / 2);
+    } else {
+        auto map = loadNormalMap(session.normalMapPath, maxTextureSize);
+        if (!map) return map.error();
+        session.normalMap = std::move(map).value();
+    }
+    return session;
+}
+
+render::CameraPose initialCamera(const Scene& scene) {
+    return {scene.camera.position, scene.camera.target - scene.camera.position, scene.camera.fovYDeg};
+}
+
+} // namespace dimple::app

@@ -1,0 +1,39 @@
+#pragma once
+// What a run starts from: the scene (file or demo, with command-line
+// overrides applied) and the mirror's normal map.
+
+#include "render/frame.h"
+#include "scene/normal_map_file.h"
+#include "scene/scene.h"
+
+#include <optional>
+#include <string>
+
+namespace dimple::app {
+
+// What the user asked to load, from the command line.
+struct SceneOptions {
+    std::string scenePath;     // empty: the demo scene
+    std::string normalMapPath; // overrides ball.normal_map
+    glm::ivec2 size{1280, 720};
+    std::optional<ReflectionMode> reflections;
+    std::optional<glm::vec3> cameraPosition;
+    std::optional<glm::vec3> cameraTarget;
+};
+
+// The built-in map's size; assets/flat_normal.png is the same map as a file
+// to start hand-editing from. 2:1, the sphere's UV layout.
+inline constexpr int kDefaultNormalMapWidth = 1024;
+
+struct Session {
+    Scene scene;
+    std::string normalMapPath; // empty: the built-in flat map
+    NormalMapImage normalMap;
+};
+
+Result<Session> loadSession(const SceneOptions& options, int maxTextureSize);
+
+// The camera the scene (and any override) asks for.
+render::CameraPose initialCamera(const Scene& scene);
+
+} // namespace dimple::app

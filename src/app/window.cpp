@@ -1,0 +1,98 @@
+#include "app/window.h"
+
+#include <epoxy/gl.h>
+#include <GLFW/glfw3.h>
+#include <fmt/format.h>
+
+namespace dimple::app {
+
+namespace {
+Window* owner(GLFWwindow* w) { return static_cast<Window*>(glfwGetWindowUserPointer(w)); }
+std::string glfwError() {
+    const char* text = nullptr;
+    glfwGetError(&text);
+    return text ? text : "unknown GLFW error";
+}
+} // namespace
+
+Result<std::unique_ptr<Window>> Window::open(glm::ivec2 size, const std::string& title, bool debugContext) {
+    if (!glfwInit()) return Error{"cannot open a window: " + glfwError()};
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 4);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 5);
+    glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+    glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+    glfwWindowHint(GLFW_OPENGL_DEBUG_CONTEXT, debugContext ? GLFW_TRUE : GLFW_FALSE);
+    glfwWindowHint(GLFW_DEPTH_BITS, 0); // the renderer draws into its own targets
+    GLFWwindow* handle = glfwCreateWindow(size.x, size.y, title.c_str(), nullptr, nullptr);
+    if (!handle) {
+        const std::string why = glfwError();
+        glfwTerminate();
+        return Error{"cannot open an OpenGL 4.5 core window: " + why};
+    }
+    auto window = std::unique_ptr<Window>(new Window());
+    window->window_ = handle;
+    glfwSetWindowUserPointer(handle, window.get());
+    glfwMakeContextCurrent(handle);
+    glfwSetKeyCallback(handle, onKey);
+    glfwSetCursorPosCallback(handle, onCursor);
+    glfwSetMouseButtonCallback(handle, onButton);
+    glfwSetDropCallback(handle, onDrop);
+    return window;
+}
+
+Window::~Window() {
+    glfwDestroyWindow(window_);
+    glfwTerminate();
+}
+
+bool Window::shouldClose() const { return glfwWindowShouldClose(window_); }
+void Window::requestClose() { glfwSetWindowShouldClose(window_, GLFW_TRUE); }
+void Window::setTitle(const std::string& title) { glfwSetWindowTitle(window_, title.c_str()); }
+void Window::setSwapInterval(int interval) { glfwSwapInterval(interval); }
+void Window::swap() { glfwSwapBuffers(window_); }
+bool Window::keyDown(int key) const { return glfwGetKey(window_, key) == GLFW_PRESS; }
+
+InputState Window::poll() {
+    glfwPollEvents();
+    pending_.leftButton = glfwGetMouseButton(window_, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS;
+    InputState out = std::move(pending_);
+    pending_ = {};
+    return out;
+}
+
+glm::ivec2 Window::framebufferSize() const {
+    glm::ivec2 size;
+    glfwGetFramebufferSize(window_, &size.x, &size.y);
+    return size;
+}
+
+void Window::setCursorCaptured(bool captured) {
+    captured_ = captured;
+    glfwSetInputMode(window_, GLFW_CURSOR, captured ? GLFW_CURSOR_DISABLED : GLFW_CURSOR_NORMAL);
+    if (captured && glfwRawMouseMotionSupported()) glfwSetInputMode(window_, GLFW_RAW_MOUSE_MOTION, GLFW_TRUE);
+    // The jump to the captured cursor's position is not a mouse movement.
+    haveCursor_ = false;
+}
+
+void Window::onKey(GLFWwindow* w, int key, int, int action, int mods) {
+    if (action == GLFW_REPEAT) return;
+    owner(w)->pending_.keys.push_back({key, mods, action == GLFW_PRESS});
+}
+
+void Window::onCursor(GLFWwindow* w, double x, double y) {
+    Window* self = owner(w);
+    if (self->haveCursor_ && self->captured_)
+        self->pending_.mouseDelta += glm::vec2(glm::dvec2(x, y) - self->lastCursor_);
+    self->lastCursor_ = {x, y};
+    self->haveCursor_ = true;
+}
+
+void Window::onButton(GLFWwindow* w, int button, int action, int) {
+    if (button == GLFW_MOUSE_BUTTON_RIGHT && action == GLFW_PRESS) owner(w)->pending_.rightButtonPressed = true;
+}
+
+void Window::onDrop(GLFWwindow* w, int count, const char** paths) {
+    for (int i = 0; i < count; ++i) owner(w)->pending_.droppedPaths.emplace_back(paths[i]);
+}
+
+} // namespace dimple::app

@@ -1,0 +1,66 @@
+#pragma once
+// A GLFW window with a GL 4.5 core context. Input arrives as events the
+// application turns into commands; the window itself decides nothing.
+
+#include "core/result.h"
+
+#include <glm/glm.hpp>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+struct GLFWwindow;
+
+namespace dimple::app {
+
+struct KeyEvent {
+    int key;
+    int mods;
+    bool pressed; // false: released
+};
+
+struct InputState {
+    std::vector<KeyEvent> keys; // since the last poll
+    std::vector<std::string> droppedPaths;
+    glm::vec2 mouseDelta{0.0f};
+    bool leftButton = false;
+    bool rightButtonPressed = false; // went down since the last poll
+};
+
+class Window {
+public:
+    static Result<std::unique_ptr<Window>> open(glm::ivec2 size, const std::string& title, bool debugContext);
+    ~Window();
+    Window(const Window&) = delete;
+    Window& operator=(const Window&) = delete;
+
+    bool shouldClose() const;
+    void requestClose();
+    void setTitle(const std::string& title);
+    void setSwapInterval(int interval);
+    void swap();
+    // Drains events gathered since the last call.
+    InputState poll();
+    bool keyDown(int key) const;
+
+    glm::ivec2 framebufferSize() const;
+    void setCursorCaptured(bool captured);
+    bool cursorCaptured() const { return captured_; }
+    GLFWwindow* handle() const { return window_; }
+
+private:
+    Window() = default;
+    static void onKey(GLFWwindow* w, int key, int scancode, int action, int mods);
+    static void onCursor(GLFWwindow* w, double x, double y);
+    static void onButton(GLFWwindow* w, int button, int action, int mods);
+    static void onDrop(GLFWwindow* w, int count, const char** paths);
+
+    GLFWwindow* window_ = nullptr;
+    InputState pending_;
+    bool captured_ = false;
+    bool haveCursor_ = false;
+    glm::dvec2 lastCursor_{0.0};
+};
+
+} // namespace dimple::app

@@ -1,0 +1,102 @@
+#include "cli/gl_limits.h"
+#include "cli/headless.h"
+#include "app/session.h"
+#include "gl/debug.h"
+#include "gl/egl_context.h"
+#include "render/renderer.h"
+
+#include <epoxy/gl.h>
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+
+namespace dimple::cli {
+
+using app::initialCamera;
+using app::loadSession;
+
+namespace {
+
+// Each benchmarked frame advances the scene by this much, so moving objects move.
+constexpr double kFrameStepS = 1.0 / 60.0;
+// Frames rendered before measuring: first-use shader compiles and allocations.
+constexpr int kWarmupFrames = 3;
+
+double percentile(std::vector<double> values, double p) {
+    if (values.empty()) return 0.0;
+    std::sort(values.begin(), values.end());
+    const double index = p * double(values.size() - 1);
+    const auto lo = std::size_t(index);
+    const auto hi = std::min(lo + 1, values.size() - 1);
+    return values[lo] + (values[hi] - values[lo]) * (index - double(lo));
+}
+
+} // namespace
+
+int runBench(const BenchCommand& command) {
+    auto context = gl::EglContext::create(false);
+    if (!context) return fail(context.error());
+    gl::installDebugOutput();
+    const GlLimits limits = queryGlLimits();
+    if (auto ok = checkFrameSize(command.scene.size, limits); !ok) return fail(ok.error());
+    if (command.cubeSize > 0)
+        if (auto ok = checkCubeSize(command.cubeSize, limits); !ok) return fail(ok.error());
+    auto session = loadSession(command.scene, limits.maxTextureSize);
+    if (!session) return fail(session.error());
+    if (command.normalMapWidth > 0) session->normalMap = flatNormalMap(command.normalMapWidth, std::max(command.normalMapWidth / 2, 2));
+
+    render::Renderer renderer({command.cubeSize > 0 ? command.cubeSize : 512}, session->normalMap);
+    render::OffscreenTarget target(command.scene.size.x, command.scene.size.y);
+    const render::CameraPose camera = initialCamera(session->scene);
+
+    std::vector<double> frameMs, captureMs, mainMs, mirrorMs;
+    std::vector<double> faces, drawCalls;
+    for (int i = -kWarmupFrames; i < command.frames; ++i) {
+        const double t = std::max(i, 0) * kFrameStepS;
+        const render::FrameContext frame{session->scene, t, camera, command.scene.size,
+                                         render::MirrorView::Shaded, session->scene.ball.reflections, !command.noBall};
+        // Whole frames are timed without per-pass stalls; a second, timed
+        // pass-by-pass render of the same frame gives the breakdown.
+        renderer.setTiming(render::Timing::Off);
+        glFinish();
+        const auto start = std::chrono::steady_clock::now();
+        renderer.render(frame, target.target());
+        glFinish();
+        const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+        renderer.setTiming(render::Timing::Finish);
+        renderer.render(frame, target.target());
+        if (i < 0) continue;
+        const render::FrameStats& s = renderer.lastStats();
+        frameMs.push_back(ms);
+        captureMs.push_back(s.ms.capture);
+        mainMs.push_back(s.ms.main);
+        mirrorMs.push_back(s.ms.mirror);
+        faces.push_back(s.captureFaces);
+        drawCalls.push_back(s.drawCalls);
+    }
+    if (const auto errors = gl::takeDebugErrors(); !errors.empty())
+        return fail(Error{"GL errors during the benchmark: " + errors.front()});
+
+    nlohmann::ordered_json out;
+    out["frames"] = command.frames;
+    out["frame_ms_median"] = percentile(frameMs, 0.5);
+    out["frame_ms_p95"] = percentile(frameMs, 0.95);
+    out["capture_ms"] = percentile(captureMs, 0.5);
+    out["main_ms"] = percentile(mainMs, 0.5);
+    out["mirror_ms"] = percentile(mirrorMs, 0.5);
+    out["capture_faces_per_frame"] = percentile(faces, 0.5);
+    out["draw_calls_per_frame"] = percentile(drawCalls, 0.5);
+    out["cube_size"] = renderer.cubeSize();
+    out["size"] = fmt::format("{}x{}", command.scene.size.x, command.scene.size.y);
+    out["reflections"] = session->scene.ball.reflections == ReflectionMode::Corrected ? "corrected" : "centre";
+    out["ball"] = !command.noBall;
+    out["objects"] = session->scene.objects.size();
+    out["gl_renderer"] = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+    std::printf("%s\n", out.dump(2).c_str());
+    return 0;
+}
+
+} // namespace dimple::cli

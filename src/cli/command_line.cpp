@@ -1,0 +1,180 @@
+#include "cli/command_line.h"
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include <charconv>
+#include <cmath>
+#include <limits>
+
+namespace dimple::cli {
+
+namespace {
+
+// Larger than any GL implementation's framebuffer; the GL's own limit is
+// checked again once a context exists.
+constexpr int kMaxDimension = 16384;
+
+Result<float> parseFloat(std::string_view s, const std::string& whole) {
+    float value = 0.0f;
+    const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
+    if (ec != std::errc() || end != s.data() + s.size() || !std::isfinite(value))
+        return Error{fmt::format("'{}' is not a finite number (in '{}')", s, whole)};
+    return value;
+}
+
+Result<int> parseInt(std::string_view s, const std::string& whole) {
+    int value = 0;
+    const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
+    if (ec != std::errc() || end != s.data() + s.size())
+        return Error{fmt::format("'{}' is not a whole number (in '{}')", s, whole)};
+    return value;
+}
+
+// CLI11 reports option values through exceptions; this turns a Result into one.
+template <typename T>
+T orThrow(Result<T> r, const std::string& option) {
+    if (!r) throw CLI::ValidationError(option, r.error().message);
+    return std::move(r).value();
+}
+
+void addSceneOptions(CLI::App& app, SceneOptions& o, bool camera) {
+    app.add_option("--scene", o.scenePath, "Scene file (JSON); the demo scene when left out");
+    app.add_option("--normal-map", o.normalMapPath, "Normal map PNG (8 or 16 bit, RGB or RGBA)");
+    app.add_option_function<std::string>(
+        "--size", [&o](const std::string& s) { o.size = orThrow(parseSize(s), "--size"); }, "Frame size WxH (1280x720)");
+    app.add_option_function<std::string>(
+        "--reflections",
+        [&o](const std::string& s) {
+            if (s == "centre") o.reflections = ReflectionMode::Centre;
+            else if (s == "corrected") o.reflections = ReflectionMode::Corrected;
+            else throw CLI::ValidationError("--reflections", fmt::format("'{}' is neither 'centre' nor 'corrected'", s));
+        },
+        "centre | corrected (default)");
+    if (!camera) return;
+    app.add_option_function<std::string>(
+        "--camera-position", [&o](const std::string& s) { o.cameraPosition = orThrow(parseVec3(s), "--camera-position"); },
+        "Camera position X,Y,Z (overrides the scene's)");
+    app.add_option_function<std::string>(
+        "--camera-target", [&o](const std::string& s) { o.cameraTarget = orThrow(parseVec3(s), "--camera-target"); },
+        "Camera target X,Y,Z (overrides the scene's)");
+}
+
+void addCraterOptions(CLI::App& app, CraterOptions& o) {
+    app.add_option_function<std::vector<std::string>>(
+           "--crater",
+           [&o](const std::vector<std::string>& list) {
+               for (const std::string& s : list) {
+                   const glm::vec3 d = orThrow(parseVec3(s), "--crater");
+                   if (glm::dot(d, d) == 0.0f) throw CLI::ValidationError("--crater", "direction must not be zero");
+                   o.directions.push_back(d);
+               }
+           },
+           "Crater direction X,Y,Z from the ball's centre (repeatable)")
+        ->take_all();
+    app.add_option_function<std::vector<std::string>>(
+           "--shoot-at",
+           [&o](const std::vector<std::string>& list) {
+               for (const std::string& s : list) o.shootAt.push_back(orThrow(parseVec3(s), "--shoot-at"));
+           },
+           "Fire a projectile at time 0 toward world point X,Y,Z (repeatable)")
+        ->take_all();
+    app.add_option("--crater-radius", o.radius, "Crater radius in metres")->check(CLI::PositiveNumber);
+    app.add_option("--crater-depth", o.depth, "Crater depth in metres")->check(CLI::PositiveNumber);
+    app.add_option("--save-normal-map", o.saveNormalMapPath, "Write the dented normal map here (16-bit PNG)");
+}
+
+} // namespace
+
+Result<glm::ivec2> parseSize(const std::string& text) {
+    const auto x = text.find('x');
+    if (x == std::string::npos) return Error{fmt::format("'{}' is not a size WxH", text)};
+    const auto w = parseInt(std::string_view(text).substr(0, x), text);
+    const auto h = parseInt(std::string_view(text).substr(x + 1), text);
+    if (!w) return w.error();
+    if (!h) return h.error();
+    if (*w <= 0 || *h <= 0 || *w > kMaxDimension || *h > kMaxDimension)
+        return Error{fmt::format("size {} is out of range (1..{} on a side)", text, kMaxDimension)};
+    return glm::ivec2(*w, *h);
+}
+
+Result<glm::vec3> parseVec3(const std::string& text) {
+    glm::vec3 v{0.0f};
+    std::string_view rest = text;
+    for (int i = 0; i < 3; ++i) {
+        const auto comma = rest.find(',');
+        if ((i < 2) != (comma != std::string_view::npos))
+            return Error{fmt::format("'{}' is not three numbers X,Y,Z", text)};
+        const auto value = parseFloat(rest.substr(0, comma), text);
+        if (!value) return value.error();
+        v[i] = *value;
+        rest = i < 2 ? rest.substr(comma + 1) : std::string_view{};
+    }
+    return v;
+}
+
+Result<Command> parseCommandLine(const std::vector<std::string>& args) {
+    CLI::App app{"dimple: a mirror ball in a live scene that you can dent", "dimple"};
+    app.set_help_all_flag("--help-all", "Help for every command");
+    WindowCommand window;
+    RenderCommand render;
+    BenchCommand bench;
+
+    addSceneOptions(app, window.scene, false);
+    addCraterOptions(app, window.craters);
+    app.add_option("--fps-cap", window.fpsCap, "Frame rate cap (0: uncapped)")->check(CLI::Range(0, 10000));
+    app.add_option("--frames", window.frames, "Quit after N frames")->check(CLI::Range(1, std::numeric_limits<int>::max()));
+    app.add_option("--screenshot", window.screenshotPath, "Write the last frame to this PNG on exit");
+
+    CLI::App* renderCmd = app.add_subcommand("render", "Render one frame headless to a PNG");
+    addSceneOptions(*renderCmd, render.scene, true);
+    addCraterOptions(*renderCmd, render.craters);
+    renderCmd->add_option("--out", render.outPath, "Output PNG")->required();
+    renderCmd->add_option("--time", render.timeS, "Simulate to this time in seconds")->check(CLI::Range(0.0, 1.0e6));
+    renderCmd->add_option("--cube-size", render.cubeSize, "Environment cube face size")->check(CLI::Range(8, kMaxDimension));
+    renderCmd->add_option_function<std::string>(
+        "--view",
+        [&render](const std::string& s) {
+            if (s == "shaded") render.view = render::MirrorView::Shaded;
+            else if (s == "normals") render.view = render::MirrorView::Normals;
+            else throw CLI::ValidationError("--view", fmt::format("'{}' is neither 'shaded' nor 'normals'", s));
+        },
+        "shaded | normals");
+
+    CLI::App* benchCmd = app.add_subcommand("bench", "Render frames headless and print timings as JSON");
+    addSceneOptions(*benchCmd, bench.scene, false);
+    benchCmd->add_option("--frames", bench.frames, "Frames to render")->check(CLI::Range(1, 1000000));
+    benchCmd->add_option_function<std::string>(
+        "--cube-size",
+        [&bench](const std::string& s) {
+            if (s == "auto") {
+                bench.cubeSize = 0;
+                return;
+            }
+            const int n = orThrow(parseInt(s, s), "--cube-size");
+            if (n < 8 || n > kMaxDimension) throw CLI::ValidationError("--cube-size", fmt::format("{} is out of range", n));
+            bench.cubeSize = n;
+        },
+        "Environment cube face size, or auto");
+    benchCmd->add_flag("--no-ball", bench.noBall, "The same scene without the ball and its capture");
+    benchCmd->add_option("--craters", bench.craters, "Stamp N craters across the run")->check(CLI::Range(0, 1000000));
+    benchCmd->add_option("--normal-map-size", bench.normalMapWidth, "A flat normal map this wide")
+        ->check(CLI::Range(4, kMaxDimension));
+
+    app.require_subcommand(0, 1);
+    std::vector<std::string> reversed(args.rbegin(), args.rend());
+    try {
+        app.parse(reversed);
+    } catch (const CLI::CallForHelp&) {
+        return Command{HelpText{app.help()}};
+    } catch (const CLI::CallForAllHelp&) {
+        return Command{HelpText{app.help("", CLI::AppFormatMode::All)}};
+    } catch (const CLI::ParseError& e) {
+        return Error{e.what()};
+    }
+    if (renderCmd->parsed()) return Command{render};
+    if (benchCmd->parsed()) return Command{bench};
+    return Command{window};
+}
+
+} // namespace dimple::cli

@@ -1,0 +1,67 @@
+#pragma once
+// The command line as values. Parsing never exits or prints: a usage error
+// comes back as an Error, --help as its text, so the fuzzer and the tests
+// drive exactly what `dimple` runs.
+
+#include "core/result.h"
+#include "app/session.h"
+
+#include <glm/glm.hpp>
+
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+namespace dimple::cli {
+
+using app::SceneOptions;
+
+struct CraterOptions {
+    std::vector<glm::vec3> directions; // --crater, from the ball's centre
+    float radius = 0.15f;              // metres
+    float depth = 0.04f;               // metres
+    std::vector<glm::vec3> shootAt;    // --shoot-at, world points
+    std::string saveNormalMapPath;
+};
+
+struct WindowCommand {
+    SceneOptions scene;
+    CraterOptions craters;
+    int fpsCap = 100; // 0: uncapped
+    int frames = 0;   // 0: until closed
+    std::string screenshotPath;
+};
+
+struct RenderCommand {
+    SceneOptions scene;
+    CraterOptions craters;
+    std::string outPath;
+    double timeS = 0.0;
+    int cubeSize = 512;
+    render::MirrorView view = render::MirrorView::Shaded;
+};
+
+struct BenchCommand {
+    SceneOptions scene;
+    int frames = 120;
+    int cubeSize = 512; // 0: auto
+    bool noBall = false;
+    int craters = 0;
+    int normalMapWidth = 0; // 0: the scene's map
+};
+
+struct HelpText {
+    std::string text;
+};
+
+using Command = std::variant<WindowCommand, RenderCommand, BenchCommand, HelpText>;
+
+// args excludes the program name.
+Result<Command> parseCommandLine(const std::vector<std::string>& args);
+
+// "WxH", "X,Y,Z": exposed for the tests.
+Result<glm::ivec2> parseSize(const std::string& text);
+Result<glm::vec3> parseVec3(const std::string& text);
+
+} // namespace dimple::cli

@@ -1,0 +1,17 @@
+#pragma once
+// The commands: `render` and `bench` run headless, the bare command opens a window.
+
+#include "cli/command_line.h"
+
+namespace dimple::cli {
+
+// Each returns the process exit status: 0, or 2 after printing one error line.
+int runRender(const RenderCommand& command);
+int runBench(const BenchCommand& command);
+// A window where a display exists; otherwise a headless render to a PNG.
+int runWindow(const WindowCommand& command);
+
+// Prints "dimple: error: MESSAGE" and returns 2.
+int fail(const Error& error);
+
+} // namespace dimple::cli

@@ -1,0 +1,43 @@
+#include "app/screenshot.h"
+#include "app/window_app.h"
+#include "cli/gl_limits.h"
+#include "cli/headless.h"
+
+#include <cstdio>
+#include <cstdlib>
+
+namespace dimple::cli {
+
+namespace {
+bool haveDisplay() {
+    const char* x = std::getenv("DISPLAY");
+    const char* wayland = std::getenv("WAYLAND_DISPLAY");
+    return (x && *x) || (wayland && *wayland);
+}
+} // namespace
+
+int runWindow(const WindowCommand& command) {
+    if (!haveDisplay()) {
+        // No display to open a window on: show what the window would, as a file.
+        RenderCommand render;
+        render.scene = command.scene;
+        render.craters = command.craters;
+        render.outPath = command.screenshotPath.empty() ? "dimple-demo.png" : command.screenshotPath;
+        const int status = runRender(render);
+        if (status == 0) std::printf("no display: rendered the scene headless to %s\n", render.outPath.c_str());
+        return status;
+    }
+    if (!command.screenshotPath.empty())
+        if (auto ok = checkOutputPath(command.screenshotPath); !ok) return fail(ok.error());
+    // Limits need a context; the window's own is checked when it opens.
+    auto session = app::loadSession(command.scene, 16384);
+    if (!session) return fail(session.error());
+    app::WindowSettings settings;
+    settings.size = command.scene.size;
+    settings.fpsCap = command.fpsCap;
+    settings.frames = command.frames;
+    settings.screenshotPath = command.screenshotPath;
+    return app::runWindowApp(std::move(session).value(), settings);
+}
+
+} // namespace dimple::cli

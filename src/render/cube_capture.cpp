@@ -1,0 +1,59 @@
+#include "render/cube_capture.h"
+
+#include "bindings.h"
+#include "render/scene_pass.h"
+
+#include <fmt/format.h>
+
+#include <stdexcept>
+
+namespace dimple::render {
+
+CubeCapture::CubeCapture(int size)
+    : size_(size), color_(gl::Texture::create(GL_TEXTURE_CUBE_MAP, "environment cube")),
+      depth_(gl::Texture::create(GL_TEXTURE_CUBE_MAP, "environment depth")) {
+    // One level: a perfect mirror samples level 0 only, and mip generation
+    // of a 512 cube costs as much as rendering it on llvmpipe.
+    glTextureStorage2D(color_.id(), 1, GL_RGBA16F, size, size);
+    glTextureStorage2D(depth_.id(), 1, GL_DEPTH_COMPONENT32F, size, size);
+    glTextureParameteri(color_.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTextureParameteri(color_.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTextureParameteri(color_.id(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTextureParameteri(color_.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    for (int face = 0; face < 6; ++face) {
+        gl::Framebuffer& fb = faces_[std::size_t(face)];
+        fb = gl::Framebuffer::create(fmt::format("environment face {}", face));
+        glNamedFramebufferTextureLayer(fb.id(), GL_COLOR_ATTACHMENT0, color_.id(), 0, face);
+        glNamedFramebufferTextureLayer(fb.id(), GL_DEPTH_ATTACHMENT, depth_.id(), 0, face);
+        if (glCheckNamedFramebufferStatus(fb.id(), GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+            throw std::runtime_error("environment cube framebuffer is incomplete");
+    }
+}
+
+View CubeCapture::faceView(glm::vec3 center, float mirrorRadius, int face) {
+    // Anything nearer the centre than radius/sqrt(3) along a face axis is
+    // inside the mirror, which hides it; half the radius keeps depth precise.
+    return makeView(center, cubeFaceView(center, face), cubeFaceProjection(0.5f * mirrorRadius),
+                    kFirstViewSlot + face);
+}
+
+void CubeCapture::draw(glm::vec3 center, float mirrorRadius, int faceMask, ScenePass& scene,
+                       gl::UniformSlots<ViewBlock>& views, FrameStats& stats) {
+    glViewport(0, 0, size_, size_);
+    glDisable(GL_SCISSOR_TEST);
+    const GLfloat clearColor[4] = {0, 0, 0, float(SKY_DISTANCE)};
+    static constexpr GLfloat kFarDepth = 1.0f;
+    for (int face = 0; face < 6; ++face) {
+        if (!(faceMask & (1 << face))) continue;
+        const View view = faceView(center, mirrorRadius, face);
+        views.write(view.uniformSlot, viewBlock(view));
+        const GLuint fb = faces_[std::size_t(face)].id();
+        glBindFramebuffer(GL_FRAMEBUFFER, fb);
+        glClearNamedFramebufferfv(fb, GL_COLOR, 0, clearColor);
+        glClearNamedFramebufferfv(fb, GL_DEPTH, 0, &kFarDepth);
+        scene.draw(view, views, stats);
+        ++stats.captureFaces;
+    }
+}
+
+} // namespace dimple::render

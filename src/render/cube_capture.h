@@ -1,0 +1,39 @@
+#pragma once
+// The mirror's environment: the scene without the mirror, seen from the
+// mirror's centre into the six faces of a cube map. Colour is linear RGB;
+// alpha holds the distance from the centre, which the corrected reflection
+// lookup searches against.
+
+#include "gl/object.h"
+#include "render/frame.h"
+
+#include <array>
+
+namespace dimple::render {
+
+class ScenePass;
+
+class CubeCapture {
+public:
+    static constexpr int kFirstViewSlot = 1; // view slots 1..6; slot 0 is the main camera
+
+    explicit CubeCapture(int size);
+
+    int size() const { return size_; }
+    GLuint texture() const { return color_.id(); }
+
+    // Renders the faces whose bit is set in faceMask (bit i = GL face i).
+    void draw(glm::vec3 center, float mirrorRadius, int faceMask, ScenePass& scene,
+              gl::UniformSlots<ViewBlock>& views, FrameStats& stats);
+
+    // The views of every face, for culling and change tracking.
+    static View faceView(glm::vec3 center, float mirrorRadius, int face);
+
+private:
+    int size_;
+    gl::Texture color_;
+    gl::Texture depth_;
+    std::array<gl::Framebuffer, 6> faces_;
+};
+
+} // namespace dimple::render

@@ -1,0 +1,57 @@
+#pragma once
+// What one frame is drawn from. The renderer reads this and nothing else:
+// no input, no clocks, so the headless and windowed paths draw the same.
+
+#include "core/view_math.h"
+#include "gl/uniform_slots.h"
+#include "render/uniforms.h"
+#include "scene/scene.h"
+
+namespace dimple::render {
+
+enum class MirrorView { Shaded, Normals };
+
+struct View {
+    glm::vec3 eye;
+    glm::mat4 view;
+    glm::mat4 proj;
+    glm::mat4 viewProj;
+    Frustum frustum;
+    int uniformSlot; // which slot of FrameContext::views holds this view's block
+};
+
+View makeView(glm::vec3 eye, const glm::mat4& view, const glm::mat4& proj, int uniformSlot);
+ViewBlock viewBlock(const View& view);
+
+// The camera a person or a command line asks for.
+struct CameraPose {
+    glm::vec3 position;
+    glm::vec3 forward; // need not be unit
+    float fovYDeg;
+};
+
+inline constexpr float kMainNearPlane = 0.05f;
+
+struct FrameContext {
+    const Scene& scene;
+    double timeS;
+    CameraPose camera;
+    glm::ivec2 size;
+    MirrorView mirrorView = MirrorView::Shaded;
+    ReflectionMode reflections = ReflectionMode::Corrected;
+    bool drawBall = true;
+};
+
+// Milliseconds per pass, measured as the renderer's timing mode says.
+struct PassTimes {
+    double capture = 0, main = 0, mirror = 0, crater = 0, present = 0;
+};
+
+struct FrameStats {
+    PassTimes ms;
+    int drawCalls = 0;
+    int captureFaces = 0;
+    int cubeSize = 0;
+};
+
+} // namespace dimple::render

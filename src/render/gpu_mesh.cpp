@@ -1,0 +1,44 @@
+#include "render/gpu_mesh.h"
+
+#include "bindings.h"
+
+#include <cstddef>
+#include <string>
+
+namespace dimple::render {
+
+GpuMesh::GpuMesh(const Mesh& mesh, std::string_view label)
+    : vertices_(gl::Buffer::create(std::string(label) + " vertices")),
+      indices_(gl::Buffer::create(std::string(label) + " indices")), vao_(gl::VertexArray::create(label)),
+      indexCount_(static_cast<GLsizei>(mesh.indices.size())) {
+    glNamedBufferStorage(vertices_.id(), static_cast<GLsizeiptr>(mesh.vertices.size() * sizeof(Vertex)),
+                         mesh.vertices.data(), 0);
+    glNamedBufferStorage(indices_.id(), static_cast<GLsizeiptr>(mesh.indices.size() * sizeof(std::uint32_t)),
+                         mesh.indices.data(), 0);
+    const GLuint vao = vao_.id();
+    glVertexArrayVertexBuffer(vao, VBO_MESH, vertices_.id(), 0, sizeof(Vertex));
+    glVertexArrayElementBuffer(vao, indices_.id());
+    auto attribute = [vao](GLuint location, GLint components, std::size_t offset) {
+        glEnableVertexArrayAttrib(vao, location);
+        glVertexArrayAttribFormat(vao, location, components, GL_FLOAT, GL_FALSE, static_cast<GLuint>(offset));
+        glVertexArrayAttribBinding(vao, location, VBO_MESH);
+    };
+    attribute(ATTR_POSITION, 3, offsetof(Vertex, position));
+    attribute(ATTR_NORMAL, 3, offsetof(Vertex, normal));
+    attribute(ATTR_TANGENT, 4, offsetof(Vertex, tangent));
+    attribute(ATTR_UV, 2, offsetof(Vertex, uv));
+}
+
+void GpuMesh::attachInstances(GLuint buffer, GLsizei stride) {
+    const GLuint vao = vao_.id();
+    glVertexArrayVertexBuffer(vao, VBO_INSTANCES, buffer, 0, stride);
+    glVertexArrayBindingDivisor(vao, VBO_INSTANCES, 1);
+    for (GLuint i = 0; i < 4; ++i) {
+        const GLuint location = ATTR_INSTANCE_CENTER + i;
+        glEnableVertexArrayAttrib(vao, location);
+        glVertexArrayAttribFormat(vao, location, 4, GL_FLOAT, GL_FALSE, i * 16);
+        glVertexArrayAttribBinding(vao, location, VBO_INSTANCES);
+    }
+}
+
+} // namespace dimple::render

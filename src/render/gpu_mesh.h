@@ -1,0 +1,31 @@
+#pragma once
+// A Mesh on the GPU: one VAO with the vertex layout every pass uses, so any
+// program can draw any mesh.
+
+#include "gl/object.h"
+#include "scene/mesh.h"
+
+#include <string_view>
+
+namespace dimple::render {
+
+class GpuMesh {
+public:
+    GpuMesh() = default;
+    GpuMesh(const Mesh& mesh, std::string_view label);
+
+    // Per-instance attributes (ATTR_INSTANCE_*) read from this buffer, one
+    // stride per instance; baseInstance picks the first.
+    void attachInstances(GLuint buffer, GLsizei stride);
+
+    GLuint vao() const { return vao_.id(); }
+    GLsizei indexCount() const { return indexCount_; }
+
+private:
+    gl::Buffer vertices_;
+    gl::Buffer indices_;
+    gl::VertexArray vao_;
+    GLsizei indexCount_ = 0;
+};
+
+} // namespace dimple::render

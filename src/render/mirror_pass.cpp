@@ -1,0 +1,45 @@
+#include "render/mirror_pass.h"
+
+#include "bindings.h"
+#include "gl/program.h"
+
+namespace dimple::render {
+
+MirrorBlock mirrorBlock(const MirrorParams& m, ReflectionMode mode, MirrorView mirrorView) {
+    MirrorBlock block;
+    block.model = m.model;
+    block.normalModel = glm::transpose(glm::inverse(m.model));
+    block.centerRadius = glm::vec4(m.captureCenter, m.radius);
+    block.params = glm::vec4(m.reflectance, m.tint, mode == ReflectionMode::Corrected ? REFLECT_CORRECTED : REFLECT_CENTRE,
+                             mirrorView == MirrorView::Normals ? VIEW_NORMALS : VIEW_SHADED);
+    return block;
+}
+
+MirrorPass::MirrorPass(const Mesh& mesh)
+    : mesh_(mesh, "mirror mesh"), program_(gl::linkProgram("mirror program", {"mirror.vert", "mirror.frag"})),
+      uniforms_(gl::Buffer::create("mirror uniforms")) {
+    glNamedBufferStorage(uniforms_.id(), sizeof(MirrorBlock), nullptr, GL_DYNAMIC_STORAGE_BIT);
+}
+
+void MirrorPass::draw(const View& view, const gl::UniformSlots<ViewBlock>& views, const MirrorParams& mirror,
+                      ReflectionMode mode, MirrorView mirrorView, GLuint environment, GLuint normalMap,
+                      FrameStats& stats) {
+    const MirrorBlock block = mirrorBlock(mirror, mode, mirrorView);
+    glNamedBufferSubData(uniforms_.id(), 0, sizeof(block), &block);
+    views.bind(UBO_VIEW, view.uniformSlot);
+    glBindBufferBase(GL_UNIFORM_BUFFER, UBO_MIRROR, uniforms_.id());
+    glBindTextureUnit(TEX_ENVIRONMENT, environment);
+    glBindTextureUnit(TEX_NORMAL_MAP, normalMap);
+
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDepthMask(GL_TRUE);
+    glEnable(GL_CULL_FACE);
+    glDisable(GL_BLEND);
+    glUseProgram(program_.id());
+    glBindVertexArray(mesh_.vao());
+    glDrawElements(GL_TRIANGLES, mesh_.indexCount(), GL_UNSIGNED_INT, nullptr);
+    ++stats.drawCalls;
+}
+
+} // namespace dimple::render

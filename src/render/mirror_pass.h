@@ -1,0 +1,38 @@
+#pragma once
+// Draws the mirror: each pixel reflects the view ray about the normal-mapped
+// normal and looks the reflection up in the captured environment, either in
+// the bare reflected direction (the seed's centre approximation) or by
+// tracing the ray from the real surface point against the stored distances.
+
+#include "gl/object.h"
+#include "render/frame.h"
+#include "render/gpu_mesh.h"
+
+namespace dimple::render {
+
+struct MirrorParams {
+    glm::mat4 model; // object -> world
+    glm::vec3 captureCenter;
+    float radius;
+    float reflectance;
+    float tint;
+};
+
+class MirrorPass {
+public:
+    explicit MirrorPass(const Mesh& mesh);
+
+    void draw(const View& view, const gl::UniformSlots<ViewBlock>& views, const MirrorParams& mirror,
+              ReflectionMode mode, MirrorView mirrorView, GLuint environment, GLuint normalMap, FrameStats& stats);
+
+    GLuint mirrorUniforms() const { return uniforms_.id(); }
+
+private:
+    GpuMesh mesh_;
+    gl::Program program_;
+    gl::Buffer uniforms_;
+};
+
+MirrorBlock mirrorBlock(const MirrorParams& mirror, ReflectionMode mode, MirrorView mirrorView);
+
+} // namespace dimple::render

@@ -1,0 +1,35 @@
+#include "render/normal_map.h"
+
+namespace dimple::render {
+
+NormalMap::NormalMap(const NormalMapImage& image) { upload(image); }
+
+void NormalMap::allocate(int width, int height) {
+    width_ = width;
+    height_ = height;
+    texture_ = gl::Texture::create(GL_TEXTURE_2D, "normal map");
+    // No mips: regenerating them after a crater would cost the whole map.
+    glTextureStorage2D(texture_.id(), 1, GL_RGBA16F, width, height);
+    glTextureParameteri(texture_.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTextureParameteri(texture_.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    // u wraps around the mirror; v ends at the poles.
+    glTextureParameteri(texture_.id(), GL_TEXTURE_WRAP_S, GL_REPEAT);
+    glTextureParameteri(texture_.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+}
+
+void NormalMap::upload(const NormalMapImage& image) {
+    if (image.width != width_ || image.height != height_ || !texture_) allocate(image.width, image.height);
+    glTextureSubImage2D(texture_.id(), 0, 0, 0, width_, height_, GL_RGBA, GL_FLOAT, image.texels.data());
+}
+
+NormalMapImage NormalMap::download() const {
+    NormalMapImage image;
+    image.width = width_;
+    image.height = height_;
+    image.texels.resize(std::size_t(width_) * std::size_t(height_));
+    glGetTextureImage(texture_.id(), 0, GL_RGBA, GL_FLOAT, static_cast<GLsizei>(image.texels.size() * sizeof(glm::vec4)),
+                      image.texels.data());
+    return image;
+}
+
+} // namespace dimple::render

@@ -1,0 +1,31 @@
+#pragma once
+// The mirror's normal map on the GPU: RGBA16F, rgb the tangent-space normal,
+// a the accumulated height. Float, so craters compose without the rounding
+// an 8-bit target would add at every stamp.
+
+#include "gl/object.h"
+#include "scene/normal_map_file.h"
+
+namespace dimple::render {
+
+class NormalMap {
+public:
+    explicit NormalMap(const NormalMapImage& image);
+
+    int width() const { return width_; }
+    int height() const { return height_; }
+    GLuint texture() const { return texture_.id(); }
+
+    // Replaces the contents; reallocates when the size differs.
+    void upload(const NormalMapImage& image);
+    NormalMapImage download() const;
+
+private:
+    void allocate(int width, int height);
+
+    int width_ = 0;
+    int height_ = 0;
+    gl::Texture texture_;
+};
+
+} // namespace dimple::render

@@ -1,0 +1,125 @@
+#include "render/renderer.h"
+
+#include "bindings.h"
+#include "core/color.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <chrono>
+#include <stdexcept>
+
+namespace dimple::render {
+
+namespace {
+
+// Fine enough that the silhouette's polygon error stays under a tenth of a
+// pixel for a mirror filling the view height at 1080p.
+constexpr int kMirrorSegments = 128;
+constexpr int kMirrorRings = 64;
+
+SceneBlock sceneBlock(const Scene& scene) {
+    SceneBlock b;
+    b.skyTop = glm::vec4(scene.sky.top, 1.0f);
+    b.skyBottom = glm::vec4(scene.sky.bottom, 1.0f);
+    b.toLight = glm::vec4(-glm::normalize(scene.light.direction), 0.0f);
+    b.lightColor = glm::vec4(srgbToLinear(scene.light.color), scene.light.ambient);
+    return b;
+}
+
+} // namespace
+
+View cameraView(const CameraPose& camera, glm::ivec2 size) {
+    const float aspect = float(size.x) / float(std::max(size.y, 1));
+    return makeView(camera.position, lookAlong(camera.position, camera.forward),
+                    perspectiveInfinite(glm::radians(camera.fovYDeg), aspect, kMainNearPlane), 0);
+}
+
+Renderer::Renderer(const RendererOptions& options, const NormalMapImage& normalMap)
+    : mirrorMesh_(makeUvSphere(kMirrorSegments, kMirrorRings)),
+      views_("view uniforms", ScenePass::kMaxViews), sceneUniforms_(gl::Buffer::create("scene uniforms")),
+      capture_(std::make_unique<CubeCapture>(options.cubeSize)), mirror_(mirrorMesh_), normalMap_(normalMap) {
+    // Bilinear taps across a face edge must read the neighbouring face, or
+    // every cube seam shows in the mirror.
+    glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
+    glNamedBufferStorage(sceneUniforms_.id(), sizeof(SceneBlock), nullptr, GL_DYNAMIC_STORAGE_BIT);
+}
+
+MirrorParams Renderer::mirrorParams(const Scene& scene) {
+    MirrorParams m;
+    m.model = glm::scale(glm::translate(glm::mat4(1.0f), scene.ball.center), glm::vec3(scene.ball.radius));
+    m.captureCenter = scene.ball.center;
+    m.radius = scene.ball.radius;
+    m.reflectance = scene.ball.reflectance;
+    m.tint = scene.ball.tint;
+    return m;
+}
+
+void Renderer::setCubeSize(int size) {
+    if (size != capture_->size()) capture_ = std::make_unique<CubeCapture>(size);
+}
+
+void Renderer::ensureMainTarget(int width, int height) {
+    if (mainSize_ == glm::ivec2(width, height)) return;
+    mainSize_ = {width, height};
+    mainColor_ = gl::Texture::create(GL_TEXTURE_2D, "main colour");
+    mainDepth_ = gl::Texture::create(GL_TEXTURE_2D, "main depth");
+    glTextureStorage2D(mainColor_.id(), 1, GL_RGBA16F, width, height);
+    glTextureStorage2D(mainDepth_.id(), 1, GL_DEPTH_COMPONENT32F, width, height);
+    mainFramebuffer_ = gl::Framebuffer::create("main");
+    glNamedFramebufferTexture(mainFramebuffer_.id(), GL_COLOR_ATTACHMENT0, mainColor_.id(), 0);
+    glNamedFramebufferTexture(mainFramebuffer_.id(), GL_DEPTH_ATTACHMENT, mainDepth_.id(), 0);
+    if (glCheckNamedFramebufferStatus(mainFramebuffer_.id(), GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+        throw std::runtime_error("main framebuffer is incomplete");
+}
+
+template <typename F>
+double Renderer::timed(F&& pass) {
+    if (timing_ == Timing::Off) {
+        pass();
+        return 0.0;
+    }
+    glFinish();
+    const auto start = std::chrono::steady_clock::now();
+    pass();
+    glFinish();
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+void Renderer::render(const FrameContext& frame, const RenderTarget& target) {
+    stats_ = {};
+    stats_.cubeSize = capture_->size();
+    const Scene& scene = frame.scene;
+    const SceneBlock block = sceneBlock(scene);
+    glNamedBufferSubData(sceneUniforms_.id(), 0, sizeof(block), &block);
+    glBindBufferBase(GL_UNIFORM_BUFFER, UBO_SCENE, sceneUniforms_.id());
+    scene_.update(scene, frame.timeS);
+
+    const bool shaded = frame.mirrorView == MirrorView::Shaded;
+    const MirrorParams mirror = mirrorParams(scene);
+    if (frame.drawBall && shaded)
+        stats_.ms.capture = timed([&] { capture_->draw(mirror.captureCenter, mirror.radius, 0x3f, scene_, views_, stats_); });
+
+    ensureMainTarget(frame.size.x, frame.size.y);
+    const View camera = cameraView(frame.camera, frame.size);
+    views_.write(camera.uniformSlot, viewBlock(camera));
+    stats_.ms.main = timed([&] {
+        glBindFramebuffer(GL_FRAMEBUFFER, mainFramebuffer_.id());
+        glViewport(0, 0, frame.size.x, frame.size.y);
+        glDisable(GL_SCISSOR_TEST);
+        const GLfloat black[4] = {0, 0, 0, 0};
+        static constexpr GLfloat kFarDepth = 1.0f;
+        glClearNamedFramebufferfv(mainFramebuffer_.id(), GL_COLOR, 0, black);
+        glClearNamedFramebufferfv(mainFramebuffer_.id(), GL_DEPTH, 0, &kFarDepth);
+        // The normals view shows the mirror alone, on black.
+        if (shaded) scene_.draw(camera, views_, stats_);
+    });
+    if (frame.drawBall)
+        stats_.ms.mirror = timed([&] {
+            mirror_.draw(camera, views_, mirror, frame.reflections, frame.mirrorView, capture_->texture(),
+                         normalMap_.texture(), stats_);
+        });
+    stats_.ms.present = timed([&] { present_.draw(mainColor_.id(), target.framebuffer, target.width, target.height); });
+    ++stats_.drawCalls;
+}
+
+} // namespace dimple::render

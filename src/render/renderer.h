@@ -1,0 +1,69 @@
+#pragma once
+// The frame, as a readable sequence of passes:
+//   capture (the environment around the mirror), main (the scene),
+//   mirror (the reflective body), present (linear -> sRGB into the target).
+// Crater stamps run between frames, when commands ask for them.
+
+#include "render/cube_capture.h"
+#include "render/frame.h"
+#include "render/mirror_pass.h"
+#include "render/normal_map.h"
+#include "render/offscreen_target.h"
+#include "render/present_pass.h"
+#include "render/scene_pass.h"
+
+#include <memory>
+
+namespace dimple::render {
+
+enum class Timing {
+    Off,    // no measurement, no stalls
+    Finish, // glFinish around each pass: the only honest clock on llvmpipe
+};
+
+struct RendererOptions {
+    int cubeSize = 512;
+};
+
+class Renderer {
+public:
+    Renderer(const RendererOptions& options, const NormalMapImage& normalMap);
+
+    void render(const FrameContext& frame, const RenderTarget& target);
+
+    NormalMap& normalMap() { return normalMap_; }
+    const Mesh& mirrorMesh() const { return mirrorMesh_; }
+    const FrameStats& lastStats() const { return stats_; }
+    void setTiming(Timing timing) { timing_ = timing; }
+    void setCubeSize(int size);
+    int cubeSize() const { return capture_->size(); }
+
+    // The mirror's placement in the frame's scene.
+    static MirrorParams mirrorParams(const Scene& scene);
+
+private:
+    void ensureMainTarget(int width, int height);
+    template <typename F>
+    double timed(F&& pass);
+
+    Mesh mirrorMesh_;
+    gl::UniformSlots<ViewBlock> views_;
+    gl::Buffer sceneUniforms_;
+    ScenePass scene_;
+    std::unique_ptr<CubeCapture> capture_;
+    MirrorPass mirror_;
+    PresentPass present_;
+    NormalMap normalMap_;
+
+    glm::ivec2 mainSize_{0, 0};
+    gl::Texture mainColor_;
+    gl::Texture mainDepth_;
+    gl::Framebuffer mainFramebuffer_;
+
+    Timing timing_ = Timing::Off;
+    FrameStats stats_;
+};
+
+View cameraView(const CameraPose& camera, glm::ivec2 size);
+
+} // namespace dimple::render

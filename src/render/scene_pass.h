@@ -1,0 +1,58 @@
+#pragma once
+// Draws the scene's objects and sky for one view: the main camera or one
+// face of the mirror's capture. Objects of one shape share a mesh and are
+// drawn instanced, culled per view on the CPU, so draw calls do not grow
+// with the object count.
+
+#include "gl/object.h"
+#include "render/frame.h"
+#include "render/gpu_mesh.h"
+
+#include <array>
+#include <vector>
+
+namespace dimple::render {
+
+struct ObjectInstance {
+    glm::vec4 center;  // xyz, w checker cell size (0: none)
+    glm::vec4 scale;   // xyz, w 1 when unlit
+    glm::vec4 color;   // linear
+    glm::vec4 checker; // linear
+};
+static_assert(sizeof(ObjectInstance) == 64);
+
+class ScenePass {
+public:
+    static constexpr int kShapes = 3; // Shape::Plane, Box, Sphere
+    // Views drawn per frame at most: the main camera and six cube faces.
+    static constexpr int kMaxViews = 7;
+
+    ScenePass();
+
+    // Places every object at the frame's time; call once per frame.
+    void update(const Scene& scene, double timeS);
+
+    // Objects at their current places, for culling and change tracking.
+    const std::vector<Sphere>& bounds() const { return bounds_; }
+
+    // Draws into the bound framebuffer, whose viewport is already set.
+    void draw(const View& view, const gl::UniformSlots<ViewBlock>& views, FrameStats& stats);
+
+private:
+    void reserve(std::size_t objects);
+
+    std::array<GpuMesh, kShapes> meshes_;
+    gl::Program objectProgram_;
+    gl::Program skyProgram_;
+    gl::VertexArray emptyVao_;
+    gl::Buffer instanceBuffer_;
+    std::size_t capacity_ = 0; // instances per view region
+    int nextRegion_ = 0;
+
+    std::vector<ObjectInstance> instances_; // sorted by shape
+    std::vector<Sphere> bounds_;            // parallel to instances_
+    std::array<std::size_t, kShapes + 1> shapeBegin_{};
+    std::vector<ObjectInstance> visible_;
+};
+
+} // namespace dimple::render

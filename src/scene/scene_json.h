@@ -1,0 +1,30 @@
+#pragma once
+// Scene files: JSON text to a checked Scene. Every mistake a person can make in
+// the file comes back as one Error line that says where it is: SOURCE:LINE:COL
+// for broken JSON, SOURCE: json.path for a value the scene cannot use.
+
+#include "core/result.h"
+#include "scene/scene.h"
+
+#include <cstddef>
+#include <string>
+#include <string_view>
+
+namespace dimple {
+
+// A scene is a few kilobytes; anything near this is a wrong file, not a scene.
+inline constexpr std::size_t kMaxSceneBytes = std::size_t{16} << 20;
+// Scenes nest five deep. The limit is checked on the raw text before parsing,
+// because destroying a very deep JSON value recurses and can overflow the stack.
+inline constexpr int kMaxSceneNesting = 64;
+
+// Parses scene JSON text. `source` names the text in error messages, and a
+// relative ball.normal_map resolves against source's directory: pass the file's
+// path. A source with no directory ("scene.json", "<stdin>") keeps the path as written.
+Result<Scene> parseScene(std::string_view text, const std::string& source);
+
+// Reads and parses a scene file; one that cannot be read gives
+// "PATH: cannot read: <strerror>".
+Result<Scene> loadSceneFile(const std::string& path);
+
+} // namespace dimple

@@ -1,0 +1,56 @@
+#include "gl/gl_fixture.h"
+
+#include "scene/normal_map_file.h"
+
+namespace dimple::test {
+
+namespace {
+std::unique_ptr<gl::EglContext>& context() {
+    static std::unique_ptr<gl::EglContext> c;
+    return c;
+}
+} // namespace
+
+void GlTest::SetUpTestSuite() {
+    if (context()) return;
+    auto created = gl::EglContext::create(true);
+    ASSERT_TRUE(created.ok()) << created.error().message;
+    context() = std::move(created).value();
+    gl::installDebugOutput();
+}
+
+void GlTest::SetUp() {
+    ASSERT_TRUE(context()) << "no headless GL context";
+    gl::takeDebugErrors();
+}
+
+void GlTest::TearDown() {
+    const auto errors = gl::takeDebugErrors();
+    EXPECT_TRUE(errors.empty()) << "GL error: " << errors.front();
+}
+
+render::CameraPose sceneCamera(const Scene& scene) {
+    return {scene.camera.position, scene.camera.target - scene.camera.position, scene.camera.fovYDeg};
+}
+
+RgbImage renderFrame(render::Renderer& renderer, const Scene& scene, const FrameRequest& r) {
+    renderer.setCubeSize(r.cubeSize);
+    render::OffscreenTarget target(r.size.x, r.size.y);
+    const render::FrameContext frame{scene, r.timeS, sceneCamera(scene), r.size, r.view, r.reflections, r.drawBall};
+    renderer.render(frame, target.target());
+    const auto rgba = render::readPixels(target.target());
+    RgbImage image;
+    image.width = r.size.x;
+    image.height = r.size.y;
+    image.rgb.resize(std::size_t(r.size.x) * std::size_t(r.size.y) * 3);
+    for (std::size_t i = 0, n = std::size_t(r.size.x) * std::size_t(r.size.y); i < n; ++i)
+        for (std::size_t c = 0; c < 3; ++c) image.rgb[3 * i + c] = rgba[4 * i + c];
+    return image;
+}
+
+RgbImage renderFrame(const Scene& scene, const FrameRequest& request) {
+    render::Renderer renderer({request.cubeSize}, flatNormalMap(64, 32));
+    return renderFrame(renderer, scene, request);
+}
+
+} // namespace dimple::test

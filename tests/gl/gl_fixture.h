@@ -1,0 +1,43 @@
+#pragma once
+// Shared by every *_gltest.cpp: one headless context per test process, and a
+// check after each test that the GL reported no error (Magnum's
+// VERIFY_NO_GL_ERROR, applied to everything).
+
+#include "gl/debug.h"
+#include "gl/egl_context.h"
+#include "render/renderer.h"
+#include "support/image_compare.h"
+
+#include <gtest/gtest.h>
+
+#include <memory>
+
+namespace dimple::test {
+
+class GlTest : public ::testing::Test {
+public:
+    static void SetUpTestSuite();
+
+protected:
+    void SetUp() override;
+    void TearDown() override;
+};
+
+// The camera a scene file describes.
+render::CameraPose sceneCamera(const Scene& scene);
+
+struct FrameRequest {
+    glm::ivec2 size{320, 180};
+    double timeS = 0.0;
+    ReflectionMode reflections = ReflectionMode::Corrected;
+    render::MirrorView view = render::MirrorView::Shaded;
+    int cubeSize = 512;
+    bool drawBall = true;
+};
+
+// Renders one frame the way `dimple render` does and reads it back.
+RgbImage renderFrame(render::Renderer& renderer, const Scene& scene, const FrameRequest& request);
+// Same, with a renderer made for the occasion (flat normal map).
+RgbImage renderFrame(const Scene& scene, const FrameRequest& request = {});
+
+} // namespace dimple::test

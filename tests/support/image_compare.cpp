@@ -1,0 +1,144 @@
+#include "support/image_compare.h"
+
+#include <png.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <stdexcept>
+
+namespace dimple::test {
+
+namespace {
+
+glm::u8vec3 toBytes(glm::vec3 srgb) {
+    return glm::u8vec3(glm::round(255.0f * glm::clamp(srgb, 0.0f, 1.0f)));
+}
+
+// One pass of a square erosion along rows or columns: a pixel survives if all pixels within `pixels` of it on that line
+// are set.
+std::vector<std::uint8_t> erodeLine(const std::vector<std::uint8_t>& in, int width, int height, int pixels,
+                                    bool alongRows) {
+    std::vector<std::uint8_t> out(in.size(), 0);
+    const int length = alongRows ? width : height, lines = alongRows ? height : width;
+    for (int line = 0; line < lines; ++line) {
+        auto index = [&](int k) {
+            return alongRows ? static_cast<std::size_t>(line) * width + k : static_cast<std::size_t>(k) * width + line;
+        };
+        // Distance to the nearest unset pixel before k, so each line costs O(length).
+        int lastUnset = -1 - pixels; // beyond the border counts as set
+        std::vector<int> sinceUnset(length);
+        for (int k = 0; k < length; ++k) {
+            if (!in[index(k)]) lastUnset = k;
+            sinceUnset[k] = k - lastUnset;
+        }
+        int nextUnset = length + pixels;
+        for (int k = length - 1; k >= 0; --k) {
+            if (!in[index(k)]) nextUnset = k;
+            out[index(k)] = sinceUnset[k] > pixels && nextUnset - k > pixels;
+        }
+    }
+    return out;
+}
+
+bool writePng(const std::string& path, const RgbImage& image) {
+    png_image png{};
+    png.version = PNG_IMAGE_VERSION;
+    png.width = static_cast<png_uint_32>(image.width);
+    png.height = static_cast<png_uint_32>(image.height);
+    png.format = PNG_FORMAT_RGB;
+    if (!png_image_write_to_file(&png, path.c_str(), 0, image.rgb.data(), image.width * 3, nullptr)) {
+        std::fprintf(stderr, "writeDebugImage: %s: %s\n", path.c_str(), png.message);
+        return false;
+    }
+    return true;
+}
+
+bool writePpm(const std::string& path, const RgbImage& image) {
+    std::ofstream out(path, std::ios::binary);
+    out << "P6\n" << image.width << ' ' << image.height << "\n255\n";
+    out.write(reinterpret_cast<const char*>(image.rgb.data()), static_cast<std::streamsize>(image.rgb.size()));
+    if (!out) {
+        std::fprintf(stderr, "writeDebugImage: %s: cannot write\n", path.c_str());
+        return false;
+    }
+    return true;
+}
+
+} // namespace
+
+glm::u8vec3 RgbImage::at(int x, int y) const {
+    const std::size_t i = 3 * (static_cast<std::size_t>(y) * width + x);
+    return {rgb[i], rgb[i + 1], rgb[i + 2]};
+}
+
+std::vector<glm::u8vec3> scenePalette(const Scene& scene) {
+    std::vector<glm::u8vec3> palette;
+    auto add = [&palette](glm::vec3 c) {
+        const glm::u8vec3 b = toBytes(c);
+        if (std::find(palette.begin(), palette.end(), b) == palette.end()) palette.push_back(b);
+    };
+    for (const Object& o : scene.objects) {
+        add(o.color);
+        if (o.checker) add(o.checker->color);
+    }
+    add(scene.sky.top);
+    add(scene.sky.bottom);
+    return palette;
+}
+
+int nearestPaletteIndex(glm::u8vec3 c, const std::vector<glm::u8vec3>& palette) {
+    int best = -1, bestDistance = 0;
+    for (int i = 0; i < static_cast<int>(palette.size()); ++i) {
+        const glm::ivec3 d = glm::ivec3(c) - glm::ivec3(palette[i]);
+        const int distance = d.x * d.x + d.y * d.y + d.z * d.z;
+        if (best < 0 || distance < bestDistance) best = i, bestDistance = distance;
+    }
+    return best;
+}
+
+double MatchStats::share() const {
+    return pixels > 0 ? static_cast<double>(matching) / pixels : 0.0;
+}
+
+MatchStats snappedMatch(const RgbImage& a, const RgbImage& b, const std::vector<std::uint8_t>& mask,
+                        const std::vector<glm::u8vec3>& palette, int erodePixels) {
+    const std::size_t pixels = static_cast<std::size_t>(a.width) * a.height;
+    if (a.width != b.width || a.height != b.height || mask.size() != pixels || a.rgb.size() != 3 * pixels ||
+        b.rgb.size() != 3 * pixels)
+        throw std::invalid_argument("snappedMatch: images and mask differ in size");
+    const std::vector<std::uint8_t> kept = erode(mask, a.width, a.height, erodePixels);
+    MatchStats stats;
+    for (int y = 0; y < a.height; ++y) {
+        for (int x = 0; x < a.width; ++x) {
+            if (!kept[static_cast<std::size_t>(y) * a.width + x]) continue;
+            ++stats.pixels;
+            stats.matching += nearestPaletteIndex(a.at(x, y), palette) == nearestPaletteIndex(b.at(x, y), palette);
+        }
+    }
+    return stats;
+}
+
+std::vector<std::uint8_t> erode(const std::vector<std::uint8_t>& mask, int width, int height, int pixels) {
+    if (mask.size() != static_cast<std::size_t>(width) * height)
+        throw std::invalid_argument("erode: mask is not width * height");
+    std::vector<std::uint8_t> out(mask.size());
+    std::transform(mask.begin(), mask.end(), out.begin(), [](std::uint8_t m) { return m != 0; });
+    if (pixels <= 0) return out;
+    // A square is a row segment times a column segment, so two 1-D passes do it.
+    return erodeLine(erodeLine(out, width, height, pixels, true), width, height, pixels, false);
+}
+
+std::vector<std::uint8_t> invert(const std::vector<std::uint8_t>& mask) {
+    std::vector<std::uint8_t> out(mask.size());
+    std::transform(mask.begin(), mask.end(), out.begin(), [](std::uint8_t m) { return m == 0; });
+    return out;
+}
+
+bool writeDebugImage(const std::string& path, const RgbImage& image) {
+    const bool png = path.size() >= 4 && path.compare(path.size() - 4, 4, ".png") == 0;
+    return png ? writePng(path, image) : writePpm(path, image);
+}
+
+} // namespace dimple::test
