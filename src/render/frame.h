@@ -7,6 +7,8 @@
 #include "render/uniforms.h"
 #include "scene/scene.h"
 
+#include <span>
+
 namespace dimple::render {
 
 enum class MirrorView { Shaded, Normals };
@@ -40,6 +42,9 @@ struct FrameContext {
     MirrorView mirrorView = MirrorView::Shaded;
     ReflectionMode reflections = ReflectionMode::Corrected;
     bool drawBall = true;
+    // Objects that exist for this frame only (projectiles in flight), drawn
+    // and reflected like the scene's own.
+    std::span<const Object> transientObjects = {};
 };
 
 // Milliseconds per pass, measured as the renderer's timing mode says.

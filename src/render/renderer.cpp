@@ -92,7 +92,7 @@ void Renderer::render(const FrameContext& frame, const RenderTarget& target) {
     const SceneBlock block = sceneBlock(scene);
     glNamedBufferSubData(sceneUniforms_.id(), 0, sizeof(block), &block);
     glBindBufferBase(GL_UNIFORM_BUFFER, UBO_SCENE, sceneUniforms_.id());
-    scene_.update(scene, frame.timeS);
+    scene_.update(scene, frame.timeS, frame.transientObjects);
 
     const bool shaded = frame.mirrorView == MirrorView::Shaded;
     const MirrorParams mirror = mirrorParams(scene);

@@ -42,16 +42,18 @@ void ScenePass::reserve(std::size_t objects) {
     for (GpuMesh& mesh : meshes_) mesh.attachInstances(instanceBuffer_.id(), sizeof(ObjectInstance));
 }
 
-void ScenePass::update(const Scene& scene, double timeS) {
+void ScenePass::update(const Scene& scene, double timeS, std::span<const Object> transient) {
     instances_.clear();
     bounds_.clear();
+    auto add = [&](const Object& o, int shape) {
+        if (static_cast<int>(o.shape) != shape) return;
+        instances_.push_back(instanceOf(o, timeS));
+        bounds_.push_back({glm::vec3(instances_.back().center), boundingRadius(o)});
+    };
     for (int shape = 0; shape < kShapes; ++shape) {
         shapeBegin_[std::size_t(shape)] = instances_.size();
-        for (const Object& o : scene.objects) {
-            if (static_cast<int>(o.shape) != shape) continue;
-            instances_.push_back(instanceOf(o, timeS));
-            bounds_.push_back({glm::vec3(instances_.back().center), boundingRadius(o)});
-        }
+        for (const Object& o : scene.objects) add(o, shape);
+        for (const Object& o : transient) add(o, shape);
     }
     shapeBegin_[kShapes] = instances_.size();
     reserve(instances_.size());

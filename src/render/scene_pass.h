@@ -30,7 +30,7 @@ public:
     ScenePass();
 
     // Places every object at the frame's time; call once per frame.
-    void update(const Scene& scene, double timeS);
+    void update(const Scene& scene, double timeS, std::span<const Object> transient = {});
 
     // Objects at their current places, for culling and change tracking.
     const std::vector<Sphere>& bounds() const { return bounds_; }
