@@ -11,6 +11,8 @@
 #include <gtest/gtest.h>
 #include <zlib.h>
 
+#include <sys/resource.h>
+
 #include <cstring>
 #include <filesystem>
 #include <random>
@@ -78,6 +80,12 @@ Bytes operator+(Bytes a, const Bytes& b) {
 const Bytes kFilterNone = {0};
 // Claims gamma 1/2.2 and sRGB: a reader that applied colour transforms would change the values.
 const std::vector<Chunk> kColourChunks = {{"gAMA", {0, 0, 0xb1, 0x8f}}, {"sRGB", {0}}};
+
+long peakMemoryKb() {
+    rusage usage{};
+    ::getrusage(RUSAGE_SELF, &usage);
+    return usage.ru_maxrss;
+}
 
 Image16 decode(const Bytes& bytes) {
     Result<Image16> image = decodePng(bytes, "test.png");
@@ -251,6 +259,22 @@ TEST(Png, HugeDeclaredWidthIsRefusedBeforeReading) {
     Bytes png = handMadePng(1000000, 5, 8, Rgb, {});
     png.resize(8 + 25);
     EXPECT_EQ(decodeError(png), "test.png: image is 1000000x5 pixels; the largest allowed is 16384 on a side");
+}
+
+TEST(Png, HugeAncillaryChunkIsNotAllocated) {
+    // libpng would allocate and clear the ~2 GB an sCAL or tEXt chunk declares:
+    // no error, just seconds and gigabytes, so the memory high-water mark tells.
+    const long maxRssKb = peakMemoryKb();
+    for (const char* type : {"sCAL", "tEXt", "zTXt", "iCCP"}) {
+        Bytes png = handMadePng(2, 1, 8, Grey, {0, 1, 2});
+        Bytes huge;
+        put32(huge, 0x7fff0000);
+        huge.insert(huge.end(), type, type + 4);
+        huge.insert(huge.end(), 40, 'x');
+        png.insert(png.begin() + 8 + 25, huge.begin(), huge.end());
+        EXPECT_EQ(decodeError(png), "test.png: truncated or corrupt PNG: file ends early") << type;
+    }
+    EXPECT_LT(peakMemoryKb() - maxRssKb, 256 * 1024);
 }
 
 TEST(Png, DeclaredPixelCountIsLimited) {

@@ -10,7 +10,7 @@ struct WindowSettings {
     int fpsCap = 100; // 0: uncapped
     int frames = 0;   // 0: until closed
     std::string screenshotPath;
-    int cubeSize = 512;
+    int cubeSize = 0; // 0: auto
 };
 
 // Returns the process exit status.

@@ -34,6 +34,12 @@ double percentile(std::vector<double> values, double p) {
     return values[lo] + (values[hi] - values[lo]) * (index - double(lo));
 }
 
+double mean(const std::vector<double>& values) {
+    double sum = 0.0;
+    for (double v : values) sum += v;
+    return values.empty() ? 0.0 : sum / double(values.size());
+}
+
 } // namespace
 
 int runBench(const BenchCommand& command) {
@@ -48,26 +54,26 @@ int runBench(const BenchCommand& command) {
     if (!session) return fail(session.error());
     if (command.normalMapWidth > 0) session->normalMap = flatNormalMap(command.normalMapWidth, std::max(command.normalMapWidth / 2, 2));
 
-    render::Renderer renderer({command.cubeSize > 0 ? command.cubeSize : 512}, session->normalMap);
+    render::Renderer renderer({command.cubeSize}, session->normalMap);
     render::OffscreenTarget target(command.scene.size.x, command.scene.size.y);
     const render::CameraPose camera = initialCamera(session->scene);
 
+    renderer.setTiming(render::Timing::Finish);
     std::vector<double> frameMs, captureMs, mainMs, mirrorMs;
     std::vector<double> faces, drawCalls;
     for (int i = -kWarmupFrames; i < command.frames; ++i) {
         const double t = std::max(i, 0) * kFrameStepS;
         const render::FrameContext frame{session->scene, t, camera, command.scene.size,
                                          render::MirrorView::Shaded, session->scene.ball.reflections, !command.noBall};
-        // Whole frames are timed without per-pass stalls; a second, timed
-        // pass-by-pass render of the same frame gives the breakdown.
-        renderer.setTiming(render::Timing::Off);
+        // One render per frame, so the capture's change tracking sees each
+        // frame once. Passes are fenced by glFinish to time them apart; the
+        // frame time includes those fences, which on llvmpipe cost little
+        // because its passes run to completion anyway.
         glFinish();
         const auto start = std::chrono::steady_clock::now();
         renderer.render(frame, target.target());
         glFinish();
         const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-        renderer.setTiming(render::Timing::Finish);
-        renderer.render(frame, target.target());
         if (i < 0) continue;
         const render::FrameStats& s = renderer.lastStats();
         frameMs.push_back(ms);
@@ -87,8 +93,8 @@ int runBench(const BenchCommand& command) {
     out["capture_ms"] = percentile(captureMs, 0.5);
     out["main_ms"] = percentile(mainMs, 0.5);
     out["mirror_ms"] = percentile(mirrorMs, 0.5);
-    out["capture_faces_per_frame"] = percentile(faces, 0.5);
-    out["draw_calls_per_frame"] = percentile(drawCalls, 0.5);
+    out["capture_faces_per_frame"] = mean(faces);
+    out["draw_calls_per_frame"] = mean(drawCalls);
     out["cube_size"] = renderer.cubeSize();
     out["size"] = fmt::format("{}x{}", command.scene.size.x, command.scene.size.y);
     out["reflections"] = session->scene.ball.reflections == ReflectionMode::Corrected ? "corrected" : "centre";

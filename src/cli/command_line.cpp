@@ -84,6 +84,22 @@ void addCraterOptions(CLI::App& app, CraterOptions& o) {
     app.add_option("--save-normal-map", o.saveNormalMapPath, "Write the dented normal map here (16-bit PNG)");
 }
 
+void addCubeSizeOption(CLI::App& app, int& cubeSize) {
+    app.add_option_function<std::string>(
+        "--cube-size",
+        [&cubeSize](const std::string& s) {
+            if (s == "auto") {
+                cubeSize = 0;
+                return;
+            }
+            const int n = orThrow(parseInt(s, s), "--cube-size");
+            if (n < 8 || n > kMaxDimension)
+                throw CLI::ValidationError("--cube-size", fmt::format("{} is out of range (8..{})", n, kMaxDimension));
+            cubeSize = n;
+        },
+        "Environment cube face size, or auto (default: from the mirror's size on screen)");
+}
+
 } // namespace
 
 Result<glm::ivec2> parseSize(const std::string& text) {
@@ -125,13 +141,14 @@ Result<Command> parseCommandLine(const std::vector<std::string>& args) {
     app.add_option("--fps-cap", window.fpsCap, "Frame rate cap (0: uncapped)")->check(CLI::Range(0, 10000));
     app.add_option("--frames", window.frames, "Quit after N frames")->check(CLI::Range(1, std::numeric_limits<int>::max()));
     app.add_option("--screenshot", window.screenshotPath, "Write the last frame to this PNG on exit");
+    addCubeSizeOption(app, window.cubeSize);
 
     CLI::App* renderCmd = app.add_subcommand("render", "Render one frame headless to a PNG");
     addSceneOptions(*renderCmd, render.scene, true);
     addCraterOptions(*renderCmd, render.craters);
     renderCmd->add_option("--out", render.outPath, "Output PNG")->required();
     renderCmd->add_option("--time", render.timeS, "Simulate to this time in seconds")->check(CLI::Range(0.0, 1.0e6));
-    renderCmd->add_option("--cube-size", render.cubeSize, "Environment cube face size")->check(CLI::Range(8, kMaxDimension));
+    addCubeSizeOption(*renderCmd, render.cubeSize);
     renderCmd->add_option_function<std::string>(
         "--view",
         [&render](const std::string& s) {
@@ -144,18 +161,7 @@ Result<Command> parseCommandLine(const std::vector<std::string>& args) {
     CLI::App* benchCmd = app.add_subcommand("bench", "Render frames headless and print timings as JSON");
     addSceneOptions(*benchCmd, bench.scene, false);
     benchCmd->add_option("--frames", bench.frames, "Frames to render")->check(CLI::Range(1, 1000000));
-    benchCmd->add_option_function<std::string>(
-        "--cube-size",
-        [&bench](const std::string& s) {
-            if (s == "auto") {
-                bench.cubeSize = 0;
-                return;
-            }
-            const int n = orThrow(parseInt(s, s), "--cube-size");
-            if (n < 8 || n > kMaxDimension) throw CLI::ValidationError("--cube-size", fmt::format("{} is out of range", n));
-            bench.cubeSize = n;
-        },
-        "Environment cube face size, or auto");
+    addCubeSizeOption(*benchCmd, bench.cubeSize);
     benchCmd->add_flag("--no-ball", bench.noBall, "The same scene without the ball and its capture");
     benchCmd->add_option("--craters", bench.craters, "Stamp N craters across the run")->check(CLI::Range(0, 1000000));
     benchCmd->add_option("--normal-map-size", bench.normalMapWidth, "A flat normal map this wide")

@@ -31,6 +31,7 @@ struct WindowCommand {
     int fpsCap = 100; // 0: uncapped
     int frames = 0;   // 0: until closed
     std::string screenshotPath;
+    int cubeSize = 0; // 0: auto
 };
 
 struct RenderCommand {
@@ -38,14 +39,14 @@ struct RenderCommand {
     CraterOptions craters;
     std::string outPath;
     double timeS = 0.0;
-    int cubeSize = 512;
+    int cubeSize = 0; // 0: auto
     render::MirrorView view = render::MirrorView::Shaded;
 };
 
 struct BenchCommand {
     SceneOptions scene;
     int frames = 120;
-    int cubeSize = 512; // 0: auto
+    int cubeSize = 0; // 0: auto
     bool noBall = false;
     int craters = 0;
     int normalMapWidth = 0; // 0: the scene's map

@@ -28,7 +28,8 @@ int runRender(const RenderCommand& command) {
 
     const GlLimits limits = queryGlLimits();
     if (auto ok = checkFrameSize(command.scene.size, limits); !ok) return fail(ok.error());
-    if (auto ok = checkCubeSize(command.cubeSize, limits); !ok) return fail(ok.error());
+    if (command.cubeSize > 0)
+        if (auto ok = checkCubeSize(command.cubeSize, limits); !ok) return fail(ok.error());
     auto session = loadSession(command.scene, limits.maxTextureSize);
     if (!session) return fail(session.error());
 

@@ -23,6 +23,7 @@ int runWindow(const WindowCommand& command) {
         render.scene = command.scene;
         render.craters = command.craters;
         render.outPath = command.screenshotPath.empty() ? "dimple-demo.png" : command.screenshotPath;
+        render.cubeSize = command.cubeSize;
         const int status = runRender(render);
         if (status == 0) std::printf("no display: rendered the scene headless to %s\n", render.outPath.c_str());
         return status;
@@ -37,6 +38,7 @@ int runWindow(const WindowCommand& command) {
     settings.fpsCap = command.fpsCap;
     settings.frames = command.frames;
     settings.screenshotPath = command.screenshotPath;
+    settings.cubeSize = command.cubeSize;
     return app::runWindowApp(std::move(session).value(), settings);
 }
 

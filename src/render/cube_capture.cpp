@@ -30,11 +30,9 @@ CubeCapture::CubeCapture(int size)
     }
 }
 
-View CubeCapture::faceView(glm::vec3 center, float mirrorRadius, int face) {
-    // Anything nearer the centre than radius/sqrt(3) along a face axis is
-    // inside the mirror, which hides it; half the radius keeps depth precise.
-    return makeView(center, cubeFaceView(center, face), cubeFaceProjection(0.5f * mirrorRadius),
-                    kFirstViewSlot + face);
+View CubeCapture::faceView(glm::vec3 center, float mirrorRadius, int face, int size) {
+    return makeView(center, cubeFaceView(center, face), cubeFaceProjection(nearPlane(mirrorRadius)),
+                    kFirstViewSlot + face, size);
 }
 
 void CubeCapture::draw(glm::vec3 center, float mirrorRadius, int faceMask, ScenePass& scene,
@@ -45,7 +43,7 @@ void CubeCapture::draw(glm::vec3 center, float mirrorRadius, int faceMask, Scene
     static constexpr GLfloat kFarDepth = 1.0f;
     for (int face = 0; face < 6; ++face) {
         if (!(faceMask & (1 << face))) continue;
-        const View view = faceView(center, mirrorRadius, face);
+        const View view = faceView(center, mirrorRadius, face, size_);
         views.write(view.uniformSlot, viewBlock(view));
         const GLuint fb = faces_[std::size_t(face)].id();
         glBindFramebuffer(GL_FRAMEBUFFER, fb);

@@ -26,8 +26,10 @@ public:
     void draw(glm::vec3 center, float mirrorRadius, int faceMask, ScenePass& scene,
               gl::UniformSlots<ViewBlock>& views, FrameStats& stats);
 
-    // The views of every face, for culling and change tracking.
-    static View faceView(glm::vec3 center, float mirrorRadius, int face);
+    static View faceView(glm::vec3 center, float mirrorRadius, int face, int size);
+    // Anything nearer the centre than radius/sqrt(3) along a face axis is
+    // inside the mirror, which hides it; half the radius keeps depth precise.
+    static float nearPlane(float mirrorRadius) { return 0.5f * mirrorRadius; }
 
 private:
     int size_;

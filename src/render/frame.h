@@ -20,9 +20,10 @@ struct View {
     glm::mat4 viewProj;
     Frustum frustum;
     int uniformSlot; // which slot of FrameContext::views holds this view's block
+    float focalPx;   // pixels per unit of tangent at the view's centre: picks levels of detail
 };
 
-View makeView(glm::vec3 eye, const glm::mat4& view, const glm::mat4& proj, int uniformSlot);
+View makeView(glm::vec3 eye, const glm::mat4& view, const glm::mat4& proj, int uniformSlot, int heightPx);
 ViewBlock viewBlock(const View& view);
 
 // The camera a person or a command line asks for.

@@ -2,6 +2,7 @@
 
 #include "bindings.h"
 #include "core/color.h"
+#include "core/cube_size.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -31,13 +32,14 @@ SceneBlock sceneBlock(const Scene& scene) {
 View cameraView(const CameraPose& camera, glm::ivec2 size) {
     const float aspect = float(size.x) / float(std::max(size.y, 1));
     return makeView(camera.position, lookAlong(camera.position, camera.forward),
-                    perspectiveInfinite(glm::radians(camera.fovYDeg), aspect, kMainNearPlane), 0);
+                    perspectiveInfinite(glm::radians(camera.fovYDeg), aspect, kMainNearPlane), 0, size.y);
 }
 
 Renderer::Renderer(const RendererOptions& options, const NormalMapImage& normalMap)
     : mirrorMesh_(makeUvSphere(kMirrorSegments, kMirrorRings)),
       views_("view uniforms", ScenePass::kMaxViews), sceneUniforms_(gl::Buffer::create("scene uniforms")),
-      capture_(std::make_unique<CubeCapture>(options.cubeSize)), mirror_(mirrorMesh_), normalMap_(normalMap) {
+      capture_(std::make_unique<CubeCapture>(options.cubeSize > 0 ? options.cubeSize : kMinAutoCubeSize)),
+      autoCubeSize_(options.cubeSize <= 0), mirror_(mirrorMesh_), normalMap_(normalMap) {
     // Bilinear taps across a face edge must read the neighbouring face, or
     // every cube seam shows in the mirror.
     glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
@@ -55,6 +57,16 @@ MirrorParams Renderer::mirrorParams(const Scene& scene) {
 }
 
 void Renderer::setCubeSize(int size) {
+    autoCubeSize_ = size <= 0;
+    if (size > 0 && size != capture_->size()) capture_ = std::make_unique<CubeCapture>(size);
+}
+
+void Renderer::chooseCubeSize(const FrameContext& frame) {
+    if (!autoCubeSize_) return;
+    const Ball& ball = frame.scene.ball;
+    const float radiusPx = projectedRadiusPx(frame.camera.position, ball.center, ball.radius,
+                                             glm::radians(frame.camera.fovYDeg), frame.size.y);
+    const int size = autoCubeSize(radiusPx, capture_->size());
     if (size != capture_->size()) capture_ = std::make_unique<CubeCapture>(size);
 }
 
@@ -87,6 +99,7 @@ double Renderer::timed(F&& pass) {
 
 void Renderer::render(const FrameContext& frame, const RenderTarget& target) {
     stats_ = {};
+    chooseCubeSize(frame);
     stats_.cubeSize = capture_->size();
     const Scene& scene = frame.scene;
     const SceneBlock block = sceneBlock(scene);
@@ -96,8 +109,14 @@ void Renderer::render(const FrameContext& frame, const RenderTarget& target) {
 
     const bool shaded = frame.mirrorView == MirrorView::Shaded;
     const MirrorParams mirror = mirrorParams(scene);
-    if (frame.drawBall && shaded)
-        stats_.ms.capture = timed([&] { capture_->draw(mirror.captureCenter, mirror.radius, 0x3f, scene_, views_, stats_); });
+    if (frame.drawBall && shaded) {
+        const CaptureSetup setup{mirror.captureCenter, CubeCapture::nearPlane(mirror.radius), capture_->size(),
+                                 hashBytes(&block, sizeof(block))};
+        const int stale = tracker_.staleFaces(setup, scene_.tracked());
+        if (stale != 0)
+            stats_.ms.capture =
+                timed([&] { capture_->draw(mirror.captureCenter, mirror.radius, stale, scene_, views_, stats_); });
+    }
 
     ensureMainTarget(frame.size.x, frame.size.y);
     const View camera = cameraView(frame.camera, frame.size);

@@ -22,7 +22,7 @@ enum class Timing {
 };
 
 struct RendererOptions {
-    int cubeSize = 512;
+    int cubeSize = 0; // 0: auto, from the mirror's size on screen
 };
 
 class Renderer {
@@ -35,14 +35,18 @@ public:
     const Mesh& mirrorMesh() const { return mirrorMesh_; }
     const FrameStats& lastStats() const { return stats_; }
     void setTiming(Timing timing) { timing_ = timing; }
+    // 0: auto. A fixed size otherwise.
     void setCubeSize(int size);
     int cubeSize() const { return capture_->size(); }
+    // Every face is captured again next frame (after edits the tracker cannot see).
+    void invalidateCapture() { tracker_.invalidate(); }
 
     // The mirror's placement in the frame's scene.
     static MirrorParams mirrorParams(const Scene& scene);
 
 private:
     void ensureMainTarget(int width, int height);
+    void chooseCubeSize(const FrameContext& frame);
     template <typename F>
     double timed(F&& pass);
 
@@ -51,6 +55,8 @@ private:
     gl::Buffer sceneUniforms_;
     ScenePass scene_;
     std::unique_ptr<CubeCapture> capture_;
+    CaptureTracker tracker_;
+    bool autoCubeSize_ = false;
     MirrorPass mirror_;
     PresentPass present_;
     NormalMap normalMap_;

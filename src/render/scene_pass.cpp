@@ -24,13 +24,34 @@ ObjectInstance instanceOf(const Object& o, double timeS) {
 
 } // namespace
 
+// Sphere levels: the full mesh, and meshoptimizer's simplifications to a
+// quarter and a sixteenth of its triangles, chosen by the radius in pixels a
+// sphere has in the view being drawn. On llvmpipe a crowd of full spheres is
+// vertex-bound; below these radii the coarser silhouette is within a pixel.
+constexpr std::array<float, 2> kSphereLodRatios{0.25f, 0.0625f};
+constexpr float kSphereLod1BelowPx = 48.0f;
+constexpr float kSphereLod2BelowPx = 12.0f;
+
 ScenePass::ScenePass()
-    : meshes_{GpuMesh(makePlane(), "plane mesh"), GpuMesh(makeBox(), "box mesh"),
-              GpuMesh(makeUvSphere(48, 24), "sphere mesh")},
-      objectProgram_(gl::linkProgram("object program", {"object.vert", "object.frag"})),
+    : objectProgram_(gl::linkProgram("object program", {"object.vert", "object.frag"})),
       skyProgram_(gl::linkProgram("sky program", {"fullscreen.vert", "sky.frag"})),
       emptyVao_(gl::VertexArray::create("fullscreen vao")) {
+    const Mesh plane = makePlane(), box = makeBox();
+    const LodMesh sphere = buildLods(makeUvSphere(48, 24), kSphereLodRatios);
+    meshes_ = {GpuMesh(plane, "plane mesh"), GpuMesh(box, "box mesh"), GpuMesh(sphere.mesh, "sphere mesh")};
+    const auto all = [](const Mesh& m) { return IndexRange{0, std::uint32_t(m.indices.size())}; };
+    groupRanges_ = {all(plane), all(box), sphere.lods[0], sphere.lods[1], sphere.lods[2]};
+    groupShape_ = {int(Shape::Plane), int(Shape::Box), int(Shape::Sphere), int(Shape::Sphere), int(Shape::Sphere)};
     reserve(64);
+}
+
+int ScenePass::groupOf(std::size_t i, const View& view) const {
+    const int shape = i < shapeBegin_[1] ? 0 : i < shapeBegin_[2] ? 1 : 2;
+    if (shape != int(Shape::Sphere)) return shape;
+    const Sphere& b = bounds_[i];
+    const float distance = glm::distance(b.center, view.eye);
+    const float radiusPx = distance > b.radius ? view.focalPx * b.radius / distance : 1e9f;
+    return radiusPx >= kSphereLod1BelowPx ? 2 : radiusPx >= kSphereLod2BelowPx ? 3 : 4;
 }
 
 void ScenePass::reserve(std::size_t objects) {
@@ -45,10 +66,12 @@ void ScenePass::reserve(std::size_t objects) {
 void ScenePass::update(const Scene& scene, double timeS, std::span<const Object> transient) {
     instances_.clear();
     bounds_.clear();
+    tracked_.clear();
     auto add = [&](const Object& o, int shape) {
         if (static_cast<int>(o.shape) != shape) return;
-        instances_.push_back(instanceOf(o, timeS));
-        bounds_.push_back({glm::vec3(instances_.back().center), boundingRadius(o)});
+        const ObjectInstance& inst = instances_.emplace_back(instanceOf(o, timeS));
+        bounds_.push_back({glm::vec3(inst.center), boundingRadius(o)});
+        tracked_.push_back({bounds_.back(), hashBytes(&inst, sizeof(inst))});
     };
     for (int shape = 0; shape < kShapes; ++shape) {
         shapeBegin_[std::size_t(shape)] = instances_.size();
@@ -66,35 +89,37 @@ void ScenePass::draw(const View& view, const gl::UniformSlots<ViewBlock>& views,
     // Each view of the frame writes its own region, so no draw waits on a
     // buffer another view's draw still reads.
     const std::size_t region = std::size_t(nextRegion_++ % kMaxViews) * capacity_;
-    visible_.clear();
-    std::array<std::size_t, kShapes + 1> begin{};
-    for (int shape = 0; shape < kShapes; ++shape) {
-        begin[std::size_t(shape)] = visible_.size();
-        for (std::size_t i = shapeBegin_[std::size_t(shape)]; i < shapeBegin_[std::size_t(shape) + 1]; ++i)
-            if (intersects(view.frustum, bounds_[i])) visible_.push_back(instances_[i]);
+    for (auto& group : visible_) group.clear();
+    for (std::size_t i = 0; i < instances_.size(); ++i)
+        if (intersects(view.frustum, bounds_[i])) visible_[std::size_t(groupOf(i, view))].push_back(instances_[i]);
+    staging_.clear();
+    std::array<std::size_t, kGroups> first{};
+    for (int g = 0; g < kGroups; ++g) {
+        first[std::size_t(g)] = staging_.size();
+        staging_.insert(staging_.end(), visible_[std::size_t(g)].begin(), visible_[std::size_t(g)].end());
     }
-    begin[kShapes] = visible_.size();
-    if (!visible_.empty())
+    if (!staging_.empty())
         glNamedBufferSubData(instanceBuffer_.id(), static_cast<GLintptr>(region * sizeof(ObjectInstance)),
-                             static_cast<GLsizeiptr>(visible_.size() * sizeof(ObjectInstance)), visible_.data());
+                             static_cast<GLsizeiptr>(staging_.size() * sizeof(ObjectInstance)), staging_.data());
 
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
     glDepthMask(GL_TRUE);
-    // Planes are two-sided; boxes and spheres are closed, so culling their
-    // back faces is safe and halves their fill.
     glDisable(GL_BLEND);
     glUseProgram(objectProgram_.id());
-    for (int shape = 0; shape < kShapes; ++shape) {
-        const auto first = begin[std::size_t(shape)];
-        const auto count = static_cast<GLsizei>(begin[std::size_t(shape) + 1] - first);
+    for (int g = 0; g < kGroups; ++g) {
+        const auto count = static_cast<GLsizei>(visible_[std::size_t(g)].size());
         if (count == 0) continue;
-        if (shape == static_cast<int>(Shape::Plane)) glDisable(GL_CULL_FACE);
+        const int shape = groupShape_[std::size_t(g)];
+        // Planes are two-sided; boxes and spheres are closed, so culling
+        // their back faces is safe and halves their fill.
+        if (shape == int(Shape::Plane)) glDisable(GL_CULL_FACE);
         else glEnable(GL_CULL_FACE);
-        const GpuMesh& mesh = meshes_[std::size_t(shape)];
-        glBindVertexArray(mesh.vao());
-        glDrawElementsInstancedBaseInstance(GL_TRIANGLES, mesh.indexCount(), GL_UNSIGNED_INT, nullptr, count,
-                                            static_cast<GLuint>(region + first));
+        const IndexRange range = groupRanges_[std::size_t(g)];
+        glBindVertexArray(meshes_[std::size_t(shape)].vao());
+        glDrawElementsInstancedBaseInstance(GL_TRIANGLES, GLsizei(range.count), GL_UNSIGNED_INT,
+                                            reinterpret_cast<const void*>(std::uintptr_t(range.first) * 4), count,
+                                            static_cast<GLuint>(region + first[std::size_t(g)]));
         ++stats.drawCalls;
     }
 

@@ -4,9 +4,11 @@
 // drawn instanced, culled per view on the CPU, so draw calls do not grow
 // with the object count.
 
+#include "core/capture_tracker.h"
 #include "gl/object.h"
 #include "render/frame.h"
 #include "render/gpu_mesh.h"
+#include "scene/mesh_lod.h"
 
 #include <array>
 #include <vector>
@@ -24,6 +26,8 @@ static_assert(sizeof(ObjectInstance) == 64);
 class ScenePass {
 public:
     static constexpr int kShapes = 3; // Shape::Plane, Box, Sphere
+    // Instanced draws per view: plane, box, and the sphere at three levels of detail.
+    static constexpr int kGroups = 5;
     // Views drawn per frame at most: the main camera and six cube faces.
     static constexpr int kMaxViews = 7;
 
@@ -32,16 +36,19 @@ public:
     // Places every object at the frame's time; call once per frame.
     void update(const Scene& scene, double timeS, std::span<const Object> transient = {});
 
-    // Objects at their current places, for culling and change tracking.
-    const std::vector<Sphere>& bounds() const { return bounds_; }
+    // Objects at their current places and looks, for the capture's change tracking.
+    const std::vector<TrackedObject>& tracked() const { return tracked_; }
 
     // Draws into the bound framebuffer, whose viewport is already set.
     void draw(const View& view, const gl::UniformSlots<ViewBlock>& views, FrameStats& stats);
 
 private:
     void reserve(std::size_t objects);
+    int groupOf(std::size_t instance, const View& view) const;
 
     std::array<GpuMesh, kShapes> meshes_;
+    std::array<IndexRange, kGroups> groupRanges_{};
+    std::array<int, kGroups> groupShape_{};
     gl::Program objectProgram_;
     gl::Program skyProgram_;
     gl::VertexArray emptyVao_;
@@ -51,8 +58,10 @@ private:
 
     std::vector<ObjectInstance> instances_; // sorted by shape
     std::vector<Sphere> bounds_;            // parallel to instances_
+    std::vector<TrackedObject> tracked_;    // parallel to instances_
     std::array<std::size_t, kShapes + 1> shapeBegin_{};
-    std::vector<ObjectInstance> visible_;
+    std::array<std::vector<ObjectInstance>, kGroups> visible_;
+    std::vector<ObjectInstance> staging_;
 };
 
 } // namespace dimple::render

@@ -14,7 +14,8 @@ Mesh makeUvSphere(int segments, int rings) {
         const float lat = glm::pi<float>() * (v - 0.5f);
         for (int s = 0; s <= segments; ++s) {
             const float u = static_cast<float>(s) / static_cast<float>(segments);
-            const float lon = glm::two_pi<float>() * u;
+            // The seam's two copies share one position exactly: sin(2 pi) is not 0 in float.
+            const float lon = s == segments ? 0.0f : glm::two_pi<float>() * u;
             const glm::vec3 n{-std::cos(lat) * std::sin(lon), std::sin(lat), -std::cos(lat) * std::cos(lon)};
             // d(position)/d(lon) without its cos(lat) factor, so it survives at the poles.
             const glm::vec3 east{-std::cos(lon), 0.0f, std::sin(lon)};
