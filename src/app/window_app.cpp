@@ -12,6 +12,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <span>
 #include <thread>
 
 namespace dimple::app {
@@ -51,6 +52,43 @@ void applyKey(const KeyEvent& key, Window& window, ViewState& view) {
     }
 }
 
+// The one place a shot's crater enters the edit history, so it undoes like Space.
+void pressShotCrater(SurfaceEditor& editor, CraterSize size, const Impact& impact) {
+    CraterLaw law;
+    law.radius = size.radiusM;
+    law.depth = size.depthM;
+    editor.press(craterFromImpact(impact, law));
+}
+
+// The left button fires from the camera along the view while the cursor is
+// captured, 8 shots a second while held. The shots step with the frame's
+// time; what lands dents the mirror.
+class Gun {
+public:
+    Gun(const WindowSettings& settings, const Mesh& mirror, const render::CameraPose& start)
+        : projectiles_(settings.projectiles), bvh_(mirror) {
+        for (glm::vec3 at : settings.shootAt) projectiles_.fire({start.position, at - start.position}, 0.0);
+    }
+
+    std::span<const Object> update(bool held, const render::CameraPose& camera, const Scene& scene, double timeS,
+                                   SurfaceEditor& editor) {
+        if (trigger_.fires(held, timeS)) projectiles_.fire({camera.position, camera.forward}, timeS);
+        impacts_.clear();
+        projectiles_.advanceTo(timeS, scene, {bvh_, render::Renderer::mirrorParams(scene).model}, impacts_);
+        for (const Impact& impact : impacts_) pressShotCrater(editor, editor.craterSize(), impact);
+        drawn_.clear();
+        projectiles_.appendObjects(scene, timeS, drawn_);
+        return drawn_;
+    }
+
+private:
+    Projectiles projectiles_;
+    Trigger trigger_;
+    MeshBvh bvh_;
+    std::vector<Impact> impacts_;
+    std::vector<Object> drawn_;
+};
+
 } // namespace
 
 int runWindowApp(Session session, const WindowSettings& settings) {
@@ -67,7 +105,16 @@ int runWindowApp(Session session, const WindowSettings& settings) {
 
     render::Renderer renderer({settings.cubeSize}, session.normalMap);
     render::OverlayPass overlay;
+    SurfaceEditor editor(renderer, editSavePath(settings.saveNormalMapPath, session.normalMapPath),
+                         settings.craterSize);
+    for (const glm::vec3& direction : settings.craterDirections) {
+        if (auto pressed = editor.pressFromCentre(session.scene, direction); !pressed) {
+            std::fprintf(stderr, "dimple: error: %s\n", pressed.error().message.c_str());
+            return 2;
+        }
+    }
     FlyCamera camera(initialCamera(session.scene));
+    Gun gun(settings, renderer.mirrorMesh(), camera.pose());
     ViewState view;
     view.reflections = session.scene.ball.reflections;
 
@@ -86,11 +133,14 @@ int runWindowApp(Session session, const WindowSettings& settings) {
         last = frameStart;
 
         const InputState input = window.poll();
-        for (const KeyEvent& key : input.keys) applyKey(key, window, view);
+        for (const KeyEvent& key : input.keys)
+            if (!editor.applyKey(key, session.scene, camera.pose())) applyKey(key, window, view);
         if (input.rightButtonPressed) window.setCursorCaptured(!window.cursorCaptured());
         if (window.cursorCaptured()) camera.turn(input.mouseDelta.x, input.mouseDelta.y);
         camera.move(moveInput(window), dt);
         simTimeS += dt;
+        const std::span<const Object> shots =
+            gun.update(input.leftButton && window.cursorCaptured(), camera.pose(), session.scene, simTimeS, editor);
 
         const glm::ivec2 size = window.framebufferSize();
         // Minimised: nothing to draw into, and nothing to wait for either.
@@ -99,7 +149,7 @@ int runWindowApp(Session session, const WindowSettings& settings) {
             continue;
         }
         const render::FrameContext ctx{session.scene, simTimeS,        camera.pose(), size,
-                                       view.mirrorView, view.reflections, true};
+                                       view.mirrorView, view.reflections, true, shots};
         const render::RenderTarget backBuffer{0, size.x, size.y};
         renderer.render(ctx, backBuffer);
         if (window.cursorCaptured()) overlay.drawCrosshair(0, size.x, size.y);

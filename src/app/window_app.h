@@ -2,6 +2,8 @@
 // The interactive program: a window, a fly camera, and the mirror to dent.
 
 #include "app/session.h"
+#include "app/surface_editor.h"
+#include "sim/projectiles.h"
 
 namespace dimple::app {
 
@@ -11,6 +13,15 @@ struct WindowSettings {
     int frames = 0;   // 0: until closed
     std::string screenshotPath;
     int cubeSize = 0; // 0: auto
+    // Craters pressed before the first frame (directions from the ball's
+    // centre), the size Space presses, and where Ctrl+S saves (empty: the
+    // map's own file).
+    std::vector<glm::vec3> craterDirections;
+    CraterSize craterSize;
+    std::string saveNormalMapPath;
+    // Left-button shots, and those fired at time 0 toward these world points.
+    ProjectileSettings projectiles;
+    std::vector<glm::vec3> shootAt;
 };
 
 // Returns the process exit status.

@@ -60,6 +60,24 @@ void addSceneOptions(CLI::App& app, SceneOptions& o, bool camera) {
         "Camera target X,Y,Z (overrides the scene's)");
 }
 
+struct FloatRange {
+    float min, max;
+    bool minAllowed; // false: min itself is out of range
+};
+
+void addBoundedFloat(CLI::App& app, const std::string& name, float& out, FloatRange range, const std::string& help) {
+    app.add_option_function<std::string>(
+        name,
+        [&out, name, range](const std::string& s) {
+            const float v = orThrow(parseFloat(s, s), name);
+            if (v > range.max || v < range.min || (v == range.min && !range.minAllowed))
+                throw CLI::ValidationError(name, fmt::format("{} is out of range {}{}..{}]", s,
+                                                             range.minAllowed ? "[" : "(", range.min, range.max));
+            out = v;
+        },
+        help);
+}
+
 void addCraterOptions(CLI::App& app, CraterOptions& o) {
     app.add_option_function<std::vector<std::string>>(
            "--crater",
@@ -79,6 +97,9 @@ void addCraterOptions(CLI::App& app, CraterOptions& o) {
            },
            "Fire a projectile at time 0 toward world point X,Y,Z (repeatable)")
         ->take_all();
+    addBoundedFloat(app, "--gravity", o.gravity, {0.0f, 1000.0f, true}, "Projectile gravity in m/s^2, down (9.81)");
+    addBoundedFloat(app, "--projectile-speed", o.projectileSpeed, {0.0f, 100000.0f, false},
+                    "Projectile muzzle speed in m/s (20)");
     app.add_option("--crater-radius", o.radius, "Crater radius in metres")->check(CLI::PositiveNumber);
     app.add_option("--crater-depth", o.depth, "Crater depth in metres")->check(CLI::PositiveNumber);
     app.add_option("--save-normal-map", o.saveNormalMapPath, "Write the dented normal map here (16-bit PNG)");
@@ -159,7 +180,7 @@ Result<Command> parseCommandLine(const std::vector<std::string>& args) {
         "shaded | normals");
 
     CLI::App* benchCmd = app.add_subcommand("bench", "Render frames headless and print timings as JSON");
-    addSceneOptions(*benchCmd, bench.scene, false);
+    addSceneOptions(*benchCmd, bench.scene, true);
     benchCmd->add_option("--frames", bench.frames, "Frames to render")->check(CLI::Range(1, 1000000));
     addCubeSizeOption(*benchCmd, bench.cubeSize);
     benchCmd->add_flag("--no-ball", bench.noBall, "The same scene without the ball and its capture");

@@ -22,6 +22,8 @@ struct CraterOptions {
     float radius = 0.15f;              // metres
     float depth = 0.04f;               // metres
     std::vector<glm::vec3> shootAt;    // --shoot-at, world points
+    float gravity = 9.81f;             // --gravity, m/s^2 along -Y
+    float projectileSpeed = 20.0f;     // --projectile-speed, m/s
     std::string saveNormalMapPath;
 };
 

@@ -5,6 +5,9 @@
 #include "gl/egl_context.h"
 #include "render/renderer.h"
 #include "app/screenshot.h"
+#include "app/surface_editor.h"
+#include "render/crater_stamp.h"
+#include "sim/projectiles.h"
 
 #include <fmt/format.h>
 
@@ -15,6 +18,38 @@ namespace dimple::cli {
 using app::initialCamera;
 using app::loadSession;
 
+namespace {
+
+// --shoot-at: fired together at time 0 from the camera. What has landed on
+// the mirror by --time dents it; what is still flying or resting is drawn.
+Result<std::vector<Object>> shoot(render::Renderer& renderer, const Scene& scene, const RenderCommand& command) {
+    std::vector<Object> drawn;
+    if (command.craters.shootAt.empty()) return drawn;
+    ProjectileSettings settings;
+    settings.speed = command.craters.projectileSpeed;
+    settings.gravity = command.craters.gravity;
+    Projectiles projectiles(settings);
+    const glm::vec3 muzzle = scene.camera.position;
+    for (glm::vec3 at : command.craters.shootAt) {
+        if (at == muzzle)
+            return Error{fmt::format("--shoot-at {},{},{} is the camera's position: there is no direction to fire in",
+                                     at.x, at.y, at.z)};
+        projectiles.fire({muzzle, at - muzzle}, 0.0);
+    }
+    const MeshBvh bvh(renderer.mirrorMesh());
+    std::vector<Impact> impacts;
+    projectiles.advanceTo(command.timeS, scene, {bvh, render::Renderer::mirrorParams(scene).model}, impacts);
+    CraterLaw law;
+    law.radius = command.craters.radius;
+    law.depth = command.craters.depth;
+    render::CraterStamp stamp(renderer.mirrorMesh());
+    for (const Impact& impact : impacts) stamp.press(renderer.normalMap(), craterFromImpact(impact, law));
+    projectiles.appendObjects(scene, command.timeS, drawn);
+    return drawn;
+}
+
+} // namespace
+
 int fail(const Error& error) {
     std::fprintf(stderr, "dimple: error: %s\n", error.message.c_str());
     return 2;
@@ -22,6 +57,9 @@ int fail(const Error& error) {
 
 int runRender(const RenderCommand& command) {
     if (auto writable = checkOutputPath(command.outPath); !writable) return fail(writable.error());
+    const std::string& mapOut = command.craters.saveNormalMapPath;
+    if (!mapOut.empty())
+        if (auto writable = checkOutputPath(mapOut); !writable) return fail(writable.error());
     auto context = gl::EglContext::create(false);
     if (!context) return fail(context.error());
     gl::installDebugOutput();
@@ -34,6 +72,13 @@ int runRender(const RenderCommand& command) {
     if (!session) return fail(session.error());
 
     render::Renderer renderer({command.cubeSize}, session->normalMap);
+    const app::CraterSize craterSize{command.craters.radius, command.craters.depth};
+    if (auto pressed = app::pressCraters(renderer, session->scene, command.craters.directions, craterSize); !pressed)
+        return fail(pressed.error());
+    const auto projectiles = shoot(renderer, session->scene, command);
+    if (!projectiles) return fail(projectiles.error());
+    if (!mapOut.empty())
+        if (auto saved = saveNormalMap(mapOut, renderer.normalMap().download()); !saved) return fail(saved.error());
     render::OffscreenTarget target(command.scene.size.x, command.scene.size.y);
     const render::FrameContext frame{session->scene,
                                      command.timeS,
@@ -41,7 +86,8 @@ int runRender(const RenderCommand& command) {
                                      command.scene.size,
                                      command.view,
                                      session->scene.ball.reflections,
-                                     true};
+                                     true,
+                                     *projectiles};
     renderer.render(frame, target.target());
     if (auto saved = app::saveScreenshot(command.outPath, target.target()); !saved) return fail(saved.error());
     return 0;

@@ -39,6 +39,12 @@ int runWindow(const WindowCommand& command) {
     settings.frames = command.frames;
     settings.screenshotPath = command.screenshotPath;
     settings.cubeSize = command.cubeSize;
+    settings.craterDirections = command.craters.directions;
+    settings.craterSize = {command.craters.radius, command.craters.depth};
+    settings.saveNormalMapPath = command.craters.saveNormalMapPath;
+    settings.projectiles.speed = command.craters.projectileSpeed;
+    settings.projectiles.gravity = command.craters.gravity;
+    settings.shootAt = command.craters.shootAt;
     return app::runWindowApp(std::move(session).value(), settings);
 }
 

@@ -1,0 +1,12 @@
+// The tangent frame a normal map is read in, shared by the mirror pass (which
+// reads the map) and the crater stamp (which writes it): both must agree on
+// what "tangent space" means, down to the interpolation.
+
+// Gram-Schmidt, so the interpolated tangent stays perpendicular to the
+// interpolated normal; the handedness comes from the vertex.
+mat3 tangentFrame(vec3 normal, vec4 tangent) {
+    vec3 n = normalize(normal);
+    vec3 t = normalize(tangent.xyz - n * dot(n, tangent.xyz));
+    vec3 b = tangent.w * cross(n, t);
+    return mat3(t, b, n);
+}

@@ -1,0 +1,107 @@
+#include "app/surface_editor.h"
+
+#include "render/crater_stamp.h"
+#include "sim/picking.h"
+
+#include <GLFW/glfw3.h>
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cstdio>
+
+namespace dimple::app {
+
+namespace {
+
+// Each +/- press; five presses about triple the radius.
+constexpr float kResizeFactor = 1.25f;
+constexpr float kMinRadiusM = 0.01f;
+
+Result<Crater> craterFromCentre(const MeshBvh& bvh, const Scene& scene, glm::vec3 direction, CraterSize size) {
+    const glm::mat4 model = render::Renderer::mirrorParams(scene).model;
+    const auto hit = pickFromCentre(bvh, direction, model);
+    if (!hit)
+        return Error{fmt::format("--crater {},{},{}: the ray from the ball's centre never meets its surface",
+                                 direction.x, direction.y, direction.z)};
+    return craterAt(*hit, size.radiusM, size.depthM, scene.ball.radius);
+}
+
+} // namespace
+
+Status pressCraters(render::Renderer& renderer, const Scene& scene, const std::vector<glm::vec3>& directions,
+                    CraterSize size) {
+    if (directions.empty()) return Ok{};
+    const MeshBvh bvh(renderer.mirrorMesh());
+    render::CraterStamp stamp(renderer.mirrorMesh());
+    for (glm::vec3 d : directions) {
+        auto crater = craterFromCentre(bvh, scene, d, size);
+        if (!crater) return crater.error();
+        stamp.press(renderer.normalMap(), *crater);
+    }
+    return Ok{};
+}
+
+std::string editSavePath(const std::string& saveOption, const std::string& loadedPath) {
+    if (!saveOption.empty()) return saveOption;
+    return loadedPath.empty() ? "normal_map.png" : loadedPath;
+}
+
+SurfaceEditor::SurfaceEditor(render::Renderer& renderer, std::string savePath, CraterSize size)
+    : mesh_(renderer.mirrorMesh()), bvh_(mesh_), edits_(renderer.normalMap(), mesh_), savePath_(std::move(savePath)),
+      size_(size) {}
+
+Status SurfaceEditor::pressFromCentre(const Scene& scene, glm::vec3 direction) {
+    auto crater = craterFromCentre(bvh_, scene, direction, size_);
+    if (!crater) return crater.error();
+    edits_.press(*crater);
+    return Ok{};
+}
+
+bool SurfaceEditor::applyKey(const KeyEvent& key, const Scene& scene, const render::CameraPose& camera) {
+    if (!key.pressed) return false;
+    const bool ctrl = key.mods & GLFW_MOD_CONTROL;
+    const bool shift = key.mods & GLFW_MOD_SHIFT;
+    switch (key.key) {
+    case GLFW_KEY_SPACE: {
+        const glm::mat4 model = render::Renderer::mirrorParams(scene).model;
+        // A miss does nothing.
+        if (const auto hit = pickMirror(bvh_, {camera.position, camera.forward}, model))
+            edits_.press(craterAt(*hit, size_.radiusM, size_.depthM, scene.ball.radius));
+        return true;
+    }
+    case GLFW_KEY_Z:
+        if (!ctrl) return false;
+        shift ? edits_.redo() : edits_.undo();
+        return true;
+    case GLFW_KEY_R:
+        if (ctrl) return false;
+        edits_.reset();
+        return true;
+    case GLFW_KEY_S:
+        if (!ctrl) return false;
+        save();
+        return true;
+    case GLFW_KEY_EQUAL: // '+' is Shift+'=' on most layouts; either will do
+    case GLFW_KEY_KP_ADD: resize(kResizeFactor); return true;
+    case GLFW_KEY_MINUS:
+    case GLFW_KEY_KP_SUBTRACT: resize(1.0f / kResizeFactor); return true;
+    default: return false;
+    }
+}
+
+void SurfaceEditor::save() const {
+    if (auto saved = edits_.save(savePath_); saved)
+        std::printf("saved the normal map to %s\n", savePath_.c_str());
+    else
+        std::fprintf(stderr, "dimple: error: %s (the edits are kept)\n", saved.error().message.c_str());
+}
+
+void SurfaceEditor::resize(float factor) {
+    // Depth follows the radius so the crater keeps its shape and its slopes.
+    const float radius = std::max(size_.radiusM * factor, kMinRadiusM);
+    size_.depthM *= radius / size_.radiusM;
+    size_.radiusM = radius;
+    std::printf("crater radius %.3f m, depth %.3f m\n", size_.radiusM, size_.depthM);
+}
+
+} // namespace dimple::app

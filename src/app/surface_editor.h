@@ -1,0 +1,60 @@
+#pragma once
+// Denting the mirror by hand: keys become crater, undo, redo, reset and
+// save commands on the renderer's normal map. Also places the craters the
+// command line asks for, so `dimple render` and the window agree.
+
+#include "app/window.h"
+#include "render/frame.h"
+#include "render/renderer.h"
+#include "render/surface_edits.h"
+#include "sim/mesh_bvh.h"
+
+#include <string>
+#include <vector>
+
+namespace dimple::app {
+
+struct CraterSize {
+    float radiusM = 0.15f;
+    float depthM = 0.04f;
+};
+
+// Presses a crater for each direction (world space, from the ball's
+// centre) where its ray leaves the mirror, in order. Fails, naming the
+// direction, if one never meets the mirror.
+Status pressCraters(render::Renderer& renderer, const Scene& scene, const std::vector<glm::vec3>& directions,
+                    CraterSize size);
+
+// Where Ctrl+S writes: --save-normal-map, else the map's own file, else
+// normal_map.png here (the built-in flat map has no file).
+std::string editSavePath(const std::string& saveOption, const std::string& loadedPath);
+
+class SurfaceEditor {
+  public:
+    // The renderer must outlive the editor.
+    SurfaceEditor(render::Renderer& renderer, std::string savePath, CraterSize size);
+
+    // Space: crater where the crosshair (the camera's forward ray) first
+    // meets the mirror; Ctrl+Z undo; Ctrl+Shift+Z redo; R reset; Ctrl+S
+    // save; +/- (keypad too) resize. Returns false for any other key.
+    bool applyKey(const KeyEvent& key, const Scene& scene, const render::CameraPose& camera);
+
+    Status pressFromCentre(const Scene& scene, glm::vec3 direction);
+    // Any crater (a shot's impact, say), through the same undoable history.
+    // False when it touched nothing.
+    bool press(const Crater& crater) { return edits_.press(crater); }
+    // What Space presses now (+/- change it); shots scale from it.
+    CraterSize craterSize() const { return size_; }
+
+  private:
+    void save() const;
+    void resize(float factor);
+
+    const Mesh& mesh_;
+    MeshBvh bvh_;
+    render::SurfaceEdits edits_;
+    std::string savePath_;
+    CraterSize size_;
+};
+
+} // namespace dimple::app

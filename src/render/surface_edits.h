@@ -1,0 +1,61 @@
+#pragma once
+// The mirror's surface as a person edits it: craters pressed into the
+// normal map, with undo, redo, reset to the map as loaded, and save. Every
+// step keeps, on the GPU, the texels it overwrote, so undo and redo put back
+// exactly what was there, bit for bit. Projectile impacts go through here
+// too, so they undo like any other crater.
+
+#include "render/crater_stamp.h"
+#include "render/normal_map.h"
+#include "render/texel_patch.h"
+
+#include <deque>
+#include <string>
+
+namespace dimple::render {
+
+struct EditLimits {
+    // Steps undo can go back; the oldest are forgotten first.
+    std::size_t maxSteps = 100;
+    // GPU memory the kept texels may use. A crater keeps its footprint (tens
+    // of KB at the default size), a reset the whole map; a step larger than
+    // the whole budget is done but cannot be undone.
+    std::size_t maxBytes = std::size_t(256) << 20;
+};
+
+class SurfaceEdits {
+  public:
+    // Remembers the map's current contents as "as loaded". The map and mesh
+    // must outlive this, and nothing else may write the map meanwhile.
+    SurfaceEdits(NormalMap& map, const Mesh& mesh, EditLimits limits = {});
+
+    // False when the crater touched nothing (nothing to undo either).
+    bool press(const Crater& crater);
+    // Each returns false when there was nothing to undo / redo.
+    bool undo();
+    bool redo();
+    // Back to the map as loaded; undoable.
+    void reset();
+
+    std::size_t undoSteps() const { return undo_.size(); }
+    std::size_t redoSteps() const { return redo_.size(); }
+
+    // saveNormalMap: atomic, so a failure leaves any file at `path` as it was
+    // and the edits as they are.
+    Status save(const std::string& path) const;
+
+    const NormalMap& map() const { return map_; }
+
+  private:
+    void record(TexelPatch before);
+
+    NormalMap& map_;
+    CraterStamp stamp_;
+    EditLimits limits_;
+    TexelPatch loaded_;
+    std::deque<TexelPatch> undo_; // newest at the back
+    std::deque<TexelPatch> redo_;
+    std::size_t keptBytes_ = 0;
+};
+
+} // namespace dimple::render

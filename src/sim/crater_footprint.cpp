@@ -1,0 +1,107 @@
+#include "sim/crater_footprint.h"
+
+#include "sim/crater_profile.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace dimple {
+namespace {
+
+float cross2(glm::vec2 a, glm::vec2 b) {
+    return a.x * b.y - a.y * b.x;
+}
+
+// UV triangles smaller than this (in texels squared) cover no texel centre a
+// lookup could land on; padding them would divide by almost nothing.
+constexpr float kMinTexelArea = 1e-6f;
+
+Vertex blend(const Vertex (&v)[3], glm::vec3 w, glm::vec2 mapSize, glm::vec2 texel) {
+    Vertex out;
+    out.position = w.x * v[0].position + w.y * v[1].position + w.z * v[2].position;
+    out.normal = w.x * v[0].normal + w.y * v[1].normal + w.z * v[2].normal;
+    const glm::vec3 tangent =
+        w.x * glm::vec3(v[0].tangent) + w.y * glm::vec3(v[1].tangent) + w.z * glm::vec3(v[2].tangent);
+    out.tangent = glm::vec4(tangent, v[0].tangent.w);
+    out.uv = texel / mapSize;
+    return out;
+}
+
+struct Bounds {
+    glm::vec2 min{INFINITY}, max{-INFINITY};
+    void grow(glm::vec2 p) { min = glm::min(min, p), max = glm::max(max, p); }
+    bool empty() const { return !(min.x <= max.x); }
+
+    TexelRect rect(glm::ivec2 mapSize) const {
+        const glm::ivec2 lo = glm::clamp(glm::ivec2(glm::floor(min)), glm::ivec2(0), mapSize);
+        const glm::ivec2 hi = glm::clamp(glm::ivec2(glm::ceil(max)), glm::ivec2(0), mapSize);
+        return {lo.x, lo.y, hi.x - lo.x, hi.y - lo.y};
+    }
+};
+
+} // namespace
+
+bool padTriangle(const glm::vec2 (&p)[3], glm::vec3 (&weights)[3]) {
+    const float area = cross2(p[1] - p[0], p[2] - p[0]);
+    if (!(std::abs(area) > kMinTexelArea)) return false;
+    // Edge i runs from corner i to i + 1; its line moves out by the support
+    // of the square [-1, 1]^2 along its unit outward normal.
+    glm::vec2 normal[3];
+    float offset[3];
+    for (int i = 0; i < 3; ++i) {
+        const glm::vec2 e = p[(i + 1) % 3] - p[i];
+        normal[i] = glm::normalize(glm::vec2(e.y, -e.x)) * (area > 0.0f ? 1.0f : -1.0f);
+        offset[i] = glm::dot(normal[i], p[i]) + std::abs(normal[i].x) + std::abs(normal[i].y);
+    }
+    for (int i = 0; i < 3; ++i) {
+        // Corner i is where the moved edges i - 1 and i meet.
+        const int a = (i + 2) % 3;
+        const float det = cross2(normal[a], normal[i]);
+        const glm::vec2 q =
+            (offset[a] * glm::vec2(normal[i].y, -normal[i].x) + offset[i] * glm::vec2(-normal[a].y, normal[a].x)) / det;
+        const float w1 = cross2(q - p[0], p[2] - p[0]) / area;
+        const float w2 = cross2(p[1] - p[0], q - p[0]) / area;
+        weights[i] = {1.0f - w1 - w2, w1, w2};
+    }
+    return true;
+}
+
+CraterFootprint craterFootprint(const Mesh& mesh, const MeshBvh& bvh, const Crater& crater, glm::ivec2 mapSize) {
+    std::vector<std::uint32_t> near;
+    bvh.trianglesNear(crater.center, craterReach(crater), near);
+    const glm::vec2 size(mapSize);
+    CraterFootprint out;
+    std::vector<Vertex> exact;
+    // Split by which half of the map in u each triangle sits in, in case the
+    // footprint turns out to straddle the wrap.
+    Bounds all, west, east;
+    for (std::uint32_t t : near) {
+        Vertex v[3];
+        glm::vec2 texel[3];
+        for (int i = 0; i < 3; ++i) {
+            v[i] = mesh.vertices[mesh.indices[3 * t + i]];
+            texel[i] = v[i].uv * size;
+        }
+        glm::vec3 weights[3];
+        if (!padTriangle(texel, weights)) continue;
+        Bounds& half = (texel[0].x + texel[1].x + texel[2].x) < 1.5f * size.x ? west : east;
+        for (int i = 0; i < 3; ++i) {
+            const glm::vec2 q = weights[i].x * texel[0] + weights[i].y * texel[1] + weights[i].z * texel[2];
+            out.vertices.push_back(blend(v, weights[i], size, q));
+            all.grow(q), half.grow(q);
+            exact.push_back(v[i]);
+        }
+    }
+    if (all.empty()) return out;
+    out.vertices.insert(out.vertices.end(), exact.begin(), exact.end());
+    if (all.max.x - all.min.x <= 0.5f * size.x) {
+        out.rects.push_back(all.rect(mapSize));
+    } else {
+        for (const Bounds* half : {&west, &east})
+            if (!half->empty()) out.rects.push_back(half->rect(mapSize));
+    }
+    std::erase_if(out.rects, [](const TexelRect& r) { return r.width <= 0 || r.height <= 0; });
+    return out;
+}
+
+} // namespace dimple

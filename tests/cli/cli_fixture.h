@@ -1,0 +1,57 @@
+#pragma once
+// What the *_clitest.cpp files share: running the built `dimple` (its path is
+// the DIMPLE_BIN macro, set by tests/CMakeLists.txt) and reading back the
+// pictures it writes.
+
+#include "scene/png_image.h"
+#include "support/child_process.h"
+#include "support/image_compare.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+namespace dimple::test {
+
+// Without these the bare command would open a window on the developer's
+// screen; the window tests get theirs from xvfb-run, which sets DISPLAY itself.
+inline const std::vector<std::string> kDisplayVariables = {"DISPLAY", "WAYLAND_DISPLAY"};
+
+inline ProcessResult runDimple(const std::vector<std::string>& args, const std::string& workingDir = {}) {
+    std::vector<std::string> argv = {DIMPLE_BIN};
+    argv.insert(argv.end(), args.begin(), args.end());
+    return runProcess(argv, {workingDir, kDisplayVariables});
+}
+
+// An 8-bit RGB PNG as dimple writes them; empty (width 0) after a test failure
+// when the file is missing or not such a PNG.
+inline RgbImage readRgbPng(const std::string& path) {
+    const Result<Image16> png = readPng(path);
+    if (!png) {
+        ADD_FAILURE() << png.error().message;
+        return {};
+    }
+    if (png->channels != 3 || png->sourceBitDepth != 8) {
+        ADD_FAILURE() << path << ": expected 8-bit RGB, got " << png->channels << " channels at " << png->sourceBitDepth
+                      << " bits";
+        return {};
+    }
+    RgbImage image{png->width, png->height, {}};
+    image.rgb.reserve(png->pixels.size());
+    for (std::uint16_t v : png->pixels)
+        image.rgb.push_back(std::uint8_t(v / 257));
+    return image;
+}
+
+// The way every usage error and bad input must end: status 2, one line on
+// stderr that says it is dimple's error, nothing on stdout.
+inline void expectUsageError(const ProcessResult& r) {
+    EXPECT_EQ(r.status, 2) << r.err;
+    const std::vector<std::string> lines = r.errLines();
+    ASSERT_EQ(lines.size(), 1u) << r.err;
+    EXPECT_TRUE(lines[0].starts_with("dimple: error: ")) << lines[0];
+    EXPECT_EQ(r.out, "");
+}
+
+} // namespace dimple::test

@@ -1,0 +1,233 @@
+// What a person typing `dimple ...` sees: a usage error or bad input is one
+// line and status 2 and writes nothing; a render writes a PNG of the size
+// asked for; with no display the bare command renders the demo to a file.
+
+#include "cli/cli_fixture.h"
+#include "support/temp_dir.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <fstream>
+#include <regex>
+
+namespace dimple::test {
+namespace {
+
+void writeText(const std::string& path, const std::string& text) {
+    std::ofstream(path, std::ios::binary) << text;
+}
+
+// Placeholders in a case's arguments: {OUT} is a file in an empty output
+// directory, {OUTDIR} that directory, {SCENE} a scene file holding the case's
+// text, {IN} the directory of inputs.
+struct BadInputCase {
+    const char* name;
+    std::vector<std::string> args;
+    const char* errorMentions; // the error line must contain this, so it says what was wrong
+    const char* sceneText = "{}";
+};
+
+const BadInputCase kBadInputCases[] = {
+    {"UnknownFlag", {"render", "--out", "{OUT}", "--no-such-flag"}, "--no-such-flag"},
+    {"UnknownFlagWindow", {"--no-such-flag", "--screenshot", "{OUT}"}, "--no-such-flag"},
+    {"UnknownCommand", {"rendr", "--out", "{OUT}"}, "rendr"},
+    {"SizeZero", {"render", "--out", "{OUT}", "--size", "0x5"}, "0x5"},
+    {"SizeOneNumber", {"render", "--out", "{OUT}", "--size", "12"}, "12"},
+    {"SizeLetters", {"render", "--out", "{OUT}", "--size", "axb"}, "axb"},
+    {"SizeHuge", {"render", "--out", "{OUT}", "--size", "99999x10"}, "99999x10"},
+    {"SizeWindow", {"--size", "axb", "--screenshot", "{OUT}"}, "axb"},
+    {"CameraPositionTwoNumbers", {"render", "--out", "{OUT}", "--camera-position", "1,2"}, "1,2"},
+    {"CameraTargetNotFinite", {"render", "--out", "{OUT}", "--camera-target", "0,nan,0"}, "nan"},
+    {"CameraTargetIsPosition",
+     {"render", "--out", "{OUT}", "--camera-position", "0,1,0", "--camera-target", "0,1,0"},
+     "camera"},
+    {"ReflectionsUnknown", {"render", "--out", "{OUT}", "--reflections", "foo"}, "foo"},
+    {"ReflectionsUnknownWindow", {"--reflections", "foo", "--screenshot", "{OUT}"}, "foo"},
+    {"FpsCapNegative", {"--fps-cap", "-1", "--screenshot", "{OUT}"}, "--fps-cap"},
+    {"FramesZero", {"--frames", "0", "--screenshot", "{OUT}"}, "--frames"},
+    {"BenchFramesZero", {"bench", "--frames", "0"}, "--frames"},
+    {"CubeSizeTooSmall", {"render", "--out", "{OUT}", "--cube-size", "3"}, "--cube-size"},
+    {"TimeNegative", {"render", "--out", "{OUT}", "--time", "-1"}, "--time"},
+    {"OutMissing", {"render"}, "--out"},
+    {"OutIntoMissingDirectory", {"render", "--out", "{OUTDIR}/missing/x.png"}, "missing"},
+    {"ScreenshotIntoMissingDirectory", {"--screenshot", "{OUTDIR}/missing/x.png"}, "missing"},
+    {"SceneMissing", {"render", "--out", "{OUT}", "--scene", "{IN}/absent.json"}, "absent.json"},
+    {"SceneSyntaxError", {"render", "--out", "{OUT}", "--scene", "{SCENE}"}, "scene.json:1:", "{\"sky\": }"},
+    {"SceneUnknownKey", {"render", "--out", "{OUT}", "--scene", "{SCENE}"}, "unknown key", "{\"bal\": {}}"},
+    {"SceneBadValue",
+     {"render", "--out", "{OUT}", "--scene", "{SCENE}"},
+     "ball.radius",
+     "{\"ball\": {\"radius\": -1}}"},
+    {"SceneMissingWindow", {"--scene", "{IN}/absent.json", "--screenshot", "{OUT}"}, "absent.json"},
+    {"NormalMapMissing", {"render", "--out", "{OUT}", "--normal-map", "{IN}/absent.png"}, "absent.png"},
+};
+
+// Names the case in test listings instead of dumping its bytes.
+void PrintTo(const BadInputCase& c, std::ostream* os) {
+    *os << c.name;
+}
+
+std::string expand(std::string arg, const TempDir& in, const TempDir& out) {
+    const std::pair<const char*, std::string> names[] = {{"{OUTDIR}", out.path()},
+                                                         {"{OUT}", out.file("out.png")},
+                                                         {"{SCENE}", in.file("scene.json")},
+                                                         {"{IN}", in.path()}};
+    for (const auto& [name, value] : names)
+        if (const auto at = arg.find(name); at != std::string::npos)
+            arg.replace(at, std::string_view(name).size(), value);
+    return arg;
+}
+
+class BadInput : public ::testing::TestWithParam<BadInputCase> {};
+
+TEST_P(BadInput, FailsWithOneLineAndStatusTwoWritingNothing) {
+    const BadInputCase& c = GetParam();
+    const TempDir in, out;
+    writeText(in.file("scene.json"), c.sceneText);
+    std::vector<std::string> args;
+    for (const std::string& a : c.args)
+        args.push_back(expand(a, in, out));
+
+    // Run inside the output directory too, so a stray default-named file would show.
+    const ProcessResult r = runDimple(args, out.path());
+    expectUsageError(r);
+    EXPECT_NE(r.err.find(c.errorMentions), std::string::npos) << r.err;
+    EXPECT_EQ(out.entries(), std::vector<std::string>{});
+}
+
+INSTANTIATE_TEST_SUITE_P(Cli, BadInput, ::testing::ValuesIn(kBadInputCases),
+                         [](const auto& info) { return std::string(info.param.name); });
+
+TEST(Cli, SyntaxErrorPointsAtTheLineAndColumn) {
+    const TempDir dir;
+    // The stray "0.3" is on line 2, columns 29 to 31.
+    writeText(dir.file("scene.json"), "{\n  \"sky\": { \"top\": [0.1, 0.2 0.3] }\n}\n");
+    const ProcessResult r = runDimple({"render", "--out", dir.file("out.png"), "--scene", dir.file("scene.json")});
+    expectUsageError(r);
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(r.err, m, std::regex("scene\\.json:(\\d+):(\\d+): "))) << r.err;
+    EXPECT_EQ(m[1], "2");
+    // Anywhere on the offending token is where a person would look.
+    EXPECT_GE(std::stoi(m[2]), 29) << r.err;
+    EXPECT_LE(std::stoi(m[2]), 31) << r.err;
+}
+
+TEST(Cli, FailedRenderLeavesTheExistingFileAsItWas) {
+    const TempDir dir;
+    const std::string path = dir.file("out.png");
+    writeText(path, "the picture from yesterday");
+    const std::vector<std::uint8_t> before = readFileBytes(path);
+    writeText(dir.file("broken.json"), "{\"sky\": ");
+    const std::vector<std::vector<std::string>> failing = {
+        {"render", "--out", path, "--scene", dir.file("broken.json")},
+        {"render", "--out", path, "--size", "axb"},
+        {"render", "--out", path, "--normal-map", dir.file("absent.png")},
+    };
+    for (const auto& args : failing) {
+        SCOPED_TRACE(args.back());
+        expectUsageError(runDimple(args, dir.path()));
+        EXPECT_EQ(readFileBytes(path), before);
+        EXPECT_EQ(dir.entries(), (std::vector<std::string>{"broken.json", "out.png"}));
+    }
+}
+
+TEST(Cli, HelpExitsZero) {
+    // Each help names the command's own options: the window's, render's --out, bench's --no-ball.
+    const std::pair<std::vector<std::string>, const char*> helps[] = {
+        {{"--help"}, "--fps-cap"}, {{"render", "--help"}, "--out"}, {{"bench", "--help"}, "--no-ball"}};
+    for (const auto& [args, mentions] : helps) {
+        SCOPED_TRACE(args.front());
+        const ProcessResult r = runDimple(args);
+        EXPECT_EQ(r.status, 0) << r.err;
+        EXPECT_EQ(r.err, "");
+        EXPECT_NE(r.out.find("--size"), std::string::npos) << r.out;
+        EXPECT_NE(r.out.find(mentions), std::string::npos) << r.out;
+    }
+}
+
+struct SizeCase {
+    const char* name;
+    std::vector<std::string> sizeArgs;
+    int width, height;
+};
+
+void PrintTo(const SizeCase& c, std::ostream* os) {
+    *os << c.name;
+}
+
+class RenderSize : public ::testing::TestWithParam<SizeCase> {};
+
+TEST_P(RenderSize, WritesAPngOfTheRequestedSize) {
+    const SizeCase& c = GetParam();
+    const TempDir dir;
+    std::vector<std::string> args = {"render", "--out", dir.file("x.png")};
+    args.insert(args.end(), c.sizeArgs.begin(), c.sizeArgs.end());
+    const ProcessResult r = runDimple(args, dir.path());
+    ASSERT_EQ(r.status, 0) << r.err;
+    const RgbImage image = readRgbPng(dir.file("x.png"));
+    EXPECT_EQ(image.width, c.width);
+    EXPECT_EQ(image.height, c.height);
+    // Saved atomically: no temporary file left beside it.
+    EXPECT_EQ(dir.entries(), std::vector<std::string>{"x.png"});
+}
+
+INSTANTIATE_TEST_SUITE_P(Cli, RenderSize,
+                         ::testing::Values(SizeCase{"Default", {}, 1280, 720},
+                                           // Odd widths catch row padding in the read-back.
+                                           SizeCase{"OddWidth", {"--size", "97x31"}, 97, 31},
+                                           SizeCase{"OnePixel", {"--size", "1x1"}, 1, 1}),
+                         [](const auto& info) { return std::string(info.param.name); });
+
+class StraightDown : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(StraightDown, CameraSeesTheBallFromAbove) {
+    const TempDir dir;
+    const ProcessResult r = runDimple({"render", "--out", dir.file("down.png"), "--size", "64x64", "--camera-position",
+                                       "0,8,0", "--camera-target", "0,1,0", "--reflections", GetParam()});
+    ASSERT_EQ(r.status, 0) << r.err;
+    const RgbImage image = readRgbPng(dir.file("down.png"));
+    ASSERT_EQ(image.width, 64);
+    // The top of the ball mirrors the sky straight above it: the demo's sky top
+    // (0.35, 0.55, 0.9). A degenerate up vector would give NaNs, black or
+    // garbage. 6 levels: the gradient changes a little across the pixel's cone.
+    const glm::u8vec3 centre = image.at(32, 32);
+    const glm::ivec3 skyTop(89, 140, 230);
+    for (int c = 0; c < 3; ++c)
+        EXPECT_NEAR(int(centre[c]), skyTop[c], 6) << "channel " << c;
+    // Below the ball in the picture lies the checkered floor, grey under a
+    // white light (its two colours differ by at most 0.03 between channels).
+    const glm::u8vec3 floor = image.at(32, 60);
+    EXPECT_LT(std::max({floor.r, floor.g, floor.b}) - std::min({floor.r, floor.g, floor.b}), 16)
+        << +floor.r << "," << +floor.g << "," << +floor.b;
+}
+
+INSTANTIATE_TEST_SUITE_P(Cli, StraightDown, ::testing::Values("centre", "corrected"),
+                         [](const auto& info) { return std::string(info.param); });
+
+TEST(Cli, NoDisplayRendersTheDemoToAFileAndSaysWhere) {
+    const TempDir dir;
+    const ProcessResult r = runDimple({"--size", "64x48"}, dir.path());
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.out.find("dimple-demo.png"), std::string::npos) << r.out;
+    ASSERT_EQ(dir.entries(), std::vector<std::string>{"dimple-demo.png"});
+    const RgbImage image = readRgbPng(dir.file("dimple-demo.png"));
+    EXPECT_EQ(image.width, 64);
+    EXPECT_EQ(image.height, 48);
+}
+
+TEST(Cli, BenchPrintsOneJsonObject) {
+    const ProcessResult r = runDimple({"bench", "--frames", "3", "--size", "32x32"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    const nlohmann::json out = nlohmann::json::parse(r.out, nullptr, false);
+    ASSERT_TRUE(out.is_object()) << r.out;
+    EXPECT_EQ(out.value("frames", 0), 3);
+    for (const char* key : {"frame_ms_median", "frame_ms_p95"}) {
+        ASSERT_TRUE(out.contains(key) && out[key].is_number()) << key;
+        EXPECT_GT(out[key].get<double>(), 0.0) << key;
+    }
+    EXPECT_FALSE(out.value("gl_renderer", std::string{}).empty());
+}
+
+} // namespace
+} // namespace dimple::test

@@ -1,0 +1,142 @@
+// Denting the ball from the command line, as a person would: --crater
+// presses where the direction leaves the ball, --save-normal-map keeps the
+// result as a file that renders the same ball again, and bad directions or
+// paths are one-line errors that write nothing.
+
+#include "cli/cli_fixture.h"
+#include "scene/normal_map_file.h"
+#include "support/temp_dir.h"
+
+namespace dimple::test {
+namespace {
+
+class CraterCommand : public ::testing::Test {
+  protected:
+    TempDir dir;
+};
+
+// How many bytes of two same-sized pictures differ by more than `slack`.
+int differing(const RgbImage& a, const RgbImage& b, int slack) {
+    int n = 0;
+    for (std::size_t i = 0; i < a.rgb.size(); ++i)
+        n += std::abs(int(a.rgb[i]) - int(b.rgb[i])) > slack;
+    return n;
+}
+
+const std::vector<std::string> kView = {"--size", "240x160", "--cube-size", "64", "--camera-position", "0,1.2,3"};
+
+std::vector<std::string> with(std::vector<std::string> args, const std::vector<std::string>& more) {
+    args.insert(args.end(), more.begin(), more.end());
+    return args;
+}
+
+TEST_F(CraterCommand, DentsTheBallWhereTheDirectionLeavesIt) {
+    const std::string plain = dir.file("plain.png"), dented = dir.file("dented.png"), map = dir.file("map.png");
+    ASSERT_EQ(runDimple(with({"render", "--out", plain}, kView)).status, 0);
+    const ProcessResult r =
+        runDimple(with({"render", "--out", dented, "--crater", "0,0,1", "--crater", "0.5,0.5,1", "--crater-radius",
+                        "0.3", "--crater-depth", "0.05", "--save-normal-map", map},
+                       kView));
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_GT(differing(readRgbPng(plain), readRgbPng(dented), 8), 500);
+
+    // The demo ball has radius 1, so 0.05 m deep is 0.05 ball radii; +Z
+    // faces u = 0.5, v = 0.5, the middle of the map.
+    const Result<NormalMapImage> saved = loadNormalMap(map, 16384);
+    ASSERT_TRUE(saved) << saved.error().message;
+    ASSERT_EQ(saved->width, 1024);
+    ASSERT_EQ(saved->height, 512);
+    EXPECT_NEAR(saved->texels[std::size_t(256) * 1024 + 512].w, -0.05f, 2e-3f);
+    // The back of the ball (-Z, the seam) is untouched: flat, to a 16-bit step.
+    const glm::vec4 back = saved->texels[std::size_t(256) * 1024];
+    EXPECT_NEAR(back.z, 1.0f, 1e-4f);
+    EXPECT_NEAR(back.w, 0.0f, 1e-4f);
+}
+
+TEST_F(CraterCommand, SavedMapRendersTheSameBallAgain) {
+    const std::string first = dir.file("first.png"), again = dir.file("again.png"), map = dir.file("map.png");
+    for (const char* view : {"shaded", "normals"}) {
+        ASSERT_EQ(runDimple(with({"render", "--out", first, "--view", view, "--crater", "0.2,0.1,1", "--crater-radius",
+                                  "0.4", "--save-normal-map", map},
+                                 kView))
+                      .status,
+                  0);
+        const ProcessResult r = runDimple(with({"render", "--out", again, "--view", view, "--normal-map", map}, kView));
+        ASSERT_EQ(r.status, 0) << r.err;
+        // 16-bit file steps, then half floats: a level here and there, and
+        // where a reflected edge crosses a pixel centre, that pixel flips.
+        const RgbImage a = readRgbPng(first), b = readRgbPng(again);
+        EXPECT_LE(differing(a, b, 1), int(a.rgb.size() / 1000)) << view;
+    }
+}
+
+TEST_F(CraterCommand, WindowPressesTheSameCratersBeforeItsFirstFrame) {
+    if (!onPath("xvfb-run")) GTEST_SKIP() << "xvfb-run is not installed (scripts/deps.txt lists xvfb)";
+    const std::string shot = dir.file("shot.png"), still = dir.file("still.png");
+    const std::vector<std::string> crater = {"--crater", "0,0,1", "--crater-radius", "0.4", "--size", "320x200"};
+    std::vector<std::string> argv = {"xvfb-run", "-a",           "-s", "-screen 0 1280x800x24", DIMPLE_BIN, "--frames",
+                                     "2",        "--screenshot", shot};
+    argv.insert(argv.end(), crater.begin(), crater.end());
+    const ProcessResult window = runProcess(argv, {dir.path(), kDisplayVariables});
+    ASSERT_EQ(window.status, 0) << window.err;
+    ASSERT_EQ(runDimple(with({"render", "--out", still}, crater)).status, 0);
+    ASSERT_EQ(runDimple(with({"render", "--out", dir.file("plain.png"), "--size", "320x200"}, {})).status, 0);
+    // The ball's middle, where the crater is: the window agrees with the
+    // headless render (a few levels: real time moves the orbiting objects a
+    // little) and not with the undented ball.
+    const RgbImage a = readRgbPng(shot), b = readRgbPng(still), plain = readRgbPng(dir.file("plain.png"));
+    int agree = 0, likePlain = 0, compared = 0;
+    for (int y = 90; y < 110; ++y) {
+        for (int x = 150; x < 170; ++x) {
+            if ((x >= 157 && x < 163) || (y >= 97 && y < 103)) continue; // the crosshair
+            ++compared;
+            agree +=
+                glm::all(glm::lessThanEqual(glm::abs(glm::ivec3(a.at(x, y)) - glm::ivec3(b.at(x, y))), glm::ivec3(8)));
+            likePlain += a.at(x, y) == plain.at(x, y);
+        }
+    }
+    EXPECT_GT(agree, compared * 9 / 10);
+    EXPECT_LT(likePlain, compared / 4);
+}
+
+struct BadCraterCase {
+    const char* name;
+    std::vector<std::string> args;
+    const char* errorMentions;
+};
+void PrintTo(const BadCraterCase& c, std::ostream* os) {
+    *os << c.name;
+}
+
+class BadCrater : public CraterCommand, public ::testing::WithParamInterface<BadCraterCase> {};
+
+TEST_P(BadCrater, IsOneLineAndWritesNothing) {
+    std::vector<std::string> args = {"render", "--out", dir.file("out.png")};
+    for (const std::string& a : GetParam().args)
+        args.push_back(a == "{OUTDIR}" ? dir.path() : a);
+    for (std::string& a : args)
+        if (a.starts_with("{OUTDIR}")) a = dir.path() + a.substr(8);
+    const ProcessResult r = runDimple(args);
+    expectUsageError(r);
+    if (!r.errLines().empty()) {
+        EXPECT_NE(r.errLines()[0].find(GetParam().errorMentions), std::string::npos) << r.err;
+    }
+    EXPECT_EQ(dir.entries(), std::vector<std::string>{});
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, BadCrater,
+    ::testing::Values(BadCraterCase{"ZeroDirection", {"--crater", "0,0,0"}, "--crater"},
+                      BadCraterCase{"NotFinite", {"--crater", "1,inf,0"}, "inf"},
+                      BadCraterCase{"TwoNumbers", {"--crater", "1,0"}, "1,0"},
+                      BadCraterCase{
+                          "NegativeRadius", {"--crater", "0,0,1", "--crater-radius", "-1"}, "--crater-radius"},
+                      BadCraterCase{"ZeroDepth", {"--crater", "0,0,1", "--crater-depth", "0"}, "--crater-depth"},
+                      BadCraterCase{"SaveIntoMissingDirectory",
+                                    {"--crater", "0,0,1", "--save-normal-map", "{OUTDIR}/missing/map.png"},
+                                    "missing"},
+                      BadCraterCase{"NormalMapMissing", {"--normal-map", "{OUTDIR}/absent.png"}, "absent.png"}),
+    [](const auto& info) { return std::string(info.param.name); });
+
+} // namespace
+} // namespace dimple::test

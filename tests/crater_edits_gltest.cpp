@@ -1,0 +1,192 @@
+// A person's edits and their safety net: undo puts back exactly what was
+// there, redo exactly what was undone, reset the map as loaded; the history
+// stays bounded; a saved map loads and renders as the same ball, and a save
+// that fails leaves the old file and the edits alone.
+
+#include "app/surface_editor.h"
+#include "gl/gl_fixture.h"
+#include "render/surface_edits.h"
+#include "sim/picking.h"
+#include "support/sphere_map.h"
+#include "support/temp_dir.h"
+
+#include <cstring>
+
+namespace dimple::test {
+namespace {
+
+constexpr int kWidth = 256, kHeight = 128;
+
+bool sameMap(const NormalMapImage& a, const NormalMapImage& b) {
+    return a.width == b.width && a.height == b.height &&
+           std::memcmp(a.texels.data(), b.texels.data(), a.texels.size() * sizeof(glm::vec4)) == 0;
+}
+
+struct Bench {
+    render::Renderer renderer{{16}, paintedMap(kWidth, kHeight)};
+    MeshBvh bvh{renderer.mirrorMesh()};
+
+    Crater toward(glm::vec3 direction) const {
+        return craterAt(*pickFromCentre(bvh, direction, glm::mat4(1.0f)), 0.3f, 0.05f, 1.0f);
+    }
+    NormalMapImage map() { return renderer.normalMap().download(); }
+};
+
+const glm::vec3 kPlaces[] = {{0, 0, 1}, {0.1f, 0.1f, 1}, {0, 1, 0}, {0, 0.1f, -1}};
+
+class SurfaceEditsTest : public GlTest {};
+
+TEST_F(SurfaceEditsTest, UndoRestoresEachPreviousMapBitExactly) {
+    Bench bench;
+    render::SurfaceEdits edits(bench.renderer.normalMap(), bench.renderer.mirrorMesh());
+    std::vector<NormalMapImage> states{bench.map()};
+    for (glm::vec3 place : kPlaces) {
+        ASSERT_TRUE(edits.press(bench.toward(place)));
+        states.push_back(bench.map());
+        EXPECT_FALSE(sameMap(states.back(), states[states.size() - 2]));
+    }
+    for (std::size_t i = states.size() - 1; i-- > 0;) {
+        ASSERT_TRUE(edits.undo());
+        EXPECT_TRUE(sameMap(bench.map(), states[i])) << "after undoing to state " << i;
+    }
+    EXPECT_FALSE(edits.undo());
+    EXPECT_TRUE(sameMap(bench.map(), states[0]));
+}
+
+TEST_F(SurfaceEditsTest, RedoReappliesBitExactlyUntilANewCrater) {
+    Bench bench;
+    render::SurfaceEdits edits(bench.renderer.normalMap(), bench.renderer.mirrorMesh());
+    edits.press(bench.toward(kPlaces[0]));
+    edits.press(bench.toward(kPlaces[1]));
+    const NormalMapImage pressed = bench.map();
+    edits.undo();
+    edits.undo();
+    EXPECT_TRUE(edits.redo());
+    EXPECT_TRUE(edits.redo());
+    EXPECT_FALSE(edits.redo());
+    EXPECT_TRUE(sameMap(bench.map(), pressed));
+
+    edits.undo();
+    edits.press(bench.toward(kPlaces[2]));
+    // A new crater forks the history: what was undone is gone.
+    EXPECT_FALSE(edits.redo());
+    EXPECT_EQ(edits.undoSteps(), 2u);
+}
+
+TEST_F(SurfaceEditsTest, ResetRestoresTheLoadedMapAndCanBeUndone) {
+    Bench bench;
+    const NormalMapImage loaded = bench.map();
+    render::SurfaceEdits edits(bench.renderer.normalMap(), bench.renderer.mirrorMesh());
+    edits.press(bench.toward(kPlaces[0]));
+    edits.press(bench.toward(kPlaces[3]));
+    const NormalMapImage dented = bench.map();
+    edits.reset();
+    EXPECT_TRUE(sameMap(bench.map(), loaded));
+    ASSERT_TRUE(edits.undo());
+    EXPECT_TRUE(sameMap(bench.map(), dented));
+    ASSERT_TRUE(edits.redo());
+    EXPECT_TRUE(sameMap(bench.map(), loaded));
+}
+
+TEST_F(SurfaceEditsTest, HistoryIsBoundedInStepsAndBytes) {
+    Bench bench;
+    render::SurfaceEdits bySteps(bench.renderer.normalMap(), bench.renderer.mirrorMesh(), {3, std::size_t(1) << 30});
+    for (int i = 0; i < 6; ++i)
+        bySteps.press(bench.toward(kPlaces[i % 4]));
+    EXPECT_EQ(bySteps.undoSteps(), 3u);
+
+    // A whole-map reset of 256x128 half-float RGBA is 256 KiB: over this budget.
+    render::SurfaceEdits byBytes(bench.renderer.normalMap(), bench.renderer.mirrorMesh(), {100, 200 << 10});
+    for (int i = 0; i < 40; ++i)
+        byBytes.press(bench.toward(kPlaces[i % 4]));
+    EXPECT_LT(byBytes.undoSteps(), 40u);
+    EXPECT_GT(byBytes.undoSteps(), 0u);
+    byBytes.reset();
+    EXPECT_EQ(byBytes.undoSteps(), 0u);
+}
+
+TEST_F(SurfaceEditsTest, SavedMapLoadsAndRendersTheSameBall) {
+    TempDir dir;
+    Bench bench;
+    render::SurfaceEdits edits(bench.renderer.normalMap(), bench.renderer.mirrorMesh());
+    for (glm::vec3 place : kPlaces)
+        edits.press(bench.toward(place));
+    const std::string path = dir.file("dented.png");
+    ASSERT_TRUE(edits.save(path));
+
+    const Result<NormalMapImage> loaded = loadNormalMap(path, 16384);
+    ASSERT_TRUE(loaded) << loaded.error().message;
+    render::Renderer reopened({16}, *loaded);
+    const NormalMapImage before = bench.map(), after = reopened.normalMap().download();
+    for (std::size_t i = 0; i < before.texels.size(); ++i)
+        // 16-bit file steps (3e-5) under half-float steps (5e-4 near 1).
+        ASSERT_LT(glm::distance(before.texels[i], after.texels[i]), 1e-3f) << "texel " << i;
+
+    Scene scene;
+    scene.objects.clear();
+    scene.camera.position = {0.3f, 1.3f, 2.6f};
+    for (render::MirrorView view : {render::MirrorView::Normals, render::MirrorView::Shaded}) {
+        FrameRequest request;
+        request.view = view;
+        request.cubeSize = 16;
+        const RgbImage a = renderFrame(bench.renderer, scene, request), b = renderFrame(reopened, scene, request);
+        int differ = 0;
+        for (std::size_t i = 0; i < a.rgb.size(); ++i) {
+            // A normal a rounding step off can tip an 8-bit value over.
+            ASSERT_LE(std::abs(int(a.rgb[i]) - int(b.rgb[i])), 1) << "byte " << i;
+            differ += a.rgb[i] != b.rgb[i];
+        }
+        EXPECT_LT(differ, int(a.rgb.size() / 100));
+    }
+}
+
+TEST_F(SurfaceEditsTest, FailedSaveSaysWhyAndKeepsTheOldFileAndTheEdits) {
+    TempDir dir;
+    Bench bench;
+    render::SurfaceEdits edits(bench.renderer.normalMap(), bench.renderer.mirrorMesh());
+    edits.press(bench.toward(kPlaces[0]));
+    const std::string path = dir.file("map.png");
+    ASSERT_TRUE(edits.save(path));
+    const std::vector<std::uint8_t> old = readFileBytes(path);
+
+    edits.press(bench.toward(kPlaces[1]));
+    const NormalMapImage edited = bench.map();
+    const Status missing = edits.save(dir.file("no/such/dir/map.png"));
+    ASSERT_FALSE(missing);
+    EXPECT_NE(missing.error().message.find("no/such/dir/map.png"), std::string::npos) << missing.error().message;
+    {
+        // The disk fills half-way through the new file.
+        FileSizeLimit limit(1000);
+        const Status full = edits.save(path);
+        ASSERT_FALSE(full);
+        EXPECT_NE(full.error().message.find("cannot save"), std::string::npos) << full.error().message;
+    }
+    EXPECT_EQ(readFileBytes(path), old);
+    EXPECT_EQ(dir.entries(), std::vector<std::string>{"map.png"});
+    EXPECT_TRUE(sameMap(bench.map(), edited));
+    EXPECT_EQ(edits.undoSteps(), 2u);
+    // And once there is room, the same edits save.
+    EXPECT_TRUE(edits.save(path));
+    EXPECT_NE(readFileBytes(path), old);
+}
+
+TEST_F(SurfaceEditsTest, SavePathIsTheOptionThenTheMapsFileThenTheWorkingDirectory) {
+    EXPECT_EQ(app::editSavePath("out.png", "in.png"), "out.png");
+    EXPECT_EQ(app::editSavePath("", "in.png"), "in.png");
+    EXPECT_EQ(app::editSavePath("", ""), "normal_map.png");
+}
+
+TEST_F(SurfaceEditsTest, ReleasesEveryGlObject) {
+    const int live = gl::liveObjectCount();
+    {
+        Bench bench;
+        render::SurfaceEdits edits(bench.renderer.normalMap(), bench.renderer.mirrorMesh());
+        edits.press(bench.toward(kPlaces[0]));
+        edits.reset();
+        edits.undo();
+    }
+    EXPECT_EQ(gl::liveObjectCount(), live);
+}
+
+} // namespace
+} // namespace dimple::test

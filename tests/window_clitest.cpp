@@ -1,0 +1,81 @@
+// The real window, on a virtual X server: it opens where a display exists,
+// shows the same scene as the headless renderer, and checks its input like
+// the headless commands do.
+
+#include "cli/cli_fixture.h"
+#include "support/temp_dir.h"
+
+#include <cstdlib>
+
+namespace dimple::test {
+namespace {
+
+// Runs dimple on a fresh Xvfb. -a picks a free display number and, on
+// Debian's xvfb-run, tries the next one when another Xvfb takes it first, so
+// parallel tests do not collide.
+ProcessResult runInWindow(const std::vector<std::string>& args, const std::string& workingDir) {
+    std::vector<std::string> argv = {"xvfb-run", "-a", "-s", "-screen 0 1280x800x24", DIMPLE_BIN};
+    argv.insert(argv.end(), args.begin(), args.end());
+    return runProcess(argv, {workingDir, kDisplayVariables});
+}
+
+class Window : public ::testing::Test {
+  protected:
+    void SetUp() override {
+        if (!onPath("xvfb-run")) GTEST_SKIP() << "xvfb-run is not installed (scripts/deps.txt lists xvfb)";
+    }
+    TempDir dir;
+};
+
+TEST_F(Window, ScreenshotShowsTheSameSceneAsTheHeadlessRender) {
+    const std::string shot = dir.file("shot.png"), still = dir.file("still.png");
+    const ProcessResult window = runInWindow({"--frames", "5", "--screenshot", shot, "--size", "640x360"}, dir.path());
+    ASSERT_EQ(window.status, 0) << window.err;
+    EXPECT_NE(window.out.find(shot), std::string::npos) << "prints the screenshot's path: " << window.out;
+    const ProcessResult render = runDimple({"render", "--out", still, "--size", "640x360"});
+    ASSERT_EQ(render.status, 0) << render.err;
+
+    const RgbImage a = readRgbPng(shot), b = readRgbPng(still);
+    ASSERT_EQ(a.width, 640);
+    ASSERT_EQ(a.height, 360);
+    ASSERT_EQ(b.width, 640);
+    ASSERT_EQ(b.height, 360);
+    // The back buffer read before the swap, not a black or undefined one.
+    const glm::ivec3 sky(a.at(0, 0)), skyStill(b.at(0, 0));
+    EXPECT_GT(sky.b, 100) << "top-left is not sky";
+    // The sky does not move; 2 levels of rounding between the window's default
+    // framebuffer and the offscreen target.
+    for (int c = 0; c < 3; ++c)
+        EXPECT_NEAR(sky[c], skyStill[c], 2) << "channel " << c;
+    // The ball (radius 52 pixels around the centre, where the camera looks)
+    // mirrors the floor in its lower half: something other than the sky.
+    const glm::ivec3 mirror(a.at(320, 215));
+    EXPECT_GT(std::abs(mirror.b - sky.b) + std::abs(mirror.r - sky.r), 30) << "the mirror shows only sky";
+    // The window advances real time (a few frames, well under a second), so the
+    // orbiting objects have moved a little, and it draws a crosshair; the rest
+    // of the picture must agree within a few levels of lighting and rounding.
+    int close = 0;
+    for (std::size_t i = 0; i < a.rgb.size(); i += 3) {
+        bool near = true;
+        for (std::size_t c = 0; c < 3; ++c)
+            near = near && std::abs(int(a.rgb[i + c]) - int(b.rgb[i + c])) <= 8;
+        close += near;
+    }
+    EXPECT_GT(double(close) / double(a.width * a.height), 0.9);
+}
+
+TEST_F(Window, BadSceneExitsTwoWithoutAScreenshot) {
+    const ProcessResult r = runInWindow(
+        {"--frames", "2", "--screenshot", dir.file("shot.png"), "--scene", dir.file("absent.json")}, dir.path());
+    expectUsageError(r);
+    EXPECT_EQ(dir.entries(), std::vector<std::string>{});
+}
+
+TEST_F(Window, ScreenshotIntoMissingDirectoryExitsTwoBeforeOpening) {
+    const ProcessResult r = runInWindow({"--frames", "2", "--screenshot", dir.file("missing/shot.png")}, dir.path());
+    expectUsageError(r);
+    EXPECT_EQ(dir.entries(), std::vector<std::string>{});
+}
+
+} // namespace
+} // namespace dimple::test
