@@ -44,10 +44,19 @@ add_library(dimple_gl STATIC ${GL_SOURCES} ${DIMPLE_SHADER_CPP})
 add_dependencies(dimple_gl dimple_shaders_checked)
 target_link_libraries(dimple_gl PUBLIC dimple_core PkgConfig::EPOXY PkgConfig::EGL)
 
+# Dear ImGui: Debian ships the core as libimgui and its platform backends only
+# as example sources, so the GLFW and OpenGL3 ones are compiled here. The
+# OpenGL3 backend loads GL itself (its bundled imgl3w), independent of epoxy.
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 set(IMGUI_BACKENDS /usr/share/doc/libimgui-dev/examples/backends)
+add_library(imgui_backends STATIC ${IMGUI_BACKENDS}/imgui_impl_glfw.cpp ${IMGUI_BACKENDS}/imgui_impl_opengl3.cpp)
+target_include_directories(imgui_backends SYSTEM PUBLIC ${IMGUI_INCLUDEDIR} ${IMGUI_INCLUDEDIR}/backends)
+target_compile_options(imgui_backends PRIVATE -w) # third-party code
+target_link_libraries(imgui_backends PUBLIC PkgConfig::IMGUI glfw ${CMAKE_DL_LIBS})
+
 file(GLOB APP_SOURCES CONFIGURE_DEPENDS src/app/*.cpp)
 add_library(dimple_app STATIC ${APP_SOURCES})
-target_link_libraries(dimple_app PUBLIC dimple_gl glfw)
+target_link_libraries(dimple_app PUBLIC dimple_gl glfw imgui_backends)
 
 file(GLOB CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
 list(REMOVE_ITEM CLI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/main.cpp)
@@ -59,3 +68,6 @@ target_link_libraries(dimple PRIVATE dimple_cli)
 enable_testing()
 add_subdirectory(tests)
 add_subdirectory(bench)
+if(DIMPLE_FUZZ)
+  add_subdirectory(fuzz)
+endif()

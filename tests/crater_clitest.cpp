@@ -74,8 +74,10 @@ TEST_F(CraterCommand, WindowPressesTheSameCratersBeforeItsFirstFrame) {
     if (!onPath("xvfb-run")) GTEST_SKIP() << "xvfb-run is not installed (scripts/deps.txt lists xvfb)";
     const std::string shot = dir.file("shot.png"), still = dir.file("still.png");
     const std::vector<std::string> crater = {"--crater", "0,0,1", "--crater-radius", "0.4", "--size", "320x200"};
-    std::vector<std::string> argv = {"xvfb-run", "-a",           "-s", "-screen 0 1280x800x24", DIMPLE_BIN, "--frames",
-                                     "2",        "--screenshot", shot};
+    // Settings from the developer's own ~/.config would change what shows.
+    std::vector<std::string> argv = {"env",     "XDG_CONFIG_HOME=" + dir.file("config"),
+                                     "xvfb-run", "-a", "-s", "-screen 0 1280x800x24", DIMPLE_BIN, "--frames", "2",
+                                     "--screenshot", shot};
     argv.insert(argv.end(), crater.begin(), crater.end());
     const ProcessResult window = runProcess(argv, {dir.path(), kDisplayVariables});
     ASSERT_EQ(window.status, 0) << window.err;

@@ -14,7 +14,9 @@ namespace {
 // Debian's xvfb-run, tries the next one when another Xvfb takes it first, so
 // parallel tests do not collide.
 ProcessResult runInWindow(const std::vector<std::string>& args, const std::string& workingDir) {
-    std::vector<std::string> argv = {"xvfb-run", "-a", "-s", "-screen 0 1280x800x24", DIMPLE_BIN};
+    // Settings from the developer's own ~/.config would change what shows.
+    std::vector<std::string> argv = {"env", "XDG_CONFIG_HOME=" + workingDir + "/config", "xvfb-run", "-a", "-s",
+                                     "-screen 0 1280x800x24", DIMPLE_BIN};
     argv.insert(argv.end(), args.begin(), args.end());
     return runProcess(argv, {workingDir, kDisplayVariables});
 }

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <utility>
 
 namespace dimple::app {
 
@@ -62,24 +63,18 @@ bool SurfaceEditor::applyKey(const KeyEvent& key, const Scene& scene, const rend
     const bool ctrl = key.mods & GLFW_MOD_CONTROL;
     const bool shift = key.mods & GLFW_MOD_SHIFT;
     switch (key.key) {
-    case GLFW_KEY_SPACE: {
-        const glm::mat4 model = render::Renderer::mirrorParams(scene).model;
-        // A miss does nothing.
-        if (const auto hit = pickMirror(bvh_, {camera.position, camera.forward}, model))
-            edits_.press(craterAt(*hit, size_.radiusM, size_.depthM, scene.ball.radius));
-        return true;
-    }
+    case GLFW_KEY_SPACE: pressAtCrosshair(scene, camera); return true;
     case GLFW_KEY_Z:
         if (!ctrl) return false;
-        shift ? edits_.redo() : edits_.undo();
+        shift ? redo() : undo();
         return true;
     case GLFW_KEY_R:
         if (ctrl) return false;
-        edits_.reset();
+        reset();
         return true;
     case GLFW_KEY_S:
         if (!ctrl) return false;
-        save();
+        (void)save(); // it reports either way
         return true;
     case GLFW_KEY_EQUAL: // '+' is Shift+'=' on most layouts; either will do
     case GLFW_KEY_KP_ADD: resize(kResizeFactor); return true;
@@ -89,11 +84,28 @@ bool SurfaceEditor::applyKey(const KeyEvent& key, const Scene& scene, const rend
     }
 }
 
-void SurfaceEditor::save() const {
-    if (auto saved = edits_.save(savePath_); saved)
+bool SurfaceEditor::pressAtCrosshair(const Scene& scene, const render::CameraPose& camera) {
+    const glm::mat4 model = render::Renderer::mirrorParams(scene).model;
+    // A miss does nothing.
+    const auto hit = pickMirror(bvh_, {camera.position, camera.forward}, model);
+    return hit && edits_.press(craterAt(*hit, size_.radiusM, size_.depthM, scene.ball.radius));
+}
+
+Status SurfaceEditor::save() const {
+    auto saved = edits_.save(savePath_);
+    if (saved)
         std::printf("saved the normal map to %s\n", savePath_.c_str());
     else
         std::fprintf(stderr, "dimple: error: %s (the edits are kept)\n", saved.error().message.c_str());
+    return saved;
+}
+
+Status SurfaceEditor::saveAs(const std::string& path) {
+    // Later Ctrl+S presses go to the new file only once it has been written.
+    std::string previous = std::exchange(savePath_, path);
+    Status saved = save();
+    if (!saved) savePath_ = std::move(previous);
+    return saved;
 }
 
 void SurfaceEditor::resize(float factor) {

@@ -45,9 +45,21 @@ class SurfaceEditor {
     bool press(const Crater& crater) { return edits_.press(crater); }
     // What Space presses now (+/- change it); shots scale from it.
     CraterSize craterSize() const { return size_; }
+    void setCraterSize(CraterSize size) { size_ = size; }
+
+    // The commands the keys above give, for the panel's buttons. Each of
+    // save and saveAs prints where it wrote, or the error; the edits stay.
+    bool pressAtCrosshair(const Scene& scene, const render::CameraPose& camera);
+    bool undo() { return edits_.undo(); }
+    bool redo() { return edits_.redo(); }
+    void reset() { edits_.reset(); }
+    Status save() const;
+    Status saveAs(const std::string& path);
+    const std::string& savePath() const { return savePath_; }
+    std::size_t undoSteps() const { return edits_.undoSteps(); }
+    std::size_t redoSteps() const { return edits_.redoSteps(); }
 
   private:
-    void save() const;
     void resize(float factor);
 
     const Mesh& mesh_;

@@ -66,6 +66,20 @@ glm::ivec2 Window::framebufferSize() const {
     return size;
 }
 
+glm::ivec2 Window::size() const {
+    glm::ivec2 size;
+    glfwGetWindowSize(window_, &size.x, &size.y);
+    return size;
+}
+
+glm::ivec2 Window::position() const {
+    glm::ivec2 at;
+    glfwGetWindowPos(window_, &at.x, &at.y);
+    return at;
+}
+
+void Window::setPosition(glm::ivec2 position) { glfwSetWindowPos(window_, position.x, position.y); }
+
 void Window::setCursorCaptured(bool captured) {
     captured_ = captured;
     glfwSetInputMode(window_, GLFW_CURSOR, captured ? GLFW_CURSOR_DISABLED : GLFW_CURSOR_NORMAL);

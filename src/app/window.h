@@ -45,6 +45,10 @@ public:
     bool keyDown(int key) const;
 
     glm::ivec2 framebufferSize() const;
+    // In screen coordinates, for remembering where the window was.
+    glm::ivec2 size() const;
+    glm::ivec2 position() const;
+    void setPosition(glm::ivec2 position);
     void setCursorCaptured(bool captured);
     bool cursorCaptured() const { return captured_; }
     GLFWwindow* handle() const { return window_; }

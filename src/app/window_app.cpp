@@ -1,7 +1,12 @@
 #include "app/window_app.h"
 
 #include "app/fly_camera.h"
+#include "app/gui.h"
+#include "app/gui_panel.h"
+#include "app/gun.h"
 #include "app/screenshot.h"
+#include "app/settings.h"
+#include "app/test_events.h"
 #include "app/window.h"
 #include "gl/debug.h"
 #include "render/overlay_pass.h"
@@ -12,7 +17,8 @@
 
 #include <chrono>
 #include <cstdio>
-#include <span>
+#include <cstdlib>
+#include <optional>
 #include <thread>
 
 namespace dimple::app {
@@ -20,6 +26,9 @@ namespace dimple::app {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+// What the window command assumes too; a larger map fails to upload.
+constexpr int kMaxTextureSize = 16384;
 
 MoveInput moveInput(const Window& w) {
     MoveInput m;
@@ -29,156 +38,350 @@ MoveInput moveInput(const Window& w) {
     return m;
 }
 
-struct ViewState {
-    render::MirrorView mirrorView = render::MirrorView::Shaded;
-    ReflectionMode reflections = ReflectionMode::Corrected;
-    bool screenshotRequested = false;
-};
-
-void applyKey(const KeyEvent& key, Window& window, ViewState& view) {
-    if (!key.pressed) return;
+// The window's own keys; the surface editor has first pick of the rest.
+std::optional<Action> actionForKey(const KeyEvent& key) {
+    if (!key.pressed) return std::nullopt;
     switch (key.key) {
-    case GLFW_KEY_ESCAPE: window.requestClose(); break;
-    case GLFW_KEY_F12: view.screenshotRequested = true; break;
-    case GLFW_KEY_N:
-        view.mirrorView =
-            view.mirrorView == render::MirrorView::Shaded ? render::MirrorView::Normals : render::MirrorView::Shaded;
-        break;
-    case GLFW_KEY_C:
-        view.reflections =
-            view.reflections == ReflectionMode::Centre ? ReflectionMode::Corrected : ReflectionMode::Centre;
-        break;
-    default: break;
+    case GLFW_KEY_ESCAPE: return Action::Quit;
+    case GLFW_KEY_F12: return Action::Screenshot;
+    case GLFW_KEY_N: return Action::ToggleNormals;
+    case GLFW_KEY_C: return Action::ToggleReflections;
+    case GLFW_KEY_TAB: return Action::TogglePanel;
+    case GLFW_KEY_F1: return Action::ToggleHelp;
+    case GLFW_KEY_LEFT_ALT:
+    case GLFW_KEY_RIGHT_ALT: return Action::ToggleCursor;
+    default: return std::nullopt;
     }
 }
 
-// The one place a shot's crater enters the edit history, so it undoes like Space.
-void pressShotCrater(SurfaceEditor& editor, CraterSize size, const Impact& impact) {
-    CraterLaw law;
-    law.radius = size.radiusM;
-    law.depth = size.depthM;
-    editor.press(craterFromImpact(impact, law));
+Clock::duration frameBudget(int fpsCap) {
+    if (fpsCap <= 0) return Clock::duration::zero();
+    return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / fpsCap));
 }
 
-// The left button fires from the camera along the view while the cursor is
-// captured, 8 shots a second while held. The shots step with the frame's
-// time; what lands dents the mirror.
-class Gun {
-public:
-    Gun(const WindowSettings& settings, const Mesh& mirror, const render::CameraPose& start)
-        : projectiles_(settings.projectiles), bvh_(mirror) {
-        for (glm::vec3 at : settings.shootAt) projectiles_.fire({start.position, at - start.position}, 0.0);
+// Frames per second over half-second windows, for the window's title.
+class FpsCounter {
+  public:
+    std::optional<double> tick(Clock::time_point now) {
+        ++frames_;
+        const double since = std::chrono::duration<double>(now - since_).count();
+        if (since < 0.5) return std::nullopt;
+        const double rate = frames_ / since;
+        since_ = now;
+        frames_ = 0;
+        return rate;
     }
 
-    std::span<const Object> update(bool held, const render::CameraPose& camera, const Scene& scene, double timeS,
-                                   SurfaceEditor& editor) {
-        if (trigger_.fires(held, timeS)) projectiles_.fire({camera.position, camera.forward}, timeS);
-        impacts_.clear();
-        projectiles_.advanceTo(timeS, scene, {bvh_, render::Renderer::mirrorParams(scene).model}, impacts_);
-        for (const Impact& impact : impacts_) pressShotCrater(editor, editor.craterSize(), impact);
-        drawn_.clear();
-        projectiles_.appendObjects(scene, timeS, drawn_);
-        return drawn_;
-    }
-
-private:
-    Projectiles projectiles_;
-    Trigger trigger_;
-    MeshBvh bvh_;
-    std::vector<Impact> impacts_;
-    std::vector<Object> drawn_;
+  private:
+    Clock::time_point since_ = Clock::now();
+    int frames_ = 0;
 };
 
-} // namespace
+class App {
+  public:
+    App(Window& window, Session session, const WindowSettings& settings, const StoredSettings& stored);
 
-int runWindowApp(Session session, const WindowSettings& settings) {
-    auto opened = Window::open(settings.size, "dimple", true);
-    if (!opened) {
-        std::fprintf(stderr, "dimple: error: %s\n", opened.error().message.c_str());
-        return 2;
+    // Presses the command line's craters; fails naming the one that misses.
+    Status start();
+    // Returns the exit status.
+    int run();
+    StoredSettings remembered() const;
+
+  private:
+    void handleInput(const InputState& input, float dtS);
+    void apply(const Command& command);
+    void loadNormalMap(const std::string& path);
+    void loadScene(const std::string& path);
+    void resetEditor(const std::string& mapPath);
+    void report(const std::string& text, bool error);
+    void applyPanelValues();
+    void drawGui(const render::FrameStats& stats);
+    bool takeScreenshot(const render::RenderTarget& target, bool lastFrame);
+
+    Window& window_;
+    Session session_;
+    const WindowSettings& settings_;
+    StoredSettings stored_;
+    render::Renderer renderer_;
+    render::OverlayPass overlay_;
+    Gui gui_;
+    GuiPanel panel_;
+    PanelValues values_;
+    std::optional<SurfaceEditor> editor_;
+    FlyCamera camera_;
+    Gun gun_;
+    std::vector<ScriptedEvent> script_;
+    double simTimeS_ = 0.0;
+    bool screenshotRequested_ = false;
+    int appliedCubeSize_; // 0: auto
+};
+
+App::App(Window& window, Session session, const WindowSettings& settings, const StoredSettings& stored)
+    : window_(window), session_(std::move(session)), settings_(settings), stored_(stored),
+      renderer_({settings.cubeSize}, session_.normalMap), gui_(window.handle()), camera_(initialCamera(session_.scene)),
+      gun_(settings.projectiles, settings.shootAt, renderer_.mirrorMesh(), camera_.pose()),
+      appliedCubeSize_(settings.cubeSize) {
+    values_.reflections = session_.scene.ball.reflections;
+    values_.tint = session_.scene.ball.tint;
+    values_.autoCubeSize = settings.cubeSize == 0;
+    if (settings.cubeSize > 0) values_.fixedCubeSize = settings.cubeSize;
+    values_.craterSize = settings.craterSizeGiven ? settings.craterSize : stored.craterSize;
+    values_.projectileSpeed = settings.projectiles.speed;
+    values_.gravity = settings.projectiles.gravity;
+    panel_.panelOpen = stored.panelOpen;
+    window_.setCursorCaptured(!panel_.panelOpen);
+    if (!session_.normalMapPath.empty()) stored_.lastNormalMap = session_.normalMapPath;
+    panel_.setPaths(stored_.lastNormalMap, stored_.lastScene);
+    editor_.emplace(renderer_, editSavePath(settings.saveNormalMapPath, session_.normalMapPath), values_.craterSize);
+}
+
+Status App::start() {
+    for (const glm::vec3& direction : settings_.craterDirections)
+        if (auto pressed = editor_->pressFromCentre(session_.scene, direction); !pressed) return pressed;
+    if (const char* events = std::getenv("DIMPLE_TEST_EVENTS")) {
+        auto parsed = parseTestEvents(events);
+        if (!parsed) return parsed.error();
+        script_ = std::move(parsed).value();
     }
-    Window& window = **opened;
-    gl::installDebugOutput();
-    // The cap paces frames itself; vsync would fight it.
-    window.setSwapInterval(0);
-    window.setCursorCaptured(true);
+    return Ok{};
+}
 
-    render::Renderer renderer({settings.cubeSize}, session.normalMap);
-    render::OverlayPass overlay;
-    SurfaceEditor editor(renderer, editSavePath(settings.saveNormalMapPath, session.normalMapPath),
-                         settings.craterSize);
-    for (const glm::vec3& direction : settings.craterDirections) {
-        if (auto pressed = editor.pressFromCentre(session.scene, direction); !pressed) {
-            std::fprintf(stderr, "dimple: error: %s\n", pressed.error().message.c_str());
-            return 2;
-        }
-    }
-    FlyCamera camera(initialCamera(session.scene));
-    Gun gun(settings, renderer.mirrorMesh(), camera.pose());
-    ViewState view;
-    view.reflections = session.scene.ball.reflections;
-
-    const auto frameBudget = settings.fpsCap > 0 ? std::chrono::duration_cast<Clock::duration>(
-                                                       std::chrono::duration<double>(1.0 / settings.fpsCap))
-                                                 : Clock::duration::zero();
-    double simTimeS = 0.0;
+int App::run() {
+    const Clock::duration budget = frameBudget(settings_.fpsCap);
     auto last = Clock::now();
-    auto titleSince = last;
-    int titleFrames = 0;
     int frame = 0;
     int status = 0;
-    while (!window.shouldClose()) {
+    FpsCounter fps;
+    while (!window_.shouldClose()) {
         const auto frameStart = Clock::now();
         const float dt = std::chrono::duration<float>(frameStart - last).count();
         last = frameStart;
+        panel_.recordFrameTime(dt * 1000.0f);
+        if (const auto rate = fps.tick(frameStart)) window_.setTitle(fmt::format("dimple - {:.0f} FPS", *rate));
+        ++frame;
 
-        const InputState input = window.poll();
-        for (const KeyEvent& key : input.keys)
-            if (!editor.applyKey(key, session.scene, camera.pose())) applyKey(key, window, view);
-        if (input.rightButtonPressed) window.setCursorCaptured(!window.cursorCaptured());
-        if (window.cursorCaptured()) camera.turn(input.mouseDelta.x, input.mouseDelta.y);
-        camera.move(moveInput(window), dt);
-        simTimeS += dt;
-        const std::span<const Object> shots =
-            gun.update(input.leftButton && window.cursorCaptured(), camera.pose(), session.scene, simTimeS, editor);
+        InputState input = window_.poll();
+        addScriptedInput(script_, frame, input);
+        handleInput(input, dt);
+        simTimeS_ += dt;
+        const std::span<const Object> shots = gun_.update(input.leftButton && window_.cursorCaptured(), camera_.pose(),
+                                                          session_.scene, simTimeS_, *editor_);
 
-        const glm::ivec2 size = window.framebufferSize();
+        const glm::ivec2 size = window_.framebufferSize();
         // Minimised: nothing to draw into, and nothing to wait for either.
         if (size.x <= 0 || size.y <= 0) {
             std::this_thread::sleep_for(std::chrono::milliseconds(50));
             continue;
         }
-        const render::FrameContext ctx{session.scene, simTimeS,        camera.pose(), size,
-                                       view.mirrorView, view.reflections, true, shots};
+        // Per-pass times stall the pipeline, so only while someone can read them.
+        renderer_.setTiming(panel_.panelOpen ? render::Timing::Finish : render::Timing::Off);
+        const render::FrameContext ctx{session_.scene,     simTimeS_,           camera_.pose(), size,
+                                       values_.mirrorView, values_.reflections, true,           shots};
         const render::RenderTarget backBuffer{0, size.x, size.y};
-        renderer.render(ctx, backBuffer);
-        if (window.cursorCaptured()) overlay.drawCrosshair(0, size.x, size.y);
+        renderer_.render(ctx, backBuffer);
+        // A free cursor is for the panel: no crosshair to aim with.
+        if (window_.cursorCaptured()) overlay_.drawCrosshair(0, size.x, size.y);
+        drawGui(renderer_.lastStats());
 
-        ++frame;
-        const bool last_frame = settings.frames > 0 && frame >= settings.frames;
-        if (view.screenshotRequested || (last_frame && !settings.screenshotPath.empty())) {
-            const std::string path = last_frame && !settings.screenshotPath.empty() ? settings.screenshotPath
-                                                                                    : screenshotFileName();
-            if (auto saved = saveScreenshot(path, backBuffer); saved)
-                std::printf("%s\n", path.c_str());
-            else {
-                std::fprintf(stderr, "dimple: error: %s\n", saved.error().message.c_str());
-                if (last_frame) status = 2;
-            }
-            view.screenshotRequested = false;
-        }
-        window.swap();
-        if (last_frame) window.requestClose();
-
-        ++titleFrames;
-        const double since = std::chrono::duration<double>(Clock::now() - titleSince).count();
-        if (since >= 0.5) {
-            window.setTitle(fmt::format("dimple - {:.0f} FPS", titleFrames / since));
-            titleSince = Clock::now();
-            titleFrames = 0;
-        }
-        if (frameBudget > Clock::duration::zero()) std::this_thread::sleep_until(frameStart + frameBudget);
+        const bool lastFrame = settings_.frames > 0 && frame >= settings_.frames;
+        if (!takeScreenshot(backBuffer, lastFrame) && lastFrame) status = 2;
+        window_.swap();
+        if (lastFrame) window_.requestClose();
+        if (budget > Clock::duration::zero()) std::this_thread::sleep_until(frameStart + budget);
     }
+    return status;
+}
+
+void App::handleInput(const InputState& input, float dtS) {
+    // While a text field has the keyboard, letters are typing, not commands.
+    const bool typing = !window_.cursorCaptured() && gui_.typing();
+    for (const KeyEvent& key : input.keys) {
+        if (typing) continue;
+        if (const auto action = actionForKey(key))
+            apply({*action});
+        else
+            editor_->applyKey(key, session_.scene, camera_.pose());
+    }
+    values_.craterSize = editor_->craterSize(); // +/- change it too
+    if (input.rightButtonPressed) apply({Action::ToggleCursor});
+    for (const std::string& path : input.droppedPaths)
+        apply({Action::LoadDropped, path});
+    if (window_.cursorCaptured()) camera_.turn(input.mouseDelta.x, input.mouseDelta.y);
+    if (!typing) camera_.move(moveInput(window_), dtS);
+}
+
+void App::apply(const Command& command) {
+    switch (command.action) {
+    case Action::Quit: window_.requestClose(); break;
+    case Action::Screenshot: screenshotRequested_ = true; break;
+    case Action::ToggleNormals:
+        values_.mirrorView =
+            values_.mirrorView == render::MirrorView::Shaded ? render::MirrorView::Normals : render::MirrorView::Shaded;
+        break;
+    case Action::ToggleReflections:
+        values_.reflections =
+            values_.reflections == ReflectionMode::Centre ? ReflectionMode::Corrected : ReflectionMode::Centre;
+        break;
+    case Action::TogglePanel:
+        panel_.panelOpen = !panel_.panelOpen;
+        // The panel is for the mouse: opening it frees the cursor, closing it recaptures.
+        window_.setCursorCaptured(!panel_.panelOpen);
+        break;
+    case Action::ToggleHelp: panel_.helpOpen = !panel_.helpOpen; break;
+    case Action::ToggleCursor: window_.setCursorCaptured(!window_.cursorCaptured()); break;
+    case Action::Crater: editor_->pressAtCrosshair(session_.scene, camera_.pose()); break;
+    case Action::Undo: editor_->undo(); break;
+    case Action::Redo: editor_->redo(); break;
+    case Action::Reset: editor_->reset(); break;
+    case Action::Save:
+        if (auto saved = editor_->save(); !saved)
+            panel_.note(saved.error().message, true, simTimeS_);
+        else
+            panel_.note("saved the normal map to " + editor_->savePath(), false, simTimeS_);
+        break;
+    case Action::SaveAs:
+        if (auto saved = editor_->saveAs(command.path); !saved)
+            panel_.note(saved.error().message, true, simTimeS_);
+        else
+            panel_.note("saved the normal map to " + command.path, false, simTimeS_);
+        break;
+    case Action::LoadNormalMap: loadNormalMap(command.path); break;
+    case Action::LoadScene: loadScene(command.path); break;
+    case Action::LoadDropped:
+        if (command.path.ends_with(".png"))
+            loadNormalMap(command.path);
+        else if (command.path.ends_with(".json"))
+            loadScene(command.path);
+        else
+            report(command.path + ": drop a .png normal map or a .json scene", true);
+        break;
+    }
+}
+
+void App::loadNormalMap(const std::string& path) {
+    auto map = dimple::loadNormalMap(path, kMaxTextureSize);
+    if (!map) return report(map.error().message, true);
+    renderer_.normalMap().upload(*map);
+    resetEditor(path);
+    report("loaded the normal map " + path, false);
+}
+
+void App::loadScene(const std::string& path) {
+    SceneOptions options;
+    options.scenePath = path;
+    auto loaded = loadSession(options, kMaxTextureSize);
+    if (!loaded) return report(loaded.error().message, true);
+    session_ = std::move(loaded).value();
+    renderer_.normalMap().upload(session_.normalMap);
+    resetEditor(session_.normalMapPath);
+    camera_ = FlyCamera(initialCamera(session_.scene));
+    values_.reflections = session_.scene.ball.reflections;
+    values_.tint = session_.scene.ball.tint;
+    // Shots resting on the old scene's objects would point at the wrong ones.
+    gun_.setSettings(gun_.settings());
+    renderer_.invalidateCapture();
+    stored_.lastScene = path;
+    report("loaded the scene " + path, false);
+}
+
+// A new map starts a new history: the old steps hold texels of the old map.
+void App::resetEditor(const std::string& mapPath) {
+    editor_.emplace(renderer_, editSavePath(settings_.saveNormalMapPath, mapPath), values_.craterSize);
+    if (!mapPath.empty()) stored_.lastNormalMap = mapPath;
+    panel_.setPaths(stored_.lastNormalMap, stored_.lastScene);
+}
+
+void App::report(const std::string& text, bool error) {
+    if (error)
+        std::fprintf(stderr, "dimple: error: %s\n", text.c_str());
+    else
+        std::printf("%s\n", text.c_str());
+    panel_.note(text, error, simTimeS_);
+}
+
+void App::applyPanelValues() {
+    editor_->setCraterSize(values_.craterSize);
+    session_.scene.ball.tint = values_.tint;
+    const int cubeSize = values_.autoCubeSize ? 0 : values_.fixedCubeSize;
+    if (cubeSize != appliedCubeSize_) renderer_.setCubeSize(appliedCubeSize_ = cubeSize);
+    const ProjectileSettings& shots = gun_.settings();
+    if (shots.speed != values_.projectileSpeed || shots.gravity != values_.gravity) {
+        ProjectileSettings changed = shots;
+        changed.speed = values_.projectileSpeed;
+        changed.gravity = values_.gravity;
+        gun_.setSettings(changed);
+    }
+}
+
+void App::drawGui(const render::FrameStats& stats) {
+    gui_.beginFrame(!window_.cursorCaptured());
+    const std::vector<Command> commands =
+        panel_.draw(values_, {stats, editor_->undoSteps(), editor_->redoSteps(), editor_->savePath()}, simTimeS_);
+    gui_.endFrame();
+    applyPanelValues();
+    for (const Command& command : commands)
+        apply(command);
+}
+
+// Returns false when a screenshot failed.
+bool App::takeScreenshot(const render::RenderTarget& target, bool lastFrame) {
+    const bool onExit = lastFrame && !settings_.screenshotPath.empty();
+    if (!screenshotRequested_ && !onExit) return true;
+    screenshotRequested_ = false;
+    const std::string path = onExit ? settings_.screenshotPath : screenshotFileName();
+    auto saved = saveScreenshot(path, target);
+    if (!saved) {
+        report(saved.error().message, true);
+        return false;
+    }
+    std::printf("%s\n", path.c_str());
+    panel_.note("saved a screenshot to " + path, false, simTimeS_);
+    return true;
+}
+
+StoredSettings App::remembered() const {
+    StoredSettings s = stored_;
+    s.panelOpen = panel_.panelOpen;
+    s.craterSize = values_.craterSize;
+    s.windowSize = window_.size();
+    s.windowPos = window_.position();
+    return s;
+}
+
+StoredSettings readStoredSettings(const std::string& path) {
+    if (path.empty()) return {};
+    auto stored = readSettings(path);
+    if (stored) return *stored;
+    std::fprintf(stderr, "dimple: warning: %s; using the defaults\n", stored.error().message.c_str());
+    return {};
+}
+
+} // namespace
+
+int runWindowApp(Session session, const WindowSettings& settings) {
+    const std::string settingsPath = settingsFilePath();
+    const StoredSettings stored = readStoredSettings(settingsPath);
+    const glm::ivec2 size = settings.sizeGiven || !stored.windowSize ? settings.size : *stored.windowSize;
+    auto opened = Window::open(size, "dimple", true);
+    if (!opened) {
+        std::fprintf(stderr, "dimple: error: %s\n", opened.error().message.c_str());
+        return 2;
+    }
+    Window& window = **opened;
+    if (stored.windowPos) window.setPosition(*stored.windowPos);
+    gl::installDebugOutput();
+    // The cap paces frames itself; vsync would fight it.
+    window.setSwapInterval(0);
+
+    App app(window, std::move(session), settings, stored);
+    if (auto started = app.start(); !started) {
+        std::fprintf(stderr, "dimple: error: %s\n", started.error().message.c_str());
+        return 2;
+    }
+    const int status = app.run();
+    if (settingsPath.empty()) return status;
+    if (auto saved = writeSettings(settingsPath, app.remembered()); !saved)
+        std::fprintf(stderr, "dimple: warning: %s\n", saved.error().message.c_str());
     return status;
 }
 

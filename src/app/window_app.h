@@ -9,6 +9,9 @@ namespace dimple::app {
 
 struct WindowSettings {
     glm::ivec2 size{1280, 720};
+    // Given on the command line: these win over settings.json's.
+    bool sizeGiven = false;
+    bool craterSizeGiven = false;
     int fpsCap = 100; // 0: uncapped
     int frames = 0;   // 0: until closed
     std::string screenshotPath;
@@ -24,7 +27,8 @@ struct WindowSettings {
     std::vector<glm::vec3> shootAt;
 };
 
-// Returns the process exit status.
+// Returns the process exit status. Reads settings.json (see settings.h)
+// before opening and writes it on the way out.
 int runWindowApp(Session session, const WindowSettings& settings);
 
 } // namespace dimple::app

@@ -3,7 +3,9 @@
 #include "app/session.h"
 #include "gl/debug.h"
 #include "gl/egl_context.h"
+#include "render/crater_stamp.h"
 #include "render/renderer.h"
+#include "sim/picking.h"
 
 #include <epoxy/gl.h>
 #include <fmt/format.h>
@@ -12,6 +14,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <random>
 
 namespace dimple::cli {
 
@@ -40,6 +43,45 @@ double mean(const std::vector<double>& values) {
     return values.empty() ? 0.0 : sum / double(values.size());
 }
 
+// Spreads N craters evenly over the run, at directions drawn from a fixed
+// seed so runs compare, and times each frame's stamping apart from its render.
+class CraterRain {
+public:
+    CraterRain(render::Renderer& renderer, const Scene& scene, int craters, int frames)
+        : renderer_(renderer), stamp_(renderer.mirrorMesh()), bvh_(renderer.mirrorMesh()),
+          model_(render::Renderer::mirrorParams(scene).model), metresPerUnit_(scene.ball.radius), total_(craters),
+          frames_(frames) {}
+
+    // Milliseconds spent stamping this frame's share (0 when it has none).
+    double stampForFrame(int frame, bool measured) {
+        if (!measured || total_ == 0) return 0.0;
+        const int due = int((long long)(frame + 1) * total_ / frames_);
+        if (due <= stamped_) return 0.0;
+        glFinish();
+        const auto start = std::chrono::steady_clock::now();
+        for (; stamped_ < due; ++stamped_) {
+            const glm::vec3 d{normal_(rng_), normal_(rng_), normal_(rng_)};
+            if (const auto hit = pickFromCentre(bvh_, d, model_))
+                stamp_.press(renderer_.normalMap(), craterAt(*hit, 0.15f, 0.04f, metresPerUnit_));
+        }
+        glFinish();
+        return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    }
+    int stamped() const { return stamped_; }
+
+private:
+    render::Renderer& renderer_;
+    render::CraterStamp stamp_;
+    MeshBvh bvh_;
+    glm::mat4 model_;
+    float metresPerUnit_;
+    int total_, frames_;
+    int stamped_ = 0;
+    // A normal distribution per axis gives directions uniform on the sphere.
+    std::mt19937 rng_{12345};
+    std::normal_distribution<float> normal_;
+};
+
 } // namespace
 
 int runBench(const BenchCommand& command) {
@@ -52,14 +94,17 @@ int runBench(const BenchCommand& command) {
         if (auto ok = checkCubeSize(command.cubeSize, limits); !ok) return fail(ok.error());
     auto session = loadSession(command.scene, limits.maxTextureSize);
     if (!session) return fail(session.error());
-    if (command.normalMapWidth > 0) session->normalMap = flatNormalMap(command.normalMapWidth, std::max(command.normalMapWidth / 2, 2));
+    // The sphere's UV layout is 2:1.
+    if (command.normalMapWidth > 0)
+        session->normalMap = flatNormalMap(command.normalMapWidth, std::max(command.normalMapWidth / 2, 2));
 
     render::Renderer renderer({command.cubeSize}, session->normalMap);
     render::OffscreenTarget target(command.scene.size.x, command.scene.size.y);
     const render::CameraPose camera = initialCamera(session->scene);
+    CraterRain rain(renderer, session->scene, command.craters, command.frames);
 
     renderer.setTiming(render::Timing::Finish);
-    std::vector<double> frameMs, captureMs, mainMs, mirrorMs;
+    std::vector<double> frameMs, captureMs, mainMs, mirrorMs, craterMs;
     std::vector<double> faces, drawCalls;
     for (int i = -kWarmupFrames; i < command.frames; ++i) {
         const double t = std::max(i, 0) * kFrameStepS;
@@ -69,6 +114,7 @@ int runBench(const BenchCommand& command) {
         // frame once. Passes are fenced by glFinish to time them apart; the
         // frame time includes those fences, which on llvmpipe cost little
         // because its passes run to completion anyway.
+        const double stampMs = rain.stampForFrame(std::max(i, 0), i >= 0);
         glFinish();
         const auto start = std::chrono::steady_clock::now();
         renderer.render(frame, target.target());
@@ -76,7 +122,8 @@ int runBench(const BenchCommand& command) {
         const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
         if (i < 0) continue;
         const render::FrameStats& s = renderer.lastStats();
-        frameMs.push_back(ms);
+        frameMs.push_back(ms + stampMs);
+        if (stampMs > 0.0) craterMs.push_back(stampMs);
         captureMs.push_back(s.ms.capture);
         mainMs.push_back(s.ms.main);
         mirrorMs.push_back(s.ms.mirror);
@@ -93,6 +140,11 @@ int runBench(const BenchCommand& command) {
     out["capture_ms"] = percentile(captureMs, 0.5);
     out["main_ms"] = percentile(mainMs, 0.5);
     out["mirror_ms"] = percentile(mirrorMs, 0.5);
+    if (command.craters > 0) {
+        out["crater_ms"] = percentile(craterMs, 0.5);
+        out["craters"] = rain.stamped();
+        out["normal_map_size"] = fmt::format("{}x{}", renderer.normalMap().width(), renderer.normalMap().height());
+    }
     out["capture_faces_per_frame"] = mean(faces);
     out["draw_calls_per_frame"] = mean(drawCalls);
     out["cube_size"] = renderer.cubeSize();

@@ -201,6 +201,8 @@ Result<Command> parseCommandLine(const std::vector<std::string>& args) {
     }
     if (renderCmd->parsed()) return Command{render};
     if (benchCmd->parsed()) return Command{bench};
+    window.sizeGiven = app.count("--size") > 0;
+    window.craterSizeGiven = app.count("--crater-radius") + app.count("--crater-depth") > 0;
     return Command{window};
 }
 

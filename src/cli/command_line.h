@@ -34,6 +34,9 @@ struct WindowCommand {
     int frames = 0;   // 0: until closed
     std::string screenshotPath;
     int cubeSize = 0; // 0: auto
+    // Given on the command line, so they win over the window's stored settings.
+    bool sizeGiven = false;
+    bool craterSizeGiven = false;
 };
 
 struct RenderCommand {

@@ -35,6 +35,8 @@ int runWindow(const WindowCommand& command) {
     if (!session) return fail(session.error());
     app::WindowSettings settings;
     settings.size = command.scene.size;
+    settings.sizeGiven = command.sizeGiven;
+    settings.craterSizeGiven = command.craterSizeGiven;
     settings.fpsCap = command.fpsCap;
     settings.frames = command.frames;
     settings.screenshotPath = command.screenshotPath;

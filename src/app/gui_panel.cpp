@@ -1,0 +1,181 @@
+#include "app/gui_panel.h"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <cstdio>
+
+namespace dimple::app {
+
+namespace {
+
+constexpr double kNoteS = 4.0;
+const ImVec4 kErrorColour{1.0f, 0.45f, 0.4f, 1.0f};
+
+const char* const kHelp[][2] = {
+    {"Mouse", "look around (while the cursor is captured)"},
+    {"W A S D", "move forward, left, back, right"},
+    {"Q / E", "move down / up"},
+    {"Shift", "move faster"},
+    {"Left button", "shoot a projectile that dents the mirror"},
+    {"Right button, Alt", "capture / free the cursor (free it to use the panel)"},
+    {"Space", "press a crater where the crosshair meets the mirror"},
+    {"+ / -", "grow / shrink the next crater"},
+    {"Ctrl+Z", "undo a crater"},
+    {"Ctrl+Shift+Z", "redo"},
+    {"R", "reset the mirror to the map as loaded"},
+    {"Ctrl+S", "save the normal map"},
+    {"N", "show the mirror's normals"},
+    {"C", "centre / corrected reflections"},
+    {"Tab", "show / hide the panel"},
+    {"F1", "show / hide this help"},
+    {"F12", "save a screenshot in the current directory"},
+    {"Drop a .png", "load it as the normal map"},
+    {"Drop a .json", "load it as the scene"},
+    {"Escape", "quit (settings are remembered)"},
+};
+
+void copyInto(std::array<char, 1024>& field, const std::string& text) {
+    const std::size_t n = std::min(text.size(), field.size() - 1);
+    std::copy_n(text.begin(), n, field.begin());
+    field[n] = '\0';
+}
+
+} // namespace
+
+void GuiPanel::recordFrameTime(float ms) {
+    frameMs_[std::size_t(graphHead_)] = ms;
+    graphHead_ = (graphHead_ + 1) % kGraphFrames;
+}
+
+void GuiPanel::note(std::string text, bool error, double nowS) {
+    if (error) lastError_ = text;
+    note_ = std::move(text);
+    noteIsError_ = error;
+    noteUntilS_ = nowS + kNoteS;
+}
+
+void GuiPanel::setPaths(const std::string& normalMap, const std::string& scene) {
+    copyInto(normalMapPath_, normalMap);
+    copyInto(scenePath_, scene);
+}
+
+std::vector<Command> GuiPanel::draw(PanelValues& values, const PanelReadout& readout, double nowS) {
+    std::vector<Command> out;
+    if (helpOpen) drawHelp();
+    drawNote(nowS);
+    if (!panelOpen) return out;
+    ImGui::SetNextWindowPos({10, 10}, ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize({340, 0}, ImGuiCond_FirstUseEver);
+    if (ImGui::Begin("dimple", &panelOpen)) {
+        ImGui::TextDisabled("Tab hides this, F1 lists the keys");
+        drawStats(readout);
+        drawView(values, readout.stats);
+        drawEdits(values, readout, out);
+        drawFiles(out);
+        if (!lastError_.empty()) ImGui::TextColored(kErrorColour, "%s", lastError_.c_str());
+    }
+    ImGui::End();
+    return out;
+}
+
+void GuiPanel::drawStats(const PanelReadout& r) {
+    const float ms = frameMs_[std::size_t((graphHead_ + kGraphFrames - 1) % kGraphFrames)];
+    ImGui::Text("%.0f FPS  (%.2f ms)", ms > 0.0f ? 1000.0f / ms : 0.0f, ms);
+    ImGui::PlotLines("##frame", frameMs_.data(), kGraphFrames, graphHead_, "frame ms", 0.0f, FLT_MAX, {0, 50});
+    const render::PassTimes& t = r.stats.ms;
+    ImGui::Text("capture %.2f  main %.2f  mirror %.2f", t.capture, t.main, t.mirror);
+    ImGui::Text("crater %.2f  present %.2f ms", t.crater, t.present);
+    ImGui::Text("%d draw calls, %d cube faces captured", r.stats.drawCalls, r.stats.captureFaces);
+}
+
+void GuiPanel::drawView(PanelValues& v, const render::FrameStats& stats) {
+    if (!ImGui::CollapsingHeader("Mirror", ImGuiTreeNodeFlags_DefaultOpen)) return;
+    int mode = v.reflections == ReflectionMode::Centre ? 0 : 1;
+    ImGui::RadioButton("centre", &mode, 0);
+    ImGui::SameLine();
+    ImGui::RadioButton("corrected reflections (C)", &mode, 1);
+    v.reflections = mode == 0 ? ReflectionMode::Centre : ReflectionMode::Corrected;
+    bool normals = v.mirrorView == render::MirrorView::Normals;
+    ImGui::Checkbox("normals view (N)", &normals);
+    v.mirrorView = normals ? render::MirrorView::Normals : render::MirrorView::Shaded;
+    ImGui::SliderFloat("tint", &v.tint, 0.0f, 4.0f);
+    ImGui::Checkbox("auto cube size", &v.autoCubeSize);
+    ImGui::SameLine();
+    ImGui::Text("now %d", stats.cubeSize);
+    if (!v.autoCubeSize) ImGui::SliderInt("cube size", &v.fixedCubeSize, 16, 2048);
+}
+
+void GuiPanel::drawEdits(PanelValues& v, const PanelReadout& r, std::vector<Command>& out) {
+    if (!ImGui::CollapsingHeader("Craters", ImGuiTreeNodeFlags_DefaultOpen)) return;
+    ImGui::SliderFloat("radius m (+/-)", &v.craterSize.radiusM, 0.01f, 1.0f);
+    ImGui::SliderFloat("depth m", &v.craterSize.depthM, 0.001f, 0.3f);
+    if (ImGui::Button("crater (Space)")) out.push_back({Action::Crater});
+    ImGui::SameLine();
+    if (ImGui::Button("undo")) out.push_back({Action::Undo});
+    ImGui::SameLine();
+    if (ImGui::Button("redo")) out.push_back({Action::Redo});
+    ImGui::SameLine();
+    if (ImGui::Button("reset (R)")) out.push_back({Action::Reset});
+    ImGui::TextDisabled("%zu to undo, %zu to redo", r.undoSteps, r.redoSteps);
+    if (ImGui::Button("save (Ctrl+S)")) out.push_back({Action::Save});
+    ImGui::SameLine();
+    ImGui::TextDisabled("%s", r.savePath.c_str());
+    ImGui::InputText("##saveas", saveAsPath_.data(), saveAsPath_.size());
+    ImGui::SameLine();
+    if (ImGui::Button("save as") && saveAsPath_[0]) out.push_back({Action::SaveAs, saveAsPath_.data()});
+    if (!ImGui::CollapsingHeader("Projectiles")) return;
+    ImGui::SliderFloat("speed m/s", &v.projectileSpeed, 1.0f, 100.0f);
+    ImGui::SliderFloat("gravity m/s2", &v.gravity, 0.0f, 30.0f);
+}
+
+void GuiPanel::drawFiles(std::vector<Command>& out) {
+    if (!ImGui::CollapsingHeader("Files", ImGuiTreeNodeFlags_DefaultOpen)) return;
+    ImGui::TextDisabled("or drop a .png or .json on the window");
+    ImGui::InputText("##map", normalMapPath_.data(), normalMapPath_.size());
+    ImGui::SameLine();
+    if (ImGui::Button("load normal map") && normalMapPath_[0])
+        out.push_back({Action::LoadNormalMap, normalMapPath_.data()});
+    ImGui::InputText("##scene", scenePath_.data(), scenePath_.size());
+    ImGui::SameLine();
+    if (ImGui::Button("load scene") && scenePath_[0]) out.push_back({Action::LoadScene, scenePath_.data()});
+}
+
+void GuiPanel::drawNote(double nowS) const {
+    if (nowS > noteUntilS_) return;
+    const ImVec2 size = ImGui::GetIO().DisplaySize;
+    ImGui::SetNextWindowPos({size.x * 0.5f, size.y - 20.0f}, ImGuiCond_Always, {0.5f, 1.0f});
+    ImGui::SetNextWindowBgAlpha(0.6f);
+    const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
+                                   ImGuiWindowFlags_NoInputs | ImGuiWindowFlags_NoFocusOnAppearing |
+                                   ImGuiWindowFlags_NoSavedSettings;
+    if (ImGui::Begin("##note", nullptr, flags)) {
+        if (noteIsError_)
+            ImGui::TextColored(kErrorColour, "%s", note_.c_str());
+        else
+            ImGui::TextUnformatted(note_.c_str());
+    }
+    ImGui::End();
+}
+
+void drawHelp() {
+    const ImVec2 size = ImGui::GetIO().DisplaySize;
+    ImGui::SetNextWindowPos({size.x * 0.5f, size.y * 0.5f}, ImGuiCond_Always, {0.5f, 0.5f});
+    ImGui::SetNextWindowBgAlpha(0.85f);
+    const ImGuiWindowFlags flags = ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoCollapse |
+                                   ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing;
+    if (ImGui::Begin("Keys and mouse (F1 hides)", nullptr, flags) &&
+        ImGui::BeginTable("keys", 2, ImGuiTableFlags_RowBg)) {
+        for (const auto& row : kHelp) {
+            ImGui::TableNextRow();
+            ImGui::TableNextColumn();
+            ImGui::TextUnformatted(row[0]);
+            ImGui::TableNextColumn();
+            ImGui::TextUnformatted(row[1]);
+        }
+        ImGui::EndTable();
+    }
+    ImGui::End();
+}
+
+} // namespace dimple::app

@@ -1,0 +1,75 @@
+#pragma once
+// What ImGui shows: the panel (Tab), the help overlay (F1) and short notes
+// such as "saved a screenshot". Drawing only reads and edits the values it
+// is given; buttons come back as commands, like keys.
+
+#include "app/commands.h"
+#include "app/surface_editor.h"
+#include "render/frame.h"
+#include "sim/projectiles.h"
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace dimple::app {
+
+// The knobs the panel turns; the window applies what changed.
+struct PanelValues {
+    render::MirrorView mirrorView = render::MirrorView::Shaded;
+    ReflectionMode reflections = ReflectionMode::Corrected;
+    float tint = 1.0f;
+    bool autoCubeSize = true;
+    int fixedCubeSize = 256;
+    CraterSize craterSize;
+    float projectileSpeed = 20.0f;
+    float gravity = 9.81f;
+};
+
+// What the panel shows but does not change.
+struct PanelReadout {
+    const render::FrameStats& stats;
+    std::size_t undoSteps, redoSteps;
+    const std::string& savePath;
+};
+
+class GuiPanel {
+  public:
+    bool panelOpen = false;
+    bool helpOpen = false;
+
+    // Milliseconds the last frame took, for the graph.
+    void recordFrameTime(float ms);
+    // Shown on screen for a few seconds (and printed by the caller).
+    void note(std::string text, bool error, double nowS);
+    // Remembered in the path fields, for the next load.
+    void setPaths(const std::string& normalMap, const std::string& scene);
+    std::string normalMapPath() const { return normalMapPath_.data(); }
+    std::string scenePath() const { return scenePath_.data(); }
+
+    // Between Gui::beginFrame and endFrame.
+    std::vector<Command> draw(PanelValues& values, const PanelReadout& readout, double nowS);
+
+  private:
+    void drawStats(const PanelReadout& readout);
+    void drawView(PanelValues& values, const render::FrameStats& stats);
+    void drawEdits(PanelValues& values, const PanelReadout& readout, std::vector<Command>& out);
+    void drawFiles(std::vector<Command>& out);
+    void drawNote(double nowS) const;
+
+    static constexpr int kGraphFrames = 120;
+    std::array<float, kGraphFrames> frameMs_{};
+    int graphHead_ = 0;
+    std::string note_;
+    bool noteIsError_ = false;
+    double noteUntilS_ = -1.0;
+    std::string lastError_;
+    std::array<char, 1024> normalMapPath_{};
+    std::array<char, 1024> scenePath_{};
+    std::array<char, 1024> saveAsPath_{};
+};
+
+// The overlay F1 shows: every key and mouse action.
+void drawHelp();
+
+} // namespace dimple::app

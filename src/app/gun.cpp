@@ -1,0 +1,35 @@
+#include "app/gun.h"
+
+namespace dimple::app {
+
+namespace {
+
+void pressShotCrater(SurfaceEditor& editor, CraterSize size, const Impact& impact) {
+    CraterLaw law;
+    law.radius = size.radiusM;
+    law.depth = size.depthM;
+    editor.press(craterFromImpact(impact, law));
+}
+
+} // namespace
+
+Gun::Gun(const ProjectileSettings& settings, const std::vector<glm::vec3>& shootAt, const Mesh& mirror,
+         const render::CameraPose& start)
+    : projectiles_(settings), bvh_(mirror) {
+    for (glm::vec3 at : shootAt)
+        projectiles_.fire({start.position, at - start.position}, 0.0);
+}
+
+std::span<const Object> Gun::update(bool held, const render::CameraPose& camera, const Scene& scene, double timeS,
+                                    SurfaceEditor& editor) {
+    if (trigger_.fires(held, timeS)) projectiles_.fire({camera.position, camera.forward}, timeS);
+    impacts_.clear();
+    projectiles_.advanceTo(timeS, scene, {bvh_, render::Renderer::mirrorParams(scene).model}, impacts_);
+    for (const Impact& impact : impacts_)
+        pressShotCrater(editor, editor.craterSize(), impact);
+    drawn_.clear();
+    projectiles_.appendObjects(scene, timeS, drawn_);
+    return drawn_;
+}
+
+} // namespace dimple::app

@@ -1,0 +1,88 @@
+#include "app/settings.h"
+
+#include "core/atomic_file.h"
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace dimple::app {
+
+namespace {
+
+using nlohmann::json;
+
+// A settings file is a few hundred bytes; a large one is not ours.
+constexpr std::uintmax_t kMaxSettingsBytes = 1 << 16;
+
+json pair(glm::ivec2 v) {
+    return json::array({v.x, v.y});
+}
+
+std::optional<glm::ivec2> pairOf(const json& j, const char* key) {
+    if (!j.contains(key)) return std::nullopt;
+    const json& v = j.at(key);
+    return glm::ivec2(v.at(0).get<int>(), v.at(1).get<int>());
+}
+
+StoredSettings fromJson(const json& j) {
+    StoredSettings s;
+    s.panelOpen = j.value("panel_open", s.panelOpen);
+    s.craterSize.radiusM = j.value("crater_radius", s.craterSize.radiusM);
+    s.craterSize.depthM = j.value("crater_depth", s.craterSize.depthM);
+    if (!(s.craterSize.radiusM > 0.0f && s.craterSize.depthM > 0.0f))
+        throw std::invalid_argument("crater_radius and crater_depth must be positive");
+    s.windowSize = pairOf(j, "window_size");
+    if (s.windowSize && (s.windowSize->x <= 0 || s.windowSize->y <= 0))
+        throw std::invalid_argument("window_size must be positive");
+    s.windowPos = pairOf(j, "window_pos");
+    s.lastNormalMap = j.value("last_normal_map", s.lastNormalMap);
+    s.lastScene = j.value("last_scene", s.lastScene);
+    return s;
+}
+
+} // namespace
+
+std::string settingsFilePath() {
+    const char* config = std::getenv("XDG_CONFIG_HOME");
+    if (config && *config) return std::string(config) + "/dimple/settings.json";
+    const char* home = std::getenv("HOME");
+    if (home && *home) return std::string(home) + "/.config/dimple/settings.json";
+    return {};
+}
+
+Result<StoredSettings> readSettings(const std::string& path) {
+    std::error_code ec;
+    if (!std::filesystem::exists(path, ec)) return StoredSettings{};
+    if (std::filesystem::file_size(path, ec) > kMaxSettingsBytes || ec)
+        return Error{fmt::format("{}: not a settings file (too large or unreadable)", path)};
+    std::ifstream in(path, std::ios::binary);
+    std::stringstream text;
+    text << in.rdbuf();
+    try {
+        return fromJson(json::parse(text.str()));
+    } catch (const std::exception& e) {
+        return Error{fmt::format("{}: {}", path, e.what())};
+    }
+}
+
+Status writeSettings(const std::string& path, const StoredSettings& s) {
+    json j = {{"panel_open", s.panelOpen},
+              {"crater_radius", s.craterSize.radiusM},
+              {"crater_depth", s.craterSize.depthM},
+              {"last_normal_map", s.lastNormalMap},
+              {"last_scene", s.lastScene}};
+    if (s.windowSize) j["window_size"] = pair(*s.windowSize);
+    if (s.windowPos) j["window_pos"] = pair(*s.windowPos);
+    std::error_code ec;
+    std::filesystem::create_directories(std::filesystem::path(path).parent_path(), ec);
+    if (ec) return Error{fmt::format("{}: cannot save: {}", path, ec.message())};
+    const std::string text = j.dump(2) + "\n";
+    return writeFileAtomic(path, {reinterpret_cast<const std::uint8_t*>(text.data()), text.size()});
+}
+
+} // namespace dimple::app

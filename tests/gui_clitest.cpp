@@ -1,0 +1,170 @@
+// The window as a person meets it, on a virtual X server: Tab and F1 put the
+// panel and the help on screen, settings survive a restart, a corrupt
+// settings file is shrugged off, and dropped files load. Keys and drops come
+// from DIMPLE_TEST_EVENTS (src/app/test_events.h), which joins them to the
+// input of the frames it names.
+
+#include "cli/cli_fixture.h"
+#include "support/temp_dir.h"
+
+#include <nlohmann/json.hpp>
+
+#include <fstream>
+#include <sstream>
+
+namespace dimple::test {
+namespace {
+
+class Gui : public ::testing::Test {
+  protected:
+    void SetUp() override {
+        if (!onPath("xvfb-run")) GTEST_SKIP() << "xvfb-run is not installed (scripts/deps.txt lists xvfb)";
+    }
+
+    // Settings live in dir/config, never in the developer's own home.
+    ProcessResult run(const std::vector<std::string>& args, const std::string& events = {}) {
+        std::vector<std::string> argv = {"env",
+                                         "XDG_CONFIG_HOME=" + dir.file("config"),
+                                         "DIMPLE_TEST_EVENTS=" + events,
+                                         "xvfb-run",
+                                         "-a",
+                                         "-s",
+                                         "-screen 0 1280x800x24",
+                                         DIMPLE_BIN,
+                                         "--frames",
+                                         "6",
+                                         "--screenshot",
+                                         shot};
+        argv.insert(argv.end(), args.begin(), args.end());
+        return runProcess(argv, {dir.path(), kDisplayVariables});
+    }
+
+    std::string settingsPath() const { return dir.file("config/dimple/settings.json"); }
+    nlohmann::json storedSettings() const {
+        std::ifstream in(settingsPath());
+        std::stringstream text;
+        text << in.rdbuf();
+        return nlohmann::json::parse(text.str(), nullptr, false);
+    }
+
+    TempDir dir;
+    const std::string shot = dir.file("shot.png");
+};
+
+// ImGui's dark windows over the light sky: the share of a box's pixels that
+// are dark (every channel under 70; the sky's darkest is well above).
+double darkShare(const RgbImage& image, int x0, int y0, int x1, int y1) {
+    int dark = 0;
+    for (int y = y0; y < y1; ++y)
+        for (int x = x0; x < x1; ++x)
+            dark += glm::all(glm::lessThan(glm::ivec3(image.at(x, y)), glm::ivec3(70)));
+    return double(dark) / double((x1 - x0) * (y1 - y0));
+}
+
+// The panel opens at the top left; the help is centred. Both boxes are sky
+// in the default view.
+double panelShare(const RgbImage& image) {
+    return darkShare(image, 20, 30, 300, 100);
+}
+double helpShare(const RgbImage& image) {
+    return darkShare(image, 360, 30, 560, 100);
+}
+
+TEST_F(Gui, TabShowsThePanelAndF1TheHelp) {
+    const std::vector<std::string> size = {"--size", "640x360"};
+    ASSERT_EQ(run(size).status, 0);
+    const RgbImage plain = readRgbPng(shot);
+    ASSERT_EQ(run(size, "Tab@2").status, 0);
+    const RgbImage panel = readRgbPng(shot);
+    std::filesystem::remove_all(dir.file("config")); // the panel would open again
+    ASSERT_EQ(run(size, "F1@2").status, 0);
+    const RgbImage help = readRgbPng(shot);
+    ASSERT_EQ(plain.width, 640);
+    // Mostly window background, less the text drawn on it.
+    EXPECT_LT(panelShare(plain), 0.05);
+    EXPECT_LT(helpShare(plain), 0.05);
+    EXPECT_GT(panelShare(panel), 0.5);
+    EXPECT_LT(helpShare(panel), 0.05);
+    EXPECT_GT(helpShare(help), 0.5);
+}
+
+TEST_F(Gui, SettingsWrittenOnExitAreReadOnTheNextStartAndFlagsWin) {
+    ASSERT_EQ(run({"--size", "400x300"}, "Tab@1,Plus@2").status, 0);
+    nlohmann::json stored = storedSettings();
+    ASSERT_TRUE(stored.is_object()) << "no settings.json written";
+    EXPECT_EQ(stored["panel_open"], true);
+    EXPECT_EQ(stored["window_size"], nlohmann::json::array({400, 300}));
+    // One '+' grows the default 0.15 m crater by 1.25.
+    EXPECT_NEAR(stored["crater_radius"].get<double>(), 0.1875, 1e-4);
+
+    const ProcessResult again = run({});
+    ASSERT_EQ(again.status, 0) << again.err;
+    const RgbImage restored = readRgbPng(shot);
+    EXPECT_EQ(restored.width, 400);
+    EXPECT_EQ(restored.height, 300);
+    EXPECT_GT(panelShare(restored), 0.5) << "the panel is open again";
+    EXPECT_NEAR(storedSettings()["crater_radius"].get<double>(), 0.1875, 1e-4);
+
+    ASSERT_EQ(run({"--size", "320x200", "--crater-radius", "0.3"}).status, 0);
+    EXPECT_EQ(readRgbPng(shot).width, 320);
+    EXPECT_NEAR(storedSettings()["crater_radius"].get<double>(), 0.3, 1e-4);
+}
+
+TEST_F(Gui, ACorruptSettingsFileIsIgnoredWithAWarning) {
+    std::filesystem::create_directories(dir.file("config/dimple"));
+    std::ofstream(settingsPath()) << "{ \"panel_open\": tru";
+    const ProcessResult r = run({"--size", "640x360"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    const std::vector<std::string> lines = r.errLines();
+    ASSERT_EQ(lines.size(), 1u) << r.err;
+    EXPECT_TRUE(lines[0].starts_with("dimple: warning: " + settingsPath())) << lines[0];
+    EXPECT_LT(panelShare(readRgbPng(shot)), 0.05) << "the defaults: no panel";
+    EXPECT_TRUE(storedSettings().is_object()) << "replaced by good settings on exit";
+}
+
+TEST_F(Gui, ADroppedSceneLoadsAndABadDropChangesNothing) {
+    std::ofstream(dir.file("red.json")) << R"({"sky": {"top": [1, 0, 0], "bottom": [1, 0, 0]}})";
+    std::ofstream(dir.file("broken.png")) << "not a png";
+    const ProcessResult bad = run({"--size", "320x200"}, "drop=" + dir.file("broken.png") + "@2");
+    ASSERT_EQ(bad.status, 0) << bad.err;
+    EXPECT_NE(bad.err.find("dimple: error: " + dir.file("broken.png")), std::string::npos) << bad.err;
+    const glm::ivec3 sky(readRgbPng(shot).at(0, 0));
+    EXPECT_GT(sky.b, 100) << "still the demo's blue sky";
+
+    const ProcessResult good = run({"--size", "320x200"}, "drop=" + dir.file("red.json") + "@2");
+    ASSERT_EQ(good.status, 0) << good.err;
+    EXPECT_NE(good.out.find("loaded the scene " + dir.file("red.json")), std::string::npos) << good.out;
+    const glm::ivec3 red(readRgbPng(shot).at(0, 0));
+    // sRGB of linear 1,0,0.
+    EXPECT_GT(red.r, 240);
+    EXPECT_LT(red.b, 15);
+    EXPECT_EQ(storedSettings()["last_scene"], dir.file("red.json"));
+}
+
+TEST_F(Gui, ADroppedNormalMapLoads) {
+    const std::string map = dir.file("dented.png");
+    const std::vector<std::string> crater = {"--crater", "0,0,1", "--crater-radius", "0.4", "--size", "320x200"};
+    std::vector<std::string> render = {"render", "--out", dir.file("still.png"), "--save-normal-map", map};
+    render.insert(render.end(), crater.begin(), crater.end());
+    ASSERT_EQ(runDimple(render).status, 0);
+    const ProcessResult r = run({"--size", "320x200"}, "drop=" + map + "@2");
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.out.find("loaded the normal map " + map), std::string::npos) << r.out;
+    // The dent shows where the headless render put it: the ball's middle
+    // agrees within a few levels (real time moves the orbiting objects).
+    const RgbImage a = readRgbPng(shot), b = readRgbPng(dir.file("still.png"));
+    int agree = 0, compared = 0;
+    for (int y = 90; y < 110; ++y) {
+        for (int x = 150; x < 170; ++x) {
+            if ((x >= 157 && x < 163) || (y >= 97 && y < 103)) continue; // the crosshair
+            ++compared;
+            agree +=
+                glm::all(glm::lessThanEqual(glm::abs(glm::ivec3(a.at(x, y)) - glm::ivec3(b.at(x, y))), glm::ivec3(8)));
+        }
+    }
+    EXPECT_GT(agree, compared * 9 / 10);
+    EXPECT_EQ(storedSettings()["last_normal_map"], map);
+}
+
+} // namespace
+} // namespace dimple::test
