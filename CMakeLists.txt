@@ -46,13 +46,15 @@ target_link_libraries(dimple_gl PUBLIC dimple_core PkgConfig::EPOXY PkgConfig::E
 
 # Dear ImGui: Debian ships the core as libimgui and its platform backends only
 # as example sources, so the GLFW and OpenGL3 ones are compiled here. The
-# OpenGL3 backend loads GL itself (its bundled imgl3w), independent of epoxy.
+# OpenGL3 backend gets its GL through epoxy, like the rest of dimple: its own
+# bundled loader (imgl3w) indexes past an array, which UBSan rightly stops.
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 set(IMGUI_BACKENDS /usr/share/doc/libimgui-dev/examples/backends)
 add_library(imgui_backends STATIC ${IMGUI_BACKENDS}/imgui_impl_glfw.cpp ${IMGUI_BACKENDS}/imgui_impl_opengl3.cpp)
 target_include_directories(imgui_backends SYSTEM PUBLIC ${IMGUI_INCLUDEDIR} ${IMGUI_INCLUDEDIR}/backends)
-target_compile_options(imgui_backends PRIVATE -w) # third-party code
-target_link_libraries(imgui_backends PUBLIC PkgConfig::IMGUI glfw ${CMAKE_DL_LIBS})
+target_compile_options(imgui_backends PRIVATE -w -include epoxy/gl.h) # third-party code
+target_compile_definitions(imgui_backends PRIVATE IMGUI_IMPL_OPENGL_LOADER_CUSTOM)
+target_link_libraries(imgui_backends PUBLIC PkgConfig::IMGUI PkgConfig::EPOXY glfw)
 
 file(GLOB APP_SOURCES CONFIGURE_DEPENDS src/app/*.cpp)
 add_library(dimple_app STATIC ${APP_SOURCES})

@@ -28,6 +28,7 @@
 #define TEX_ENVIRONMENT 0 // cube map captured around the mirror: rgb linear, a distance
 #define TEX_NORMAL_MAP 1  // tangent-space normals (rgb) and height (a)
 #define TEX_SOURCE 2      // whatever a full-screen pass reads
+#define TEX_DISTANCE 3    // the capture's distance alone, R16F (CubeCapture::distanceTexture)
 
 // Sky pixels in the environment's alpha: farther than anything in a scene,
 // and still finite in half floats (max 65504).

@@ -9,6 +9,7 @@ flat in vec4 v_checker;
 flat in float v_unlit;
 
 layout(location = 0) out vec4 o_color; // rgb linear, a distance from the eye
+layout(location = 1) out float o_distance; // the same, for the capture's distance cube; no-op elsewhere
 
 void main() {
     vec3 albedo = v_color.rgb;
@@ -28,5 +29,6 @@ void main() {
         float diffuse = max(dot(n, u_scene.toLight.xyz), 0.0);
         color = albedo * (u_scene.lightColor.w + u_scene.lightColor.rgb * diffuse);
     }
-    o_color = vec4(color, distance(v_world, u_view.eye.xyz));
+    o_distance = distance(v_world, u_view.eye.xyz);
+    o_color = vec4(color, o_distance);
 }

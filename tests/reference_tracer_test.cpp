@@ -2,6 +2,7 @@
 // here against glm's own camera matrices and hand-worked expectations.
 
 #include "support/image_compare.h"
+#include "support/scene_builders.h"
 #include "support/reference_tracer.h"
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -31,16 +32,6 @@ Scene emptyScene(glm::vec3 cameraPos, glm::vec3 target) {
     scene.sky = {kSkyColor, kSkyColor};
     scene.ball.center = {0.0f, -100.0f, 0.0f};
     return scene;
-}
-
-Object unlitBox(glm::vec3 center, glm::vec3 size, glm::vec3 color) {
-    Object o;
-    o.shape = Shape::Box;
-    o.center = center;
-    o.size = size;
-    o.color = color;
-    o.unlit = true;
-    return o;
 }
 
 // Independent of the tracer: glm's matrices, then the viewport with y = 0 at the top.

@@ -3,6 +3,7 @@
 // faces the right way round, and motion.
 
 #include "core/view_math.h"
+#include "support/scene_builders.h"
 #include "gl/gl_fixture.h"
 #include "support/reference_tracer.h"
 
@@ -18,16 +19,6 @@ Scene emptyScene(glm::vec3 skyColor = {0.5f, 0.5f, 0.5f}) {
     scene.sky.top = scene.sky.bottom = skyColor;
     scene.objects.clear();
     return scene;
-}
-
-Object unlitBox(glm::vec3 center, glm::vec3 size, glm::vec3 color) {
-    Object o;
-    o.shape = Shape::Box;
-    o.center = center;
-    o.size = size;
-    o.color = color;
-    o.unlit = true;
-    return o;
 }
 
 glm::ivec2 project(const Scene& scene, glm::vec3 p, glm::ivec2 size) {

@@ -11,7 +11,8 @@ namespace dimple::render {
 
 CubeCapture::CubeCapture(int size)
     : size_(size), color_(gl::Texture::create(GL_TEXTURE_CUBE_MAP, "environment cube")),
-      depth_(gl::Texture::create(GL_TEXTURE_CUBE_MAP, "environment depth")) {
+      depth_(gl::Texture::create(GL_TEXTURE_CUBE_MAP, "environment depth")),
+      distance_(gl::Texture::create(GL_TEXTURE_CUBE_MAP, "environment distance")) {
     // One level: a perfect mirror samples level 0 only, and mip generation
     // of a 512 cube costs as much as rendering it on llvmpipe.
     glTextureStorage2D(color_.id(), 1, GL_RGBA16F, size, size);
@@ -20,11 +21,20 @@ CubeCapture::CubeCapture(int size)
     glTextureParameteri(color_.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     glTextureParameteri(color_.id(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
     glTextureParameteri(color_.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    // Half floats hold SKY_DISTANCE and 1 part in 2048, finer than the
+    // search's tolerances. Nearest: a filtered distance blends a near
+    // silhouette with the sky behind it into surfaces that are not there.
+    glTextureStorage2D(distance_.id(), 1, GL_R16F, size, size);
+    glTextureParameteri(distance_.id(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTextureParameteri(distance_.id(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    static constexpr GLenum kDrawBuffers[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
     for (int face = 0; face < 6; ++face) {
         gl::Framebuffer& fb = faces_[std::size_t(face)];
         fb = gl::Framebuffer::create(fmt::format("environment face {}", face));
         glNamedFramebufferTextureLayer(fb.id(), GL_COLOR_ATTACHMENT0, color_.id(), 0, face);
+        glNamedFramebufferTextureLayer(fb.id(), GL_COLOR_ATTACHMENT1, distance_.id(), 0, face);
         glNamedFramebufferTextureLayer(fb.id(), GL_DEPTH_ATTACHMENT, depth_.id(), 0, face);
+        glNamedFramebufferDrawBuffers(fb.id(), 2, kDrawBuffers);
         if (glCheckNamedFramebufferStatus(fb.id(), GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
             throw std::runtime_error("environment cube framebuffer is incomplete");
     }
@@ -48,6 +58,7 @@ void CubeCapture::draw(glm::vec3 center, float mirrorRadius, int faceMask, Scene
         const GLuint fb = faces_[std::size_t(face)].id();
         glBindFramebuffer(GL_FRAMEBUFFER, fb);
         glClearNamedFramebufferfv(fb, GL_COLOR, 0, clearColor);
+        glClearNamedFramebufferfv(fb, GL_COLOR, 1, &clearColor[3]);
         glClearNamedFramebufferfv(fb, GL_DEPTH, 0, &kFarDepth);
         scene.draw(view, views, stats);
         ++stats.captureFaces;

@@ -1,8 +1,8 @@
 #pragma once
 // The mirror's environment: the scene without the mirror, seen from the
 // mirror's centre into the six faces of a cube map. Colour is linear RGB;
-// alpha holds the distance from the centre, which the corrected reflection
-// lookup searches against.
+// alpha holds the distance from the centre, and a second cube holds that
+// distance alone for the corrected reflection lookup to search against.
 
 #include "gl/object.h"
 #include "render/frame.h"
@@ -21,6 +21,10 @@ public:
 
     int size() const { return size_; }
     GLuint texture() const { return color_.id(); }
+    // The distance alone, R16F, for the corrected lookup to search: a
+    // quarter of the colour cube's bytes, which made the search's scattered
+    // taps a third cheaper on llvmpipe. Written by the same draws.
+    GLuint distanceTexture() const { return distance_.id(); }
 
     // Renders the faces whose bit is set in faceMask (bit i = GL face i).
     void draw(glm::vec3 center, float mirrorRadius, int faceMask, ScenePass& scene,
@@ -36,6 +40,7 @@ private:
     gl::Texture color_;
     gl::Texture depth_;
     std::array<gl::Framebuffer, 6> faces_;
+    gl::Texture distance_;
 };
 
 } // namespace dimple::render

@@ -22,13 +22,14 @@ MirrorPass::MirrorPass(const Mesh& mesh)
 }
 
 void MirrorPass::draw(const View& view, const gl::UniformSlots<ViewBlock>& views, const MirrorParams& mirror,
-                      ReflectionMode mode, MirrorView mirrorView, GLuint environment, GLuint normalMap,
-                      FrameStats& stats) {
+                      ReflectionMode mode, MirrorView mirrorView, GLuint environment, GLuint distances,
+                      GLuint normalMap, FrameStats& stats) {
     const MirrorBlock block = mirrorBlock(mirror, mode, mirrorView);
     glNamedBufferSubData(uniforms_.id(), 0, sizeof(block), &block);
     views.bind(UBO_VIEW, view.uniformSlot);
     glBindBufferBase(GL_UNIFORM_BUFFER, UBO_MIRROR, uniforms_.id());
     glBindTextureUnit(TEX_ENVIRONMENT, environment);
+    glBindTextureUnit(TEX_DISTANCE, distances);
     glBindTextureUnit(TEX_NORMAL_MAP, normalMap);
 
     glEnable(GL_DEPTH_TEST);

@@ -23,7 +23,8 @@ public:
     explicit MirrorPass(const Mesh& mesh);
 
     void draw(const View& view, const gl::UniformSlots<ViewBlock>& views, const MirrorParams& mirror,
-              ReflectionMode mode, MirrorView mirrorView, GLuint environment, GLuint normalMap, FrameStats& stats);
+              ReflectionMode mode, MirrorView mirrorView, GLuint environment, GLuint distances, GLuint normalMap,
+              FrameStats& stats);
 
     GLuint mirrorUniforms() const { return uniforms_.id(); }
 

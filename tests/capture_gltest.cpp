@@ -1,0 +1,76 @@
+// The capture re-renders only the cube faces in which something changed.
+// What a person would notice if that went wrong is a stale reflection: an
+// object seen in the mirror where it was a moment ago. So the frames of a
+// renderer that has been tracking changes must equal, pixel for pixel, the
+// frame of a fresh renderer that captures every face.
+
+#include "gl/gl_fixture.h"
+#include "scene/normal_map_file.h"
+
+namespace dimple::test {
+namespace {
+
+class IncrementalCapture : public GlTest {};
+
+RgbImage freshFrame(const Scene& scene, const FrameRequest& request) {
+    render::Renderer fresh({request.cubeSize}, flatNormalMap(64, 32));
+    return renderFrame(fresh, scene, request);
+}
+
+std::size_t differingBytes(const RgbImage& a, const RgbImage& b) {
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < a.rgb.size(); ++i) n += a.rgb[i] != b.rgb[i];
+    return n;
+}
+
+TEST_F(IncrementalCapture, MovingSceneMatchesAFreshCaptureEveryFrame) {
+    const Scene scene = demoScene();
+    render::Renderer tracking({256}, flatNormalMap(64, 32));
+    FrameRequest request{{320, 180}};
+    request.cubeSize = 256;
+    for (int frame = 0; frame <= 12; ++frame) {
+        request.timeS = frame * 0.25;
+        const RgbImage incremental = renderFrame(tracking, scene, request);
+        if (frame > 0) {
+            EXPECT_LT(tracking.lastStats().captureFaces, 6) << "a moving object is not everywhere";
+        }
+        // Both renderers run the same passes on the same data: any byte
+        // that differs is a face that was not re-rendered but should have been.
+        EXPECT_EQ(differingBytes(incremental, freshFrame(scene, request)), 0u) << "frame " << frame;
+    }
+}
+
+Scene staticDemo() {
+    Scene scene = demoScene();
+    for (Object& o : scene.objects) o.orbit.reset();
+    return scene;
+}
+
+constexpr FrameRequest kSmall{{160, 90}, 0.0, ReflectionMode::Corrected, render::MirrorView::Shaded, 256};
+
+TEST_F(IncrementalCapture, StaticSceneCapturesNothingAfterTheFirstFrame) {
+    const Scene scene = staticDemo();
+    render::Renderer tracking({256}, flatNormalMap(64, 32));
+    FrameRequest request = kSmall;
+    renderFrame(tracking, scene, request);
+    EXPECT_EQ(tracking.lastStats().captureFaces, 6);
+    for (int frame = 1; frame < 4; ++frame) {
+        request.timeS = frame;
+        renderFrame(tracking, scene, request);
+        EXPECT_EQ(tracking.lastStats().captureFaces, 0);
+    }
+}
+
+TEST_F(IncrementalCapture, MovingTheMirrorRecapturesEveryFace) {
+    Scene scene = staticDemo();
+    render::Renderer tracking({256}, flatNormalMap(64, 32));
+    const FrameRequest request = kSmall;
+    renderFrame(tracking, scene, request);
+    scene.ball.center.x += 0.2f;
+    const RgbImage moved = renderFrame(tracking, scene, request);
+    EXPECT_EQ(tracking.lastStats().captureFaces, 6);
+    EXPECT_EQ(differingBytes(moved, freshFrame(scene, request)), 0u);
+}
+
+} // namespace
+} // namespace dimple::test
