@@ -1,8 +1,6 @@
-#include "cli/gl_limits.h"
 #include "cli/headless.h"
 #include "app/session.h"
 #include "gl/debug.h"
-#include "gl/egl_context.h"
 #include "render/crater_stamp.h"
 #include "render/renderer.h"
 #include "sim/picking.h"
@@ -19,7 +17,6 @@
 namespace dimple::cli {
 
 using app::initialCamera;
-using app::loadSession;
 
 namespace {
 
@@ -85,31 +82,25 @@ private:
 } // namespace
 
 int runBench(const BenchCommand& command) {
-    auto context = gl::EglContext::create(false);
-    if (!context) return fail(context.error());
-    gl::installDebugOutput();
-    const GlLimits limits = queryGlLimits();
-    if (auto ok = checkFrameSize(command.scene.size, limits); !ok) return fail(ok.error());
-    if (command.cubeSize > 0)
-        if (auto ok = checkCubeSize(command.cubeSize, limits); !ok) return fail(ok.error());
-    auto session = loadSession(command.scene, limits.maxTextureSize);
-    if (!session) return fail(session.error());
+    auto headless = startHeadless(command.scene, command.cubeSize);
+    if (!headless) return fail(headless.error());
+    app::Session& session = headless->session;
     // The sphere's UV layout is 2:1.
     if (command.normalMapWidth > 0)
-        session->normalMap = flatNormalMap(command.normalMapWidth, std::max(command.normalMapWidth / 2, 2));
+        session.normalMap = flatNormalMap(command.normalMapWidth, std::max(command.normalMapWidth / 2, 2));
 
-    render::Renderer renderer({command.cubeSize}, session->normalMap);
+    render::Renderer renderer({command.cubeSize}, session.normalMap);
     render::OffscreenTarget target(command.scene.size.x, command.scene.size.y);
-    const render::CameraPose camera = initialCamera(session->scene);
-    CraterRain rain(renderer, session->scene, command.craters, command.frames);
+    const render::CameraPose camera = initialCamera(session.scene);
+    CraterRain rain(renderer, session.scene, command.craters, command.frames);
 
     renderer.setTiming(render::Timing::Finish);
     std::vector<double> frameMs, captureMs, mainMs, mirrorMs, craterMs;
     std::vector<double> faces, drawCalls;
     for (int i = -kWarmupFrames; i < command.frames; ++i) {
         const double t = std::max(i, 0) * kFrameStepS;
-        const render::FrameContext frame{session->scene, t, camera, command.scene.size,
-                                         render::MirrorView::Shaded, session->scene.ball.reflections, !command.noBall};
+        const render::FrameContext frame{session.scene, t, camera, command.scene.size,
+                                         render::MirrorView::Shaded, session.scene.ball.reflections, !command.noBall};
         // One render per frame, so the capture's change tracking sees each
         // frame once. Passes are fenced by glFinish to time them apart; the
         // frame time includes those fences, which on llvmpipe cost little
@@ -149,9 +140,9 @@ int runBench(const BenchCommand& command) {
     out["draw_calls_per_frame"] = mean(drawCalls);
     out["cube_size"] = renderer.cubeSize();
     out["size"] = fmt::format("{}x{}", command.scene.size.x, command.scene.size.y);
-    out["reflections"] = session->scene.ball.reflections == ReflectionMode::Corrected ? "corrected" : "centre";
+    out["reflections"] = session.scene.ball.reflections == ReflectionMode::Corrected ? "corrected" : "centre";
     out["ball"] = !command.noBall;
-    out["objects"] = session->scene.objects.size();
+    out["objects"] = session.scene.objects.size();
     out["gl_renderer"] = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
     std::printf("%s\n", out.dump(2).c_str());
     return 0;

@@ -50,6 +50,19 @@ Result<std::vector<Object>> shoot(render::Renderer& renderer, const Scene& scene
 
 } // namespace
 
+Result<Headless> startHeadless(const SceneOptions& scene, int cubeSize) {
+    auto context = gl::EglContext::create(false);
+    if (!context) return context.error();
+    gl::installDebugOutput();
+    const GlLimits limits = queryGlLimits();
+    if (auto ok = checkFrameSize(scene.size, limits); !ok) return ok.error();
+    if (cubeSize > 0)
+        if (auto ok = checkCubeSize(cubeSize, limits); !ok) return ok.error();
+    auto session = loadSession(scene, limits.maxTextureSize);
+    if (!session) return session.error();
+    return Headless{std::move(context).value(), std::move(session).value()};
+}
+
 int fail(const Error& error) {
     std::fprintf(stderr, "dimple: error: %s\n", error.message.c_str());
     return 2;
@@ -60,32 +73,25 @@ int runRender(const RenderCommand& command) {
     const std::string& mapOut = command.craters.saveNormalMapPath;
     if (!mapOut.empty())
         if (auto writable = checkOutputPath(mapOut); !writable) return fail(writable.error());
-    auto context = gl::EglContext::create(false);
-    if (!context) return fail(context.error());
-    gl::installDebugOutput();
+    auto headless = startHeadless(command.scene, command.cubeSize);
+    if (!headless) return fail(headless.error());
+    app::Session& session = headless->session;
 
-    const GlLimits limits = queryGlLimits();
-    if (auto ok = checkFrameSize(command.scene.size, limits); !ok) return fail(ok.error());
-    if (command.cubeSize > 0)
-        if (auto ok = checkCubeSize(command.cubeSize, limits); !ok) return fail(ok.error());
-    auto session = loadSession(command.scene, limits.maxTextureSize);
-    if (!session) return fail(session.error());
-
-    render::Renderer renderer({command.cubeSize}, session->normalMap);
+    render::Renderer renderer({command.cubeSize}, session.normalMap);
     const app::CraterSize craterSize{command.craters.radius, command.craters.depth};
-    if (auto pressed = app::pressCraters(renderer, session->scene, command.craters.directions, craterSize); !pressed)
+    if (auto pressed = app::pressCraters(renderer, session.scene, command.craters.directions, craterSize); !pressed)
         return fail(pressed.error());
-    const auto projectiles = shoot(renderer, session->scene, command);
+    const auto projectiles = shoot(renderer, session.scene, command);
     if (!projectiles) return fail(projectiles.error());
     if (!mapOut.empty())
         if (auto saved = saveNormalMap(mapOut, renderer.normalMap().download()); !saved) return fail(saved.error());
     render::OffscreenTarget target(command.scene.size.x, command.scene.size.y);
-    const render::FrameContext frame{session->scene,
+    const render::FrameContext frame{session.scene,
                                      command.timeS,
-                                     initialCamera(session->scene),
+                                     initialCamera(session.scene),
                                      command.scene.size,
                                      command.view,
-                                     session->scene.ball.reflections,
+                                     session.scene.ball.reflections,
                                      true,
                                      *projectiles};
     renderer.render(frame, target.target());

@@ -2,6 +2,7 @@
 
 #include "bindings.h"
 #include "gl/program.h"
+#include "render/gpu_mesh.h"
 
 #include <algorithm>
 #include <cstddef>
@@ -26,16 +27,7 @@ CraterStamp::CraterStamp(const Mesh& mesh)
       uniforms_(gl::Buffer::create("crater stamp uniforms")), vao_(gl::VertexArray::create("crater stamp vao")),
       framebuffer_(gl::Framebuffer::create("crater stamp")) {
     glNamedBufferStorage(uniforms_.id(), sizeof(StampBlock), nullptr, GL_DYNAMIC_STORAGE_BIT);
-    const GLuint vao = vao_.id();
-    auto attribute = [vao](GLuint location, GLint components, std::size_t offset) {
-        glEnableVertexArrayAttrib(vao, location);
-        glVertexArrayAttribFormat(vao, location, components, GL_FLOAT, GL_FALSE, static_cast<GLuint>(offset));
-        glVertexArrayAttribBinding(vao, location, VBO_MESH);
-    };
-    attribute(ATTR_POSITION, 3, offsetof(Vertex, position));
-    attribute(ATTR_NORMAL, 3, offsetof(Vertex, normal));
-    attribute(ATTR_TANGENT, 4, offsetof(Vertex, tangent));
-    attribute(ATTR_UV, 2, offsetof(Vertex, uv));
+    describeVertexLayout(vao_.id());
 }
 
 void CraterStamp::upload(const std::vector<Vertex>& vertices) {

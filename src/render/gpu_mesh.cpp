@@ -7,6 +7,18 @@
 
 namespace dimple::render {
 
+void describeVertexLayout(GLuint vao) {
+    auto attribute = [vao](GLuint location, GLint components, std::size_t offset) {
+        glEnableVertexArrayAttrib(vao, location);
+        glVertexArrayAttribFormat(vao, location, components, GL_FLOAT, GL_FALSE, static_cast<GLuint>(offset));
+        glVertexArrayAttribBinding(vao, location, VBO_MESH);
+    };
+    attribute(ATTR_POSITION, 3, offsetof(Vertex, position));
+    attribute(ATTR_NORMAL, 3, offsetof(Vertex, normal));
+    attribute(ATTR_TANGENT, 4, offsetof(Vertex, tangent));
+    attribute(ATTR_UV, 2, offsetof(Vertex, uv));
+}
+
 GpuMesh::GpuMesh(const Mesh& mesh, std::string_view label)
     : vertices_(gl::Buffer::create(std::string(label) + " vertices")),
       indices_(gl::Buffer::create(std::string(label) + " indices")), vao_(gl::VertexArray::create(label)),
@@ -18,15 +30,7 @@ GpuMesh::GpuMesh(const Mesh& mesh, std::string_view label)
     const GLuint vao = vao_.id();
     glVertexArrayVertexBuffer(vao, VBO_MESH, vertices_.id(), 0, sizeof(Vertex));
     glVertexArrayElementBuffer(vao, indices_.id());
-    auto attribute = [vao](GLuint location, GLint components, std::size_t offset) {
-        glEnableVertexArrayAttrib(vao, location);
-        glVertexArrayAttribFormat(vao, location, components, GL_FLOAT, GL_FALSE, static_cast<GLuint>(offset));
-        glVertexArrayAttribBinding(vao, location, VBO_MESH);
-    };
-    attribute(ATTR_POSITION, 3, offsetof(Vertex, position));
-    attribute(ATTR_NORMAL, 3, offsetof(Vertex, normal));
-    attribute(ATTR_TANGENT, 4, offsetof(Vertex, tangent));
-    attribute(ATTR_UV, 2, offsetof(Vertex, uv));
+    describeVertexLayout(vao);
 }
 
 void GpuMesh::attachInstances(GLuint buffer, GLsizei stride) {

@@ -9,6 +9,10 @@
 
 namespace dimple::render {
 
+// Points `vao`'s mesh attributes (ATTR_POSITION..ATTR_UV) at the Vertex
+// layout of vertex-buffer binding VBO_MESH.
+void describeVertexLayout(GLuint vao);
+
 class GpuMesh {
 public:
     GpuMesh() = default;
