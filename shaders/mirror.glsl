@@ -3,7 +3,6 @@
 
 layout(std140, binding = UBO_MIRROR) uniform Mirror {
     mat4 model;        // object -> world
-    mat4 normalModel;  // inverse-transpose of model
     vec4 centerRadius; // world centre of the capture, xyz; w bounding radius
     vec4 params;       // x reflectance, y tint, z reflection mode, w view mode
 } u_mirror;

@@ -87,18 +87,9 @@ TEST_F(CraterCommand, WindowPressesTheSameCratersBeforeItsFirstFrame) {
     // headless render (a few levels: real time moves the orbiting objects a
     // little) and not with the undented ball.
     const RgbImage a = readRgbPng(shot), b = readRgbPng(still), plain = readRgbPng(dir.file("plain.png"));
-    int agree = 0, likePlain = 0, compared = 0;
-    for (int y = 90; y < 110; ++y) {
-        for (int x = 150; x < 170; ++x) {
-            if ((x >= 157 && x < 163) || (y >= 97 && y < 103)) continue; // the crosshair
-            ++compared;
-            agree +=
-                glm::all(glm::lessThanEqual(glm::abs(glm::ivec3(a.at(x, y)) - glm::ivec3(b.at(x, y))), glm::ivec3(8)));
-            likePlain += a.at(x, y) == plain.at(x, y);
-        }
-    }
-    EXPECT_GT(agree, compared * 9 / 10);
-    EXPECT_LT(likePlain, compared / 4);
+    const MiddleAgreement m = compareMiddle(a, b, &plain);
+    EXPECT_GT(m.agree, m.compared * 9 / 10);
+    EXPECT_LT(m.likePlain, m.compared / 4);
 }
 
 struct BadCraterCase {

@@ -153,16 +153,8 @@ TEST_F(Gui, ADroppedNormalMapLoads) {
     // The dent shows where the headless render put it: the ball's middle
     // agrees within a few levels (real time moves the orbiting objects).
     const RgbImage a = readRgbPng(shot), b = readRgbPng(dir.file("still.png"));
-    int agree = 0, compared = 0;
-    for (int y = 90; y < 110; ++y) {
-        for (int x = 150; x < 170; ++x) {
-            if ((x >= 157 && x < 163) || (y >= 97 && y < 103)) continue; // the crosshair
-            ++compared;
-            agree +=
-                glm::all(glm::lessThanEqual(glm::abs(glm::ivec3(a.at(x, y)) - glm::ivec3(b.at(x, y))), glm::ivec3(8)));
-        }
-    }
-    EXPECT_GT(agree, compared * 9 / 10);
+    const MiddleAgreement m = compareMiddle(a, b);
+    EXPECT_GT(m.agree, m.compared * 9 / 10);
     EXPECT_EQ(storedSettings()["last_normal_map"], map);
 }
 

@@ -16,7 +16,8 @@
 namespace dimple {
 namespace {
 
-// The renderer's mirror mesh (render/renderer.cpp: 128 segments, 64 rings).
+// A finely tessellated mirror (the renderer's is 96x48): these tests are
+// about the simulation, so the mesh only has to be a close sphere.
 const Mesh& mirrorMesh() {
     static const Mesh mesh = makeUvSphere(128, 64);
     return mesh;
@@ -26,7 +27,7 @@ const MeshBvh& mirrorBvh() {
     return bvh;
 }
 
-// A flat face of that mesh lies inside the unit sphere by at most about
+// A flat face of this mesh lies inside the unit sphere by at most about
 // 1 - cos(pi / 128)^2 = 6e-4 at its middle; the hit point is on the face.
 constexpr float kChordalError = 1e-3f;
 

@@ -8,7 +8,6 @@ namespace dimple::render {
 MirrorBlock mirrorBlock(const MirrorParams& m, ReflectionMode mode, MirrorView mirrorView) {
     MirrorBlock block;
     block.model = m.model;
-    block.normalModel = glm::transpose(glm::inverse(m.model));
     block.centerRadius = glm::vec4(m.captureCenter, m.radius);
     block.params = glm::vec4(m.reflectance, m.tint, mode == ReflectionMode::Corrected ? REFLECT_CORRECTED : REFLECT_CENTRE,
                              mirrorView == MirrorView::Normals ? VIEW_NORMALS : VIEW_SHADED);

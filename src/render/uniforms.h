@@ -22,13 +22,12 @@ struct SceneBlock {
 
 struct MirrorBlock {
     glm::mat4 model;
-    glm::mat4 normalModel;
     glm::vec4 centerRadius;
     glm::vec4 params; // reflectance, tint, reflection mode, view mode
 };
 
 static_assert(sizeof(ViewBlock) == 3 * 64 + 16);
 static_assert(sizeof(SceneBlock) == 4 * 16);
-static_assert(sizeof(MirrorBlock) == 2 * 64 + 2 * 16);
+static_assert(sizeof(MirrorBlock) == 64 + 2 * 16);
 
 } // namespace dimple::render

@@ -54,4 +54,25 @@ inline void expectUsageError(const ProcessResult& r) {
     EXPECT_EQ(r.out, "");
 }
 
+// The middle of a 320x200 frame, where the tests put the mirror's dent, less
+// the window's crosshair: how many pixels of `a` are within 8 levels of `b`
+// (real time moves the window's orbiting objects a little), and how many
+// equal `plain` exactly, when given.
+struct MiddleAgreement {
+    int compared = 0, agree = 0, likePlain = 0;
+};
+inline MiddleAgreement compareMiddle(const RgbImage& a, const RgbImage& b, const RgbImage* plain = nullptr) {
+    MiddleAgreement m;
+    for (int y = 90; y < 110; ++y) {
+        for (int x = 150; x < 170; ++x) {
+            if ((x >= 157 && x < 163) || (y >= 97 && y < 103)) continue; // the crosshair
+            ++m.compared;
+            m.agree +=
+                glm::all(glm::lessThanEqual(glm::abs(glm::ivec3(a.at(x, y)) - glm::ivec3(b.at(x, y))), glm::ivec3(8)));
+            if (plain) m.likePlain += a.at(x, y) == plain->at(x, y);
+        }
+    }
+    return m;
+}
+
 } // namespace dimple::test
