@@ -57,16 +57,6 @@ vec3 inPlane(RayPlane s, vec2 a) {
     return a.x * s.e1 + a.y * s.e2;
 }
 
-// Where the view ray meets the true sphere, relative to its centre: the
-// mirror's polygons lie a little inside it, and a real ball reflects from
-// its real surface.
-vec3 spherePoint(vec3 incoming) {
-    vec3 oc = u_view.eye.xyz - u_mirror.centerRadius.xyz;
-    float b = dot(oc, incoming);
-    float c = dot(oc, oc) - u_mirror.centerRadius.w * u_mirror.centerRadius.w;
-    return oc + (-b - sqrt(max(b * b - c, 0.0))) * incoming;
-}
-
 // p: the surface point relative to the capture centre; r: unit reflected direction.
 vec3 correctedDirection(vec3 p, vec3 r) {
     float rho = length(p);

@@ -7,19 +7,24 @@ layout(binding = TEX_ENVIRONMENT) uniform samplerCube u_environment;
 layout(binding = TEX_NORMAL_MAP) uniform sampler2D u_normalMap;
 
 in vec3 v_world;
-in vec4 v_tangent;
-in vec2 v_uv;
 
 layout(location = 0) out vec4 o_color;
+// The sphere's front lies nearer than the quad it is drawn on.
+layout(depth_less) out float gl_FragDepth;
 
 void main() {
     vec3 incoming = normalize(v_world - u_view.eye.xyz);
-    // The true sphere under this pixel, not its polygons, whose positions and
-    // interpolated normals visibly move reflected edges (the accuracy tests
-    // gain 0.4% in the worst scene).
-    vec3 surface = spherePoint(incoming);
-    mat3 frame = tangentFrame(surface, v_tangent);
-    vec3 mapped = texture(u_normalMap, v_uv).xyz;
+    vec3 surface;
+    if (!spherePoint(incoming, surface)) discard;
+    vec3 world = u_mirror.centerRadius.xyz + surface;
+    vec4 clip = u_view.viewProj * vec4(world, 1.0);
+    gl_FragDepth = 0.5 * clip.z / clip.w + 0.5;
+
+    SurfaceFrame at = sphereFrame(surface);
+    mat3 frame = tangentFrame(surface, at.tangent);
+    // Level 0 by hand: the map has no mips, and the derivatives of u jump
+    // where it wraps.
+    vec3 mapped = textureLod(u_normalMap, at.uv, 0.0).xyz;
     // A flat map's (0,0,1) gives back the geometric normal exactly.
     vec3 n = normalize(frame * mapped);
 
@@ -41,5 +46,5 @@ void main() {
     float departure = acos(clamp(dot(n, frame[2]), -1.0, 1.0)) / (0.5 * 3.14159265);
     float grey = clamp(u_mirror.params.y * departure, 0.0, 1.0);
     vec3 color = mix(reflected, vec3(0.18), grey);
-    o_color = vec4(color, distance(v_world, u_view.eye.xyz));
+    o_color = vec4(color, distance(world, u_view.eye.xyz));
 }

@@ -6,3 +6,34 @@ layout(std140, binding = UBO_MIRROR) uniform Mirror {
     vec4 centerRadius; // world centre of the capture, xyz; w bounding radius
     vec4 params;       // x reflectance, y tint, z reflection mode, w view mode
 } u_mirror;
+
+// Where the view ray first meets the sphere, relative to its centre; false
+// where it misses.
+bool spherePoint(vec3 incoming, out vec3 surface) {
+    vec3 oc = u_view.eye.xyz - u_mirror.centerRadius.xyz;
+    float b = dot(oc, incoming);
+    float c = dot(oc, oc) - u_mirror.centerRadius.w * u_mirror.centerRadius.w;
+    float disc = b * b - c;
+    surface = oc + (-b - sqrt(max(disc, 0.0))) * incoming;
+    return disc >= 0.0;
+}
+
+struct SurfaceFrame {
+    vec2 uv;
+    vec4 tangent; // xyz world, w handedness
+};
+
+// The UV layout and tangents of makeUvSphere (scene/mesh.cpp), evaluated
+// exactly at a point of the sphere: world offset from the centre.
+SurfaceFrame sphereFrame(vec3 surface) {
+    // model is a rotation times a uniform scale, so its transpose undoes the
+    // rotation up to that scale.
+    mat3 toWorld = mat3(u_mirror.model);
+    vec3 n = normalize(transpose(toWorld) * surface);
+    float lon = atan(-n.x, -n.z);
+    vec2 uv = vec2(fract(lon / (2.0 * 3.14159265)), asin(clamp(n.y, -1.0, 1.0)) / 3.14159265 + 0.5);
+    // d(position)/d(lon) without its cos(lat) factor, as the mesh stores it;
+    // at the poles themselves any horizontal direction is as good.
+    vec3 east = vec3(-cos(lon), 0.0, sin(lon));
+    return SurfaceFrame(uv, vec4(normalize(toWorld * east), 1.0));
+}

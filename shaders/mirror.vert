@@ -2,18 +2,29 @@
 #include "common.glsl"
 #include "mirror.glsl"
 
-layout(location = ATTR_POSITION) in vec3 a_position;
-layout(location = ATTR_TANGENT) in vec4 a_tangent;
-layout(location = ATTR_UV) in vec2 a_uv;
+// The mirror is drawn as one quad that covers its outline, and each pixel
+// finds the sphere under it (mirror.frag). Rasterising the 96x48 mesh cost
+// llvmpipe more than shading it: triangles of a few pixels each shade whole
+// 4x4 blocks, so most lanes did work no pixel kept (`dimple bench`: mirror_ms
+// from 6.4 to the figure in the README, 1280x720).
+//
+// The quad lies in the plane through the centre facing the eye, sized to
+// hold the cone of rays that touch the sphere: every such ray crosses that
+// plane within d tan(asin(r / d)) of the centre. The pass is not drawn with
+// the eye inside the sphere (MirrorPass::draw), so d > r here.
 
 out vec3 v_world;
-out vec4 v_tangent;
-out vec2 v_uv;
 
 void main() {
-    vec4 world = u_mirror.model * vec4(a_position, 1.0);
-    v_world = world.xyz;
-    v_tangent = vec4(mat3(u_mirror.model) * a_tangent.xyz, a_tangent.w);
-    v_uv = a_uv;
-    gl_Position = u_view.viewProj * world;
+    vec3 center = u_mirror.centerRadius.xyz;
+    float r = u_mirror.centerRadius.w;
+    vec3 toCenter = center - u_view.eye.xyz;
+    float d = length(toCenter);
+    vec3 axis = toCenter / d;
+    vec3 side = normalize(cross(axis, abs(axis.y) < 0.9 ? vec3(0, 1, 0) : vec3(1, 0, 0)));
+    vec3 up = cross(side, axis);
+    float half_ = r * d / sqrt(d * d - r * r);
+    vec2 corner = vec2(gl_VertexID & 1, gl_VertexID >> 1) * 2.0 - 1.0;
+    v_world = center + half_ * (corner.x * side + corner.y * up);
+    gl_Position = u_view.viewProj * vec4(v_world, 1.0);
 }

@@ -336,11 +336,38 @@ TEST(MeshBvhLimits, BadRaysAndDegenerateTrianglesNeverHit) {
     mesh.indices = {0, 1, 2};
     const MeshBvh onlySliver(mesh);
     EXPECT_FALSE(onlySliver.firstHit({{0, 0, 2}, {0, 0, -1}}));
-    std::vector<std::uint32_t> near{99};
-    onlySliver.trianglesNear({0, 0, 1}, 1.0f, near);
-    EXPECT_TRUE(near.empty());
-    EXPECT_EQ(onlySliver.boundsMin(), glm::vec3(0.0f));
-    EXPECT_EQ(onlySliver.boundsMax(), glm::vec3(0.0f));
+    EXPECT_FALSE(onlySliver.firstHit({{-2, 0, 1}, {1, 0, 0}})) << "along the sliver";
+}
+
+// A sliver has no area but a place: the triangles near a point include it,
+// as the crater stamp needs for a UV sphere's poles, where one triangle of
+// each quad has two corners at the pole.
+TEST(MeshBvhLimits, SliversAreNearWhatTheyTouch) {
+    Mesh mesh;
+    for (glm::vec3 p : {glm::vec3(0, 1, 0), glm::vec3(0, 1, 0), glm::vec3(0.3f, 0.9f, 0)})
+        mesh.vertices.push_back({p, glm::normalize(p), {1, 0, 0, 1}, {0, 0}});
+    mesh.indices = {0, 1, 2};
+    const MeshBvh bvh(mesh);
+    std::vector<std::uint32_t> near;
+    bvh.trianglesNear({0.15f, 0.95f, 0.1f}, 0.11f, near);
+    EXPECT_EQ(near, std::vector<std::uint32_t>{0});
+    bvh.trianglesNear({0.15f, 0.95f, 0.1f}, 0.09f, near);
+    EXPECT_TRUE(near.empty()) << "0.1 from the sliver's middle";
+    bvh.trianglesNear({0, 1.2f, 0}, 0.21f, near);
+    EXPECT_EQ(near, std::vector<std::uint32_t>{0}) << "beyond the doubled corner";
+}
+
+TEST(MeshSphere, EveryTexelBelongsToATriangle) {
+    // The UV triangles tile [0, 1]^2 with no gap: their areas sum to 1.
+    const Mesh mesh = makeUvSphere(16, 8);
+    double area = 0.0;
+    for (std::size_t t = 0; t < triangleCount(mesh); ++t) {
+        const glm::vec2 a = mesh.vertices[mesh.indices[3 * t]].uv, b = mesh.vertices[mesh.indices[3 * t + 1]].uv,
+                        c = mesh.vertices[mesh.indices[3 * t + 2]].uv;
+        area += 0.5 * std::abs(double((b - a).x * (c - a).y - (b - a).y * (c - a).x));
+    }
+    EXPECT_NEAR(area, 1.0, 1e-6);
+    EXPECT_EQ(mesh.vertices.front().position, glm::vec3(0, -1, 0)) << "the pole's copies coincide";
 }
 
 TEST(MeshBvhSphere, BoundsAreTheUnitCube) {

@@ -14,8 +14,8 @@ MirrorBlock mirrorBlock(const MirrorParams& m, ReflectionMode mode, MirrorView m
     return block;
 }
 
-MirrorPass::MirrorPass(const Mesh& mesh)
-    : mesh_(mesh, "mirror mesh"), program_(gl::linkProgram("mirror program", {"mirror.vert", "mirror.frag"})),
+MirrorPass::MirrorPass()
+    : emptyVao_(gl::VertexArray::create("mirror vao")), program_(gl::linkProgram("mirror program", {"mirror.vert", "mirror.frag"})),
       uniforms_(gl::Buffer::create("mirror uniforms")) {
     glNamedBufferStorage(uniforms_.id(), sizeof(MirrorBlock), nullptr, GL_DYNAMIC_STORAGE_BIT);
 }
@@ -23,6 +23,9 @@ MirrorPass::MirrorPass(const Mesh& mesh)
 void MirrorPass::draw(const View& view, const gl::UniformSlots<ViewBlock>& views, const MirrorParams& mirror,
                       ReflectionMode mode, MirrorView mirrorView, GLuint environment, GLuint distances,
                       GLuint normalMap, FrameStats& stats) {
+    // From inside, no ray meets the sphere's outside, and its outline quad
+    // does not exist.
+    if (glm::distance(view.eye, mirror.captureCenter) <= mirror.radius * (1.0f + 1e-4f)) return;
     const MirrorBlock block = mirrorBlock(mirror, mode, mirrorView);
     glNamedBufferSubData(uniforms_.id(), 0, sizeof(block), &block);
     views.bind(UBO_VIEW, view.uniformSlot);
@@ -34,11 +37,11 @@ void MirrorPass::draw(const View& view, const gl::UniformSlots<ViewBlock>& views
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
     glDepthMask(GL_TRUE);
-    glEnable(GL_CULL_FACE);
+    glDisable(GL_CULL_FACE);
     glDisable(GL_BLEND);
     glUseProgram(program_.id());
-    glBindVertexArray(mesh_.vao());
-    glDrawElements(GL_TRIANGLES, mesh_.indexCount(), GL_UNSIGNED_INT, nullptr);
+    glBindVertexArray(emptyVao_.id());
+    glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
     ++stats.drawCalls;
 }
 

@@ -6,7 +6,6 @@
 
 #include "gl/object.h"
 #include "render/frame.h"
-#include "render/gpu_mesh.h"
 
 namespace dimple::render {
 
@@ -20,7 +19,7 @@ struct MirrorParams {
 
 class MirrorPass {
 public:
-    explicit MirrorPass(const Mesh& mesh);
+    MirrorPass();
 
     void draw(const View& view, const gl::UniformSlots<ViewBlock>& views, const MirrorParams& mirror,
               ReflectionMode mode, MirrorView mirrorView, GLuint environment, GLuint distances, GLuint normalMap,
@@ -29,7 +28,7 @@ public:
     GLuint mirrorUniforms() const { return uniforms_.id(); }
 
 private:
-    GpuMesh mesh_;
+    gl::VertexArray emptyVao_;
     gl::Program program_;
     gl::Buffer uniforms_;
 };

@@ -13,11 +13,9 @@ namespace dimple::render {
 
 namespace {
 
-// The silhouette departs from the true sphere by at most 0.24% of the radius:
-// a third of a pixel for a mirror a third of a 720p view tall. Shading uses
-// the analytic per-vertex normals, so only the outline is polygonal. On
-// llvmpipe the mirror pass is bound by triangle setup: 128x64 cost it three
-// times as much (`dimple bench`, mirror_ms 8.9 against 2.8).
+// The mirror's mesh serves picking, projectiles and the crater stamp; the
+// pass draws the exact sphere. Its facets lie within 0.24% of the radius
+// inside the sphere, and a UV quad is 10x10 texels of a 1024-wide map.
 constexpr int kMirrorSegments = 96;
 constexpr int kMirrorRings = 48;
 
@@ -42,7 +40,7 @@ Renderer::Renderer(const RendererOptions& options, const NormalMapImage& normalM
     : mirrorMesh_(makeUvSphere(kMirrorSegments, kMirrorRings)),
       views_("view uniforms", ScenePass::kMaxViews), sceneUniforms_(gl::Buffer::create("scene uniforms")),
       capture_(std::make_unique<CubeCapture>(options.cubeSize > 0 ? options.cubeSize : kMinAutoCubeSize)),
-      autoCubeSize_(options.cubeSize <= 0), mirror_(mirrorMesh_), normalMap_(normalMap) {
+      autoCubeSize_(options.cubeSize <= 0), normalMap_(normalMap) {
     // Bilinear taps across a face edge must read the neighbouring face, or
     // every cube seam shows in the mirror.
     glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);

@@ -16,7 +16,11 @@ Mesh makeUvSphere(int segments, int rings) {
             const float u = static_cast<float>(s) / static_cast<float>(segments);
             // The seam's two copies share one position exactly: sin(2 pi) is not 0 in float.
             const float lon = s == segments ? 0.0f : glm::two_pi<float>() * u;
-            const glm::vec3 n{-std::cos(lat) * std::sin(lon), std::sin(lat), -std::cos(lat) * std::cos(lon)};
+            // cos(pi / 2) is not 0 in float either: the pole's copies must
+            // coincide, or the triangles between them get an area and a
+            // facing of their own.
+            const float c = r == 0 || r == rings ? 0.0f : std::cos(lat);
+            const glm::vec3 n{-c * std::sin(lon), std::sin(lat), -c * std::cos(lon)};
             // d(position)/d(lon) without its cos(lat) factor, so it survives at the poles.
             const glm::vec3 east{-std::cos(lon), 0.0f, std::sin(lon)};
             mesh.vertices.push_back({n, n, glm::vec4(east, 1.0f), {u, v}});
@@ -25,9 +29,11 @@ Mesh makeUvSphere(int segments, int rings) {
     const auto at = [segments](int r, int s) { return static_cast<std::uint32_t>(r * (segments + 1) + s); };
     for (int r = 0; r < rings; ++r) {
         for (int s = 0; s < segments; ++s) {
-            // The triangles touching a pole would be slivers of zero area; skip them.
-            if (r != 0) mesh.indices.insert(mesh.indices.end(), {at(r, s), at(r, s + 1), at(r + 1, s + 1)});
-            if (r != rings - 1) mesh.indices.insert(mesh.indices.end(), {at(r, s), at(r + 1, s + 1), at(r + 1, s)});
+            // At a pole one triangle of each quad has no area in space, but
+            // it has in the texture: the crater stamp draws it so that every
+            // texel the mirror may read belongs to a triangle.
+            mesh.indices.insert(mesh.indices.end(), {at(r, s), at(r, s + 1), at(r + 1, s + 1)});
+            mesh.indices.insert(mesh.indices.end(), {at(r, s), at(r + 1, s + 1), at(r + 1, s)});
         }
     }
     return mesh;

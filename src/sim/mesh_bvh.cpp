@@ -87,9 +87,23 @@ struct SlabRay {
     }
 };
 
+glm::vec3 closestOnSegment(glm::vec3 p, glm::vec3 a, glm::vec3 b) {
+    const glm::vec3 ab = b - a;
+    const float length2 = glm::dot(ab, ab);
+    return length2 > 0.0f ? a + ab * glm::clamp(glm::dot(p - a, ab) / length2, 0.0f, 1.0f) : a;
+}
+
 glm::vec3 closestPoint(glm::vec3 p, const Triangle& tri) {
-    // Ericson, "Real-Time Collision Detection" 5.1.5: find the Voronoi region of p.
     const glm::vec3 ab = tri.b - tri.a, ac = tri.c - tri.a, ap = p - tri.a;
+    // A triangle without area (at a UV sphere's poles) is its longest edge;
+    // the regions below would divide zero by zero for it.
+    const glm::vec3 bc = tri.c - tri.b;
+    if (glm::cross(ab, ac) == glm::vec3(0.0f)) {
+        const float lab = glm::dot(ab, ab), lac = glm::dot(ac, ac), lbc = glm::dot(bc, bc);
+        if (lab >= lac && lab >= lbc) return closestOnSegment(p, tri.a, tri.b);
+        return lac >= lbc ? closestOnSegment(p, tri.a, tri.c) : closestOnSegment(p, tri.b, tri.c);
+    }
+    // Ericson, "Real-Time Collision Detection" 5.1.5: find the Voronoi region of p.
     const float d1 = glm::dot(ab, ap), d2 = glm::dot(ac, ap);
     if (d1 <= 0.0f && d2 <= 0.0f) return tri.a;
     const glm::vec3 bp = p - tri.b;
@@ -129,7 +143,6 @@ MeshBvh::MeshBvh(const Mesh& mesh) : mesh_(&mesh) {
     order_.reserve(count);
     for (std::size_t i = 0; i < count; ++i) {
         const Triangle t = triangle(mesh, i);
-        if (glm::cross(t.b - t.a, t.c - t.a) == glm::vec3(0.0f)) continue;
         boxes[i].grow(t.a), boxes[i].grow(t.b), boxes[i].grow(t.c);
         order_.push_back(static_cast<std::uint32_t>(i));
     }

@@ -34,7 +34,9 @@ struct MeshHit {
 class MeshBvh {
 public:
     // Keeps a pointer to `mesh`, which must outlive the BVH and not change;
-    // rebuild after editing positions. Zero-area triangles are left out.
+    // rebuild after editing positions. Zero-area triangles no ray can hit
+    // are kept: they are still near things (a UV sphere's polar slivers hold
+    // texels of its map).
     explicit MeshBvh(const Mesh& mesh);
 
     // The nearest hit with t in [tMin, tMax]. Both faces count, so an origin
