@@ -30,10 +30,10 @@ SurfaceFrame sphereFrame(vec3 surface) {
     // rotation up to that scale.
     mat3 toWorld = mat3(u_mirror.model);
     vec3 n = normalize(transpose(toWorld) * surface);
-    float lon = atan(-n.x, -n.z);
-    vec2 uv = vec2(fract(lon / (2.0 * 3.14159265)), asin(clamp(n.y, -1.0, 1.0)) / 3.14159265 + 0.5);
+    float cosLat = length(n.xz);
+    vec2 uv = vec2(fract(atan(-n.x, -n.z) / (2.0 * 3.14159265)), atan(n.y, cosLat) / 3.14159265 + 0.5);
     // d(position)/d(lon) without its cos(lat) factor, as the mesh stores it;
     // at the poles themselves any horizontal direction is as good.
-    vec3 east = vec3(-cos(lon), 0.0, sin(lon));
-    return SurfaceFrame(uv, vec4(normalize(toWorld * east), 1.0));
+    vec3 east = cosLat > 1e-6 ? vec3(n.z, 0.0, -n.x) / cosLat : vec3(-1.0, 0.0, 0.0);
+    return SurfaceFrame(uv, vec4(toWorld * east, 1.0));
 }
