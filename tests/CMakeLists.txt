@@ -6,10 +6,10 @@ add_library(dimple_test_support STATIC ${SUPPORT_SOURCES})
 target_include_directories(dimple_test_support PUBLIC .)
 target_link_libraries(dimple_test_support PUBLIC dimple_core GTest::gtest)
 
-# Pure CPU logic.
+# Pure CPU logic (dimple_app for its parsers and policies; no GL is called).
 file(GLOB CPU_TESTS CONFIGURE_DEPENDS *_test.cpp)
 add_executable(dimple_tests ${CPU_TESTS})
-target_link_libraries(dimple_tests PRIVATE dimple_test_support GTest::gtest_main)
+target_link_libraries(dimple_tests PRIVATE dimple_test_support dimple_app GTest::gtest_main)
 gtest_discover_tests(dimple_tests DISCOVERY_TIMEOUT 60)
 
 # Needs the headless EGL context (Mesa llvmpipe in CI).

@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -156,6 +157,66 @@ TEST_F(Gui, ADroppedNormalMapLoads) {
     const MiddleAgreement m = compareMiddle(a, b);
     EXPECT_GT(m.agree, m.compared * 9 / 10);
     EXPECT_EQ(storedSettings()["last_normal_map"], map);
+}
+
+// Dents nobody saved: kept beside the map when the window closes, put back
+// on the next start, and gone once the map is saved.
+TEST_F(Gui, UnsavedDentsAreKeptOnQuitAndComeBackOnTheNextStart) {
+    const std::string autosave = dir.file("normal_map.autosave.png"), map = dir.file("normal_map.png");
+    const ProcessResult dent = run({"--size", "320x200"}, "Space@2");
+    ASSERT_EQ(dent.status, 0) << dent.err;
+    EXPECT_NE(dent.out.find("unsaved edits kept in normal_map.autosave.png"), std::string::npos) << dent.out;
+    ASSERT_TRUE(std::filesystem::exists(autosave));
+    EXPECT_FALSE(std::filesystem::exists(map)) << "only Ctrl+S writes the map";
+    const RgbImage dented = readRgbPng(shot);
+
+    const ProcessResult back = run({"--size", "320x200"}, "Ctrl+S@4");
+    ASSERT_EQ(back.status, 0) << back.err;
+    EXPECT_NE(back.out.find("restored unsaved edits from normal_map.autosave.png"), std::string::npos) << back.out;
+    // The restored dent is where it was: the ball's middle agrees within a
+    // few levels (real time moves the orbiting objects a little).
+    const MiddleAgreement m = compareMiddle(readRgbPng(shot), dented);
+    EXPECT_GT(m.agree, m.compared * 9 / 10);
+    // Saved, the map holds exactly what the autosave held, and the autosave
+    // has nothing left to keep.
+    EXPECT_FALSE(std::filesystem::exists(autosave));
+    ASSERT_TRUE(std::filesystem::exists(map));
+    const ProcessResult plain = run({"--size", "320x200", "--normal-map", map});
+    ASSERT_EQ(plain.status, 0) << plain.err;
+    EXPECT_EQ(plain.out.find("restored"), std::string::npos) << plain.out;
+    EXPECT_GT(compareMiddle(readRgbPng(shot), dented).agree, m.compared * 9 / 10);
+}
+
+TEST_F(Gui, TakingTheRestoredDentsOffAndQuittingDropsTheAutosave) {
+    ASSERT_EQ(run({"--size", "320x200"}, "Space@2").status, 0);
+    ASSERT_TRUE(std::filesystem::exists(dir.file("normal_map.autosave.png")));
+    const ProcessResult undone = run({"--size", "320x200"}, "Ctrl+Z@3");
+    ASSERT_EQ(undone.status, 0) << undone.err;
+    EXPECT_FALSE(std::filesystem::exists(dir.file("normal_map.autosave.png")));
+    EXPECT_FALSE(std::filesystem::exists(dir.file("normal_map.png")));
+}
+
+TEST_F(Gui, AnAutosaveThatCannotBeReadIsLeftAloneAndTheQuitSaysTheDentsAreLost) {
+    const std::string autosave = dir.file("normal_map.autosave.png");
+    std::ofstream(autosave) << "not a png";
+    const ProcessResult r = run({"--size", "320x200"}, "Space@2");
+    EXPECT_EQ(r.status, 2) << "a scripted run cannot ask, so it says so in its status";
+    EXPECT_NE(r.err.find("dimple: error: " + std::string("normal_map.autosave.png")), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("unsaved edits dropped"), std::string::npos) << r.err;
+    EXPECT_EQ(readFileBytes(autosave), std::vector<std::uint8_t>({'n', 'o', 't', ' ', 'a', ' ', 'p', 'n', 'g'}));
+}
+
+TEST_F(Gui, DroppingAMapKeepsTheDentsOfTheOneItReplaces) {
+    const std::string other = dir.file("other.png");
+    ASSERT_EQ(runDimple({"render", "--out", dir.file("still.png"), "--size", "64x64", "--save-normal-map", other})
+                  .status,
+              0);
+    const ProcessResult r = run({"--size", "320x200"}, "Space@2,drop=" + other + "@3");
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.out.find("unsaved edits kept in normal_map.autosave.png"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("loaded the normal map " + other), std::string::npos) << r.out;
+    EXPECT_TRUE(std::filesystem::exists(dir.file("normal_map.autosave.png")));
+    EXPECT_FALSE(std::filesystem::exists(dir.file("other.autosave.png"))) << "the new map has no edits yet";
 }
 
 } // namespace

@@ -1,7 +1,8 @@
 // Hours of denting, compressed: many craters and frames through the same
 // editor and renderer the window uses, with the GL object count and resident
-// memory sampled after warm-up and at the end. The suite runs a short soak;
-// scripts/soak sets DIMPLE_SOAK_CRATERS=10000 DIMPLE_SOAK_FRAMES=5000.
+// memory sampled after warm-up and at the end. The 10,000 craters
+// and 5,000 frames by default (seconds in a release build); a longer soak
+// sets DIMPLE_SOAK_CRATERS and DIMPLE_SOAK_FRAMES.
 
 #include "gl/gl_fixture.h"
 
@@ -52,14 +53,15 @@ constexpr bool kResidentSizeMeaningful = true;
 #endif
 
 TEST_F(SoakTest, ManyCratersAndFramesKeepGlObjectsAndMemoryFlat) {
-    const int craters = envCount("DIMPLE_SOAK_CRATERS", 400);
-    const int frames = std::max(envCount("DIMPLE_SOAK_FRAMES", 200), 8);
+    const int craters = envCount("DIMPLE_SOAK_CRATERS", 10000);
+    const int frames = std::max(envCount("DIMPLE_SOAK_FRAMES", 5000), 8);
     const Scene scene = demoScene();
-    render::Renderer renderer({64}, flatNormalMap(512, 256));
-    render::OffscreenTarget target(160, 90);
+    render::Renderer renderer({64}, flatNormalMap(1024, 512));
+    render::OffscreenTarget target(320, 180);
     const auto draw = [&](int f) {
         // Time moves, so the orbiting objects move and the cube is captured again.
-        const render::FrameContext frame{.scene = scene, .timeS = f / 60.0, .camera = sceneCamera(scene), .size = {160, 90}};
+        const render::FrameContext frame{
+            .scene = scene, .timeS = f / 60.0, .camera = sceneCamera(scene), .size = {320, 180}};
         renderer.render(frame, target.target());
     };
     draw(0);

@@ -8,7 +8,9 @@
 
 #include <GLFW/glfw3.h>
 
+#include <algorithm>
 #include <cstring>
+#include <filesystem>
 
 namespace dimple::test {
 namespace {
@@ -103,6 +105,83 @@ TEST_F(SurfaceEditorTest, PlusAndMinusResizeTheNextCrater) {
         EXPECT_TRUE(editor.applyKey(press(i % 2 ? GLFW_KEY_MINUS : GLFW_KEY_KP_SUBTRACT), scene, atBall));
     editor.applyKey(press(GLFW_KEY_SPACE), scene, atBall);
     EXPECT_LT(changedTexels(flat, map()), normal);
+}
+
+TEST_F(SurfaceEditorTest, UnsavedFollowsWhatTheMapHoldsNotHowManyStepsWereTaken) {
+    EXPECT_FALSE(editor.unsaved());
+    ASSERT_TRUE(editor.pressAtCrosshair(scene, atBall));
+    EXPECT_TRUE(editor.unsaved());
+    editor.undo();
+    EXPECT_FALSE(editor.unsaved()) << "back to the map as loaded";
+    editor.redo();
+    EXPECT_TRUE(editor.unsaved());
+    ASSERT_TRUE(editor.save());
+    EXPECT_FALSE(editor.unsaved());
+    editor.undo();
+    EXPECT_TRUE(editor.unsaved()) << "the file has the crater, the map no longer";
+    editor.redo();
+    EXPECT_FALSE(editor.unsaved());
+    editor.reset();
+    EXPECT_TRUE(editor.unsaved());
+}
+
+// The largest difference between two maps, per component: 16-bit PNG
+// quantisation (1/65535 of the -1..1 range) and the normalisation on load
+// leave well under 1e-3; a crater's normals lean by tenths.
+float largestDifference(const NormalMapImage& a, const NormalMapImage& b) {
+    float d = 0.0f;
+    for (std::size_t i = 0; i < a.texels.size(); ++i) {
+        const glm::vec4 e = glm::abs(a.texels[i] - b.texels[i]);
+        d = std::max({d, e.x, e.y, e.z, e.w});
+    }
+    return d;
+}
+
+TEST_F(SurfaceEditorTest, KeptEditsComeBackInTheNextEditorAsOneUndoableStep) {
+    ASSERT_TRUE(editor.pressAtCrosshair(scene, atBall));
+    const NormalMapImage dented = map();
+    const auto kept = editor.keepUnsaved();
+    ASSERT_TRUE(kept) << kept.error().message;
+    EXPECT_TRUE(*kept);
+    EXPECT_EQ(editor.autosavePath(), dir.file("saved.autosave.png"));
+    EXPECT_FALSE(std::filesystem::exists(dir.file("saved.png"))) << "the map's own file is not written";
+
+    render::Renderer next{{16}, flatNormalMap(512, 256)};
+    app::SurfaceEditor again{next, dir.file("saved.png"), {}};
+    const auto note = again.restoreAutosave(16384);
+    ASSERT_TRUE(note);
+    EXPECT_FALSE(note->error) << note->text;
+    EXPECT_LT(largestDifference(dented, next.normalMap().download()), 1e-3f);
+    EXPECT_TRUE(again.unsaved());
+    EXPECT_EQ(again.undoSteps(), 1u);
+    ASSERT_TRUE(again.undo());
+    EXPECT_EQ(changedTexels(flatNormalMap(512, 256), next.normalMap().download()), 0);
+    // Undone, nothing is unsaved: settling deletes the autosave.
+    ASSERT_TRUE(again.keepUnsaved());
+    EXPECT_FALSE(std::filesystem::exists(dir.file("saved.autosave.png")));
+}
+
+TEST_F(SurfaceEditorTest, SavingDeletesTheAutosave) {
+    ASSERT_TRUE(editor.pressAtCrosshair(scene, atBall));
+    ASSERT_TRUE(editor.keepUnsaved());
+    ASSERT_TRUE(std::filesystem::exists(dir.file("saved.autosave.png")));
+    ASSERT_TRUE(editor.save());
+    EXPECT_FALSE(std::filesystem::exists(dir.file("saved.autosave.png")));
+    EXPECT_TRUE(std::filesystem::exists(dir.file("saved.png")));
+}
+
+TEST_F(SurfaceEditorTest, AnAutosaveOfAnotherSizeIsNeitherRestoredNorReplaced) {
+    ASSERT_TRUE(saveNormalMap(dir.file("saved.autosave.png"), flatNormalMap(64, 32)));
+    const auto note = editor.restoreAutosave(16384);
+    ASSERT_TRUE(note);
+    EXPECT_TRUE(note->error);
+    EXPECT_NE(note->text.find("64x32"), std::string::npos) << note->text;
+    EXPECT_FALSE(editor.unsaved());
+    ASSERT_TRUE(editor.pressAtCrosshair(scene, atBall));
+    EXPECT_FALSE(editor.keepUnsaved()) << "keeping the edits would replace that file";
+    const auto still = loadNormalMap(dir.file("saved.autosave.png"), 16384);
+    ASSERT_TRUE(still);
+    EXPECT_EQ(still->width, 64);
 }
 
 TEST_F(SurfaceEditorTest, OtherKeysAreLeftToTheWindow) {

@@ -13,12 +13,31 @@ namespace {
 // Runs dimple on a fresh Xvfb. -a picks a free display number and, on
 // Debian's xvfb-run, tries the next one when another Xvfb takes it first, so
 // parallel tests do not collide.
-ProcessResult runInWindow(const std::vector<std::string>& args, const std::string& workingDir) {
+ProcessResult runInWindow(const std::vector<std::string>& args, const std::string& workingDir,
+                          const std::string& events = {}) {
     // Settings from the developer's own ~/.config would change what shows.
-    std::vector<std::string> argv = {"env", "XDG_CONFIG_HOME=" + workingDir + "/config", "xvfb-run", "-a", "-s",
-                                     "-screen 0 1280x800x24", DIMPLE_BIN};
+    std::vector<std::string> argv = {"env",
+                                     "XDG_CONFIG_HOME=" + workingDir + "/config",
+                                     "DIMPLE_TEST_EVENTS=" + events,
+                                     "xvfb-run",
+                                     "-a",
+                                     "-s",
+                                     "-screen 0 1280x800x24",
+                                     DIMPLE_BIN};
     argv.insert(argv.end(), args.begin(), args.end());
     return runProcess(argv, {workingDir, kDisplayVariables});
+}
+
+// The share of pixels whose channels all lie within `levels` of the other image's.
+double shareWithin(const RgbImage& a, const RgbImage& b, int levels) {
+    int close = 0;
+    for (std::size_t i = 0; i < a.rgb.size(); i += 3) {
+        bool near = true;
+        for (std::size_t c = 0; c < 3; ++c)
+            near = near && std::abs(int(a.rgb[i + c]) - int(b.rgb[i + c])) <= levels;
+        close += near;
+    }
+    return double(close) / double(a.width * a.height);
 }
 
 class Window : public ::testing::Test {
@@ -56,14 +75,24 @@ TEST_F(Window, ScreenshotShowsTheSameSceneAsTheHeadlessRender) {
     // The window advances real time (a few frames, well under a second), so the
     // orbiting objects have moved a little, and it draws a crosshair; the rest
     // of the picture must agree within a few levels of lighting and rounding.
-    int close = 0;
-    for (std::size_t i = 0; i < a.rgb.size(); i += 3) {
-        bool near = true;
-        for (std::size_t c = 0; c < 3; ++c)
-            near = near && std::abs(int(a.rgb[i + c]) - int(b.rgb[i + c])) <= 8;
-        close += near;
-    }
-    EXPECT_GT(double(close) / double(a.width * a.height), 0.9);
+    EXPECT_GT(shareWithin(a, b, 8), 0.9);
+}
+
+// Minimised (the framebuffer reads 0x0), defocused, shrunk to one pixel and
+// grown again: none of it stops the window drawing the scene at its size.
+TEST_F(Window, MinimiseFocusLossAndResizesLeaveTheSceneIntact) {
+    const std::string shot = dir.file("shot.png"), still = dir.file("still.png");
+    const ProcessResult window =
+        runInWindow({"--frames", "40", "--screenshot", shot, "--size", "320x200"}, dir.path(),
+                    "minimise@3-8,unfocus@9,resize=1x1@12,resize=900x500@16,resize=640x360@22,minimise@24");
+    ASSERT_EQ(window.status, 0) << window.err;
+    EXPECT_EQ(window.err.find("error"), std::string::npos) << window.err;
+    const ProcessResult render = runDimple({"render", "--out", still, "--size", "640x360"});
+    ASSERT_EQ(render.status, 0) << render.err;
+    const RgbImage a = readRgbPng(shot), b = readRgbPng(still);
+    ASSERT_EQ(a.width, 640);
+    ASSERT_EQ(a.height, 360);
+    EXPECT_GT(shareWithin(a, b, 8), 0.9);
 }
 
 TEST_F(Window, BadSceneExitsTwoWithoutAScreenshot) {

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <utility>
 
 namespace dimple::app {
@@ -49,7 +50,7 @@ std::string editSavePath(const std::string& saveOption, const std::string& loade
 
 SurfaceEditor::SurfaceEditor(render::Renderer& renderer, std::string savePath, CraterSize size)
     : mesh_(renderer.mirrorMesh()), bvh_(mesh_), edits_(renderer.normalMap(), mesh_), savePath_(std::move(savePath)),
-      size_(size) {}
+      size_(size), savedState_(edits_.state()), autosave_(app::autosavePath(savePath_)) {}
 
 Status SurfaceEditor::pressFromCentre(const Scene& scene, glm::vec3 direction) {
     auto crater = craterFromCentre(bvh_, scene, direction, size_);
@@ -91,12 +92,15 @@ bool SurfaceEditor::pressAtCrosshair(const Scene& scene, const render::CameraPos
     return hit && edits_.press(craterAt(*hit, size_.radiusM, size_.depthM, scene.ball.radius));
 }
 
-Status SurfaceEditor::save() const {
+Status SurfaceEditor::save() {
     auto saved = edits_.save(savePath_);
-    if (saved)
+    if (saved) {
         std::printf("saved the normal map to %s\n", savePath_.c_str());
-    else
+        savedState_ = edits_.state();
+        autosave_.mapSaved(savePath_);
+    } else {
         std::fprintf(stderr, "dimple: error: %s (the edits are kept)\n", saved.error().message.c_str());
+    }
     return saved;
 }
 
@@ -106,6 +110,40 @@ Status SurfaceEditor::saveAs(const std::string& path) {
     Status saved = save();
     if (!saved) savePath_ = std::move(previous);
     return saved;
+}
+
+Autosave::Download SurfaceEditor::download() const {
+    return [this] { return edits_.map().download(); };
+}
+
+std::optional<SurfaceEditor::Note> SurfaceEditor::restoreAutosave(int maxTextureSize) {
+    const std::string& path = autosave_.path();
+    if (std::error_code ec; !std::filesystem::exists(path, ec)) return std::nullopt;
+    const auto declined = [&](const std::string& why) {
+        autosave_.block(path + " was not restored (" + why + "); move it away to autosave again");
+        return Note{fmt::format("{}: {}; left as it is, and unsaved edits are not autosaved until it is moved away",
+                                path, why),
+                    true};
+    };
+    auto image = loadNormalMap(path, maxTextureSize);
+    if (!image) return declined(image.error().message);
+    const render::NormalMap& map = edits_.map();
+    if (image->width != map.width() || image->height != map.height())
+        return declined(fmt::format("it is {}x{}, the map {}x{}", image->width, image->height, map.width(),
+                                    map.height()));
+    edits_.replace(*image);
+    autosave_.holds(edits_.state());
+    return Note{fmt::format("restored unsaved edits from {} (Ctrl+Z takes them off, Ctrl+S saves them to {})", path,
+                            savePath_),
+                false};
+}
+
+void SurfaceEditor::tickAutosave(AutosaveClock::time_point now) {
+    autosave_.tick(now, edits_.state(), unsaved(), download());
+}
+
+Result<bool> SurfaceEditor::keepUnsaved() {
+    return autosave_.settle(edits_.state(), unsaved(), download());
 }
 
 void SurfaceEditor::resize(float factor) {

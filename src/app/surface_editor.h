@@ -3,12 +3,14 @@
 // save commands on the renderer's normal map. Also places the craters the
 // command line asks for, so `dimple render` and the window agree.
 
+#include "app/autosave.h"
 #include "app/window.h"
 #include "render/frame.h"
 #include "render/renderer.h"
 #include "render/surface_edits.h"
 #include "sim/mesh_bvh.h"
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -53,20 +55,41 @@ class SurfaceEditor {
     bool undo() { return edits_.undo(); }
     bool redo() { return edits_.redo(); }
     void reset() { edits_.reset(); }
-    Status save() const;
+    Status save();
     Status saveAs(const std::string& path);
     const std::string& savePath() const { return savePath_; }
     std::size_t undoSteps() const { return edits_.undoSteps(); }
     std::size_t redoSteps() const { return edits_.redoSteps(); }
+    // Edits the map's file lacks: made since it was loaded or last saved.
+    bool unsaved() const { return edits_.state() != savedState_; }
+
+    // Unsaved edits kept beside the save path (app/autosave.h).
+    const std::string& autosavePath() const { return autosave_.path(); }
+    // Puts the edits an autosave holds on the map, as one undoable step.
+    // Returns what happened for the person to read, if anything did: a file
+    // that cannot be read or is not this map's size is left as it is.
+    struct Note {
+        std::string text;
+        bool error;
+    };
+    std::optional<Note> restoreAutosave(int maxTextureSize);
+    // Once a frame: writes the autosave when due, off this thread.
+    void tickAutosave(AutosaveClock::time_point now);
+    // Before the editor goes: makes sure the autosave holds every unsaved
+    // edit (true when it had to write), or says why it cannot.
+    Result<bool> keepUnsaved();
 
   private:
     void resize(float factor);
+    Autosave::Download download() const;
 
     const Mesh& mesh_;
     MeshBvh bvh_;
     render::SurfaceEdits edits_;
     std::string savePath_;
     CraterSize size_;
+    std::uint64_t savedState_;
+    Autosave autosave_;
 };
 
 } // namespace dimple::app

@@ -37,6 +37,7 @@ Result<std::unique_ptr<Window>> Window::open(glm::ivec2 size, const std::string&
     glfwSetCursorPosCallback(handle, onCursor);
     glfwSetMouseButtonCallback(handle, onButton);
     glfwSetDropCallback(handle, onDrop);
+    glfwSetWindowFocusCallback(handle, onFocus);
     return window;
 }
 
@@ -47,6 +48,9 @@ Window::~Window() {
 
 bool Window::shouldClose() const { return glfwWindowShouldClose(window_); }
 void Window::requestClose() { glfwSetWindowShouldClose(window_, GLFW_TRUE); }
+
+void Window::cancelClose() { glfwSetWindowShouldClose(window_, GLFW_FALSE); }
+
 void Window::setTitle(const std::string& title) { glfwSetWindowTitle(window_, title.c_str()); }
 void Window::setSwapInterval(int interval) { glfwSwapInterval(interval); }
 void Window::swap() { glfwSwapBuffers(window_); }
@@ -55,6 +59,7 @@ bool Window::keyDown(int key) const { return glfwGetKey(window_, key) == GLFW_PR
 InputState Window::poll() {
     glfwPollEvents();
     pending_.leftButton = glfwGetMouseButton(window_, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS;
+    pending_.framebufferSize = framebufferSize();
     InputState out = std::move(pending_);
     pending_ = {};
     return out;
@@ -79,6 +84,7 @@ glm::ivec2 Window::position() const {
 }
 
 void Window::setPosition(glm::ivec2 position) { glfwSetWindowPos(window_, position.x, position.y); }
+void Window::setSize(glm::ivec2 size) { glfwSetWindowSize(window_, size.x, size.y); }
 
 void Window::setCursorCaptured(bool captured) {
     captured_ = captured;
@@ -103,6 +109,10 @@ void Window::onCursor(GLFWwindow* w, double x, double y) {
 
 void Window::onButton(GLFWwindow* w, int button, int action, int) {
     if (button == GLFW_MOUSE_BUTTON_RIGHT && action == GLFW_PRESS) owner(w)->pending_.rightButtonPressed = true;
+}
+
+void Window::onFocus(GLFWwindow* w, int focused) {
+    if (!focused) owner(w)->pending_.focusLost = true;
 }
 
 void Window::onDrop(GLFWwindow* w, int count, const char** paths) {

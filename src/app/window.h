@@ -26,6 +26,8 @@ struct InputState {
     glm::vec2 mouseDelta{0.0f};
     bool leftButton = false;
     bool rightButtonPressed = false; // went down since the last poll
+    bool focusLost = false;          // since the last poll
+    glm::ivec2 framebufferSize{0};   // at the poll; 0x0 while minimised
 };
 
 class Window {
@@ -37,6 +39,7 @@ public:
 
     bool shouldClose() const;
     void requestClose();
+    void cancelClose();
     void setTitle(const std::string& title);
     void setSwapInterval(int interval);
     void swap();
@@ -49,8 +52,11 @@ public:
     glm::ivec2 size() const;
     glm::ivec2 position() const;
     void setPosition(glm::ivec2 position);
+    void setSize(glm::ivec2 size);
     void setCursorCaptured(bool captured);
     bool cursorCaptured() const { return captured_; }
+    // The next cursor position starts afresh instead of moving from the last.
+    void forgetCursor() { haveCursor_ = false; }
     GLFWwindow* handle() const { return window_; }
 
 private:
@@ -59,6 +65,7 @@ private:
     static void onCursor(GLFWwindow* w, double x, double y);
     static void onButton(GLFWwindow* w, int button, int action, int mods);
     static void onDrop(GLFWwindow* w, int count, const char** paths);
+    static void onFocus(GLFWwindow* w, int focused);
 
     GLFWwindow* window_ = nullptr;
     InputState pending_;

@@ -93,6 +93,8 @@ class App {
     void loadNormalMap(const std::string& path);
     void loadScene(const std::string& path);
     void resetEditor(const std::string& mapPath);
+    bool keepEdits(const std::string& incoming);
+    bool mayClose(int& status);
     void report(const std::string& text, bool error);
     void applyPanelValues();
     void drawGui(const render::FrameStats& stats);
@@ -113,6 +115,7 @@ class App {
     std::vector<ScriptedEvent> script_;
     double simTimeS_ = 0.0;
     bool screenshotRequested_ = false;
+    bool closeWarned_ = false;
     int appliedCubeSize_; // 0: auto
 };
 
@@ -138,6 +141,9 @@ App::App(Window& window, Session session, const WindowSettings& settings, const 
 Status App::start() {
     for (const glm::vec3& direction : settings_.craterDirections)
         if (auto pressed = editor_->pressFromCentre(session_.scene, direction); !pressed) return pressed;
+    // After the command line's craters: the autosave is the whole map as it
+    // was left, those craters included.
+    if (const auto note = editor_->restoreAutosave(kMaxTextureSize)) report(note->text, note->error);
     if (const char* events = std::getenv("DIMPLE_TEST_EVENTS")) {
         auto parsed = parseTestEvents(events);
         if (!parsed) return parsed.error();
@@ -152,7 +158,7 @@ int App::run() {
     int frame = 0;
     int status = 0;
     FpsCounter fps;
-    while (!window_.shouldClose()) {
+    while (!window_.shouldClose() || !mayClose(status)) {
         const auto frameStart = Clock::now();
         const float dt = std::chrono::duration<float>(frameStart - last).count();
         last = frameStart;
@@ -160,14 +166,16 @@ int App::run() {
         if (const auto rate = fps.tick(frameStart)) window_.setTitle(fmt::format("dimple - {:.0f} FPS", *rate));
         ++frame;
 
+        if (const auto size = scriptedResize(script_, frame)) window_.setSize(*size);
         InputState input = window_.poll();
         addScriptedInput(script_, frame, input);
         handleInput(input, dt);
         simTimeS_ += dt;
         const std::span<const Object> shots = gun_.update(input.leftButton && window_.cursorCaptured(), camera_.pose(),
                                                           session_.scene, simTimeS_, *editor_);
+        editor_->tickAutosave(frameStart);
 
-        const glm::ivec2 size = window_.framebufferSize();
+        const glm::ivec2 size = input.framebufferSize;
         // Minimised: nothing to draw into, and nothing to wait for either.
         if (size.x <= 0 || size.y <= 0) {
             std::this_thread::sleep_for(std::chrono::milliseconds(50));
@@ -195,6 +203,9 @@ int App::run() {
 void App::handleInput(const InputState& input, float dtS) {
     // While a text field has the keyboard, letters are typing, not commands.
     const bool typing = !window_.cursorCaptured() && gui_.typing();
+    // Whatever the cursor did while another window had the focus, the jump
+    // to where it is on return is not a turn of the camera.
+    if (input.focusLost) window_.forgetCursor();
     for (const KeyEvent& key : input.keys) {
         if (typing) continue;
         if (const auto action = actionForKey(key))
@@ -261,6 +272,7 @@ void App::apply(const Command& command) {
 void App::loadNormalMap(const std::string& path) {
     auto map = dimple::loadNormalMap(path, kMaxTextureSize);
     if (!map) return report(map.error().message, true);
+    if (!keepEdits(path)) return;
     renderer_.normalMap().upload(*map);
     resetEditor(path);
     report("loaded the normal map " + path, false);
@@ -271,6 +283,7 @@ void App::loadScene(const std::string& path) {
     options.scenePath = path;
     auto loaded = loadSession(options, kMaxTextureSize);
     if (!loaded) return report(loaded.error().message, true);
+    if (!keepEdits(path)) return;
     session_ = std::move(loaded).value();
     renderer_.normalMap().upload(session_.normalMap);
     resetEditor(session_.normalMapPath);
@@ -289,6 +302,44 @@ void App::resetEditor(const std::string& mapPath) {
     editor_.emplace(renderer_, editSavePath(settings_.saveNormalMapPath, mapPath), values_.craterSize);
     if (!mapPath.empty()) stored_.lastNormalMap = mapPath;
     panel_.setPaths(stored_.lastNormalMap, stored_.lastScene);
+    if (const auto note = editor_->restoreAutosave(kMaxTextureSize)) report(note->text, note->error);
+}
+
+// Before another map replaces this one: its unsaved edits go to its
+// autosave, or the new file is not loaded.
+bool App::keepEdits(const std::string& incoming) {
+    const auto kept = editor_->keepUnsaved();
+    if (!kept) {
+        report(fmt::format("{}: not loaded, so that the unsaved edits are not lost: {}; save them first", incoming,
+                           kept.error().message),
+               true);
+        return false;
+    }
+    if (*kept) report("unsaved edits kept in " + editor_->autosavePath(), false);
+    return true;
+}
+
+// Closing keeps unsaved edits in the autosave. Where that fails, the first
+// close only warns, so the person can save them elsewhere; a second quits.
+// A run with --frames has nobody to ask: it quits with status 2.
+bool App::mayClose(int& status) {
+    const auto kept = editor_->keepUnsaved();
+    if (kept) {
+        if (*kept) report("unsaved edits kept in " + editor_->autosavePath() + "; the next start restores them", false);
+        return true;
+    }
+    const bool scripted = settings_.frames > 0;
+    if (scripted || closeWarned_) {
+        report("unsaved edits dropped: " + kept.error().message, true);
+        if (scripted) status = 2;
+        return true;
+    }
+    report("unsaved edits cannot be kept: " + kept.error().message +
+               "; save them (Ctrl+S, or save as in the panel), or quit again to drop them",
+           true);
+    closeWarned_ = true;
+    window_.cancelClose();
+    return false;
 }
 
 void App::report(const std::string& text, bool error) {

@@ -9,6 +9,7 @@
 #include "render/normal_map.h"
 #include "render/texel_patch.h"
 
+#include <cstdint>
 #include <deque>
 #include <string>
 
@@ -37,8 +38,17 @@ class SurfaceEdits {
     // Back to the map as loaded; undoable.
     void reset();
 
+    // The whole map at once (a restored autosave), undoable like a crater.
+    // The image must have the map's size.
+    void replace(const NormalMapImage& image);
+
     std::size_t undoSteps() const { return undo_.size(); }
     std::size_t redoSteps() const { return redo_.size(); }
+
+    // Names the map's contents: each press, reset or replace makes a new
+    // state, and undo and redo return to the state they restore. Equal
+    // states, equal texels; how the editor knows what is unsaved.
+    std::uint64_t state() const { return state_; }
 
     // saveNormalMap: atomic, so a failure leaves any file at `path` as it was
     // and the edits as they are.
@@ -47,15 +57,24 @@ class SurfaceEdits {
     const NormalMap& map() const { return map_; }
 
   private:
+    // A patch and the state putting it back returns to.
+    struct Step {
+        TexelPatch patch;
+        std::uint64_t state;
+    };
+
     void record(TexelPatch before);
+    static Step swap(const Step& step, NormalMap& map, std::uint64_t& state);
 
     NormalMap& map_;
     CraterStamp stamp_;
     EditLimits limits_;
     TexelPatch loaded_;
-    std::deque<TexelPatch> undo_; // newest at the back
-    std::deque<TexelPatch> redo_;
+    std::deque<Step> undo_; // newest at the back
+    std::deque<Step> redo_;
     std::size_t keptBytes_ = 0;
+    std::uint64_t state_ = 0;
+    std::uint64_t lastState_ = 0;
 };
 
 } // namespace dimple::render

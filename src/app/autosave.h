@@ -1,0 +1,81 @@
+#pragma once
+// Unsaved dents survive a crash, a quit and a map dropped over them: they
+// are written beside the map's save path as NAME.autosave.png, never over
+// the map itself. The next editor for that path puts them back as one
+// undoable step (SurfaceEditor::restoreAutosave); saving the map deletes
+// the autosave, since the map's own file then holds everything.
+
+#include "core/result.h"
+#include "scene/normal_map_file.h"
+
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <future>
+#include <optional>
+#include <string>
+
+namespace dimple::app {
+
+using AutosaveClock = std::chrono::steady_clock;
+
+// "dir/map.png" -> "dir/map.autosave.png"; a name without ".png" gets
+// ".autosave.png" added.
+std::string autosavePath(const std::string& savePath);
+
+class Autosave {
+  public:
+    // Writes wait for a quiet spell after the last change, so a burst of
+    // shots costs one write, but never longer than kMaxDelay behind the
+    // first unwritten change; a failed write is retried after kMaxDelay.
+    static constexpr AutosaveClock::duration kQuiet = std::chrono::seconds(2);
+    static constexpr AutosaveClock::duration kMaxDelay = std::chrono::seconds(10);
+
+    using Download = std::function<NormalMapImage()>;
+
+    explicit Autosave(std::string path) : path_(std::move(path)) {}
+    ~Autosave();
+    Autosave(const Autosave&) = delete;
+    Autosave& operator=(const Autosave&) = delete;
+
+    const std::string& path() const { return path_; }
+
+    // Once a frame. `state` names the map's contents (SurfaceEdits::state),
+    // `unsaved` says the map's file lacks them. When a write is due the map
+    // is downloaded here and encoded and written on another thread, so the
+    // frame does not wait for zlib and the disk.
+    void tick(AutosaveClock::time_point now, std::uint64_t state, bool unsaved, const Download& download);
+
+    // Before the editor goes away, on this thread: unsaved contents are
+    // written unless the file already holds them; with nothing unsaved the
+    // autosave is deleted. Returns whether it wrote.
+    Result<bool> settle(std::uint64_t state, bool unsaved, const Download& download);
+
+    // The map's file now holds everything: delete ours, then follow the map
+    // to `savePath`.
+    void mapSaved(const std::string& savePath);
+
+    // The file holds `state` (it was just restored from).
+    void holds(std::uint64_t state) { fileState_ = state; }
+    // A file is there that was not restored (unreadable, or another map's
+    // size): it is never overwritten or deleted, so nothing is written, and
+    // settle() reports unsaved edits as not kept, giving `why`.
+    void block(std::string why) { blocked_ = std::move(why); }
+
+  private:
+    void collect();
+    void finish();
+    void remove();
+
+    std::string path_;
+    std::future<Status> writing_;
+    std::uint64_t writingState_ = 0;
+    std::optional<std::uint64_t> fileState_; // set while the file is ours
+    std::optional<std::string> blocked_;
+    std::optional<std::uint64_t> seenState_;
+    AutosaveClock::time_point changedAt_, pendingSince_, retryAt_;
+    bool pending_ = false;
+    bool failed_ = false; // tick() then waits kMaxDelay before trying again
+};
+
+} // namespace dimple::app
