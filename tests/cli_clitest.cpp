@@ -229,5 +229,32 @@ TEST(Cli, BenchPrintsOneJsonObject) {
     EXPECT_FALSE(out.value("gl_renderer", std::string{}).empty());
 }
 
+// --craters: each frame's share of craters is timed and measured in texels,
+// on the map --normal-map-size asks for.
+TEST(Cli, BenchCratersReportTheirCostAndTheirTexels) {
+    const auto bench = [](const std::string& width, const std::string& radius) {
+        const ProcessResult r = runDimple({"bench", "--frames", "4", "--size", "64x64", "--craters", "4",
+                                           "--normal-map-size", width, "--crater-radius", radius});
+        EXPECT_EQ(r.status, 0) << r.err;
+        return nlohmann::json::parse(r.out, nullptr, false);
+    };
+    const nlohmann::json small = bench("512", "0.15");
+    ASSERT_TRUE(small.is_object());
+    EXPECT_EQ(small.value("craters", 0), 4);
+    EXPECT_EQ(small.value("normal_map_size", std::string{}), "512x256");
+    EXPECT_GT(small.value("crater_ms", 0.0), 0.0);
+    const double texels = small.value("crater_texels", 0.0);
+    EXPECT_GT(texels, 0.0);
+    // The same crater in metres on a map 8 times as wide covers 64 times the
+    // texels; the rectangles around its pieces and their one-texel rims make
+    // that less, never near 8.
+    EXPECT_GT(bench("4096", "0.15").value("crater_texels", 0.0), 16.0 * texels);
+    // An eighth of the radius there is the same footprint again, give or
+    // take those rims.
+    const double same = bench("4096", "0.01875").value("crater_texels", 0.0);
+    EXPECT_GT(same, texels / 4.0);
+    EXPECT_LT(same, texels * 4.0);
+}
+
 } // namespace
 } // namespace dimple::test

@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 namespace dimple {
@@ -133,20 +134,43 @@ TEST(CraterFootprint, GrowsWithTheMapOnlyAsTheCraterDoes) {
     EXPECT_LT(large, 4096.0 * 2048.0 / 100.0);
 }
 
-TEST(CraterFootprint, RectanglesHoldEveryVertexOnTheMap) {
-    for (glm::vec3 d : {glm::vec3(0, 0, 1), glm::vec3(0, 0, -1), glm::vec3(0, -1, 0), glm::vec3(0.7f, 0.7f, -0.1f)}) {
-        const CraterFootprint fp = craterFootprint(sphere(), sphereBvh(), craterFacing(d), {512, 256});
-        for (std::size_t i = 0; i < fp.vertices.size(); i += 3) {
-            glm::vec2 lo(INFINITY), hi(-INFINITY);
-            for (std::size_t k = i; k < i + 3; ++k) {
-                lo = glm::min(lo, fp.vertices[k].uv * glm::vec2(512, 256));
-                hi = glm::max(hi, fp.vertices[k].uv * glm::vec2(512, 256));
+// What the stamp may write: a texel centre inside a padded triangle whose
+// interpolated point lies within the crater's reach. Every one must be in a
+// rectangle (the scissor and the undo record), on a coarse and a fine map,
+// where a triangle spans many craters' widths and the rectangles are cut to
+// the crater rather than the triangles.
+TEST(CraterFootprint, RectanglesHoldEveryTexelTheStampCanWrite) {
+    for (const glm::ivec2 map : {glm::ivec2(512, 256), glm::ivec2(4096, 2048)}) {
+        for (glm::vec3 d : {glm::vec3(0, 0, 1), glm::vec3(0, 0, -1), glm::vec3(0, -1, 0), glm::vec3(0.7f, 0.7f, -0.1f),
+                            glm::vec3(0.1f, 0.98f, 0.1f)}) {
+            const Crater crater = craterFacing(d);
+            const CraterFootprint fp = craterFootprint(sphere(), sphereBvh(), crater, map);
+            const glm::vec2 size(map);
+            int written = 0;
+            // The padded triangles are the first half of the vertices.
+            for (std::size_t i = 0; i < fp.vertices.size() / 2; i += 3) {
+                const Vertex* v = &fp.vertices[i];
+                const glm::vec2 t[3] = {v[0].uv * size, v[1].uv * size, v[2].uv * size};
+                const float area = cross2(t[1] - t[0], t[2] - t[0]);
+                const glm::ivec2 lo = glm::max(glm::ivec2(glm::floor(glm::min(t[0], glm::min(t[1], t[2])))), 0);
+                const glm::ivec2 hi = glm::min(glm::ivec2(glm::ceil(glm::max(t[0], glm::max(t[1], t[2])))), map);
+                for (int y = lo.y; y < hi.y; ++y) {
+                    for (int x = lo.x; x < hi.x; ++x) {
+                        const glm::vec2 q(float(x) + 0.5f, float(y) + 0.5f);
+                        if (!inside(q, t)) continue;
+                        const float b1 = cross2(q - t[0], t[2] - t[0]) / area, b2 = cross2(t[1] - t[0], q - t[0]) / area;
+                        const glm::vec3 p = (1.0f - b1 - b2) * v[0].position + b1 * v[1].position + b2 * v[2].position;
+                        if (glm::distance(p, crater.center) >= craterReach(crater)) continue;
+                        ++written;
+                        const bool held = std::any_of(fp.rects.begin(), fp.rects.end(), [&](const TexelRect& r) {
+                            return x >= r.x && y >= r.y && x < r.x + r.width && y < r.y + r.height;
+                        });
+                        ASSERT_TRUE(held) << "texel " << x << "," << y << " of the crater at " << d.x << "," << d.y
+                                          << "," << d.z << " on the " << map.x << "-wide map";
+                    }
+                }
             }
-            lo = glm::max(lo, glm::vec2(0)), hi = glm::min(hi, glm::vec2(512, 256));
-            const bool held = std::any_of(fp.rects.begin(), fp.rects.end(), [&](const TexelRect& r) {
-                return lo.x >= r.x && lo.y >= r.y && hi.x <= r.x + r.width && hi.y <= r.y + r.height;
-            });
-            EXPECT_TRUE(held) << "triangle " << i / 3 << " of the crater at " << d.x << "," << d.y << "," << d.z;
+            EXPECT_GT(written, 0);
         }
     }
 }

@@ -40,14 +40,23 @@ double mean(const std::vector<double>& values) {
     return values.empty() ? 0.0 : sum / double(values.size());
 }
 
+// The window's default crater, 0.04 m deep for 0.15 m across.
+constexpr float kDepthPerRadius = 0.04f / 0.15f;
+
+std::size_t patchTexels(const render::TexelPatch& patch) {
+    std::size_t n = 0;
+    for (const TexelRect& r : patch.rects()) n += std::size_t(r.width) * std::size_t(r.height);
+    return n;
+}
+
 // Spreads N craters evenly over the run, at directions drawn from a fixed
 // seed so runs compare, and times each frame's stamping apart from its render.
 class CraterRain {
 public:
-    CraterRain(render::Renderer& renderer, const Scene& scene, int craters, int frames)
+    CraterRain(render::Renderer& renderer, const Scene& scene, int craters, float radiusM, int frames)
         : renderer_(renderer), stamp_(renderer.mirrorMesh()), bvh_(renderer.mirrorMesh()),
-          model_(render::Renderer::mirrorParams(scene).model), metresPerUnit_(scene.ball.radius), total_(craters),
-          frames_(frames) {}
+          model_(render::Renderer::mirrorParams(scene).model), metresPerUnit_(scene.ball.radius),
+          radiusM_(radiusM), total_(craters), frames_(frames) {}
 
     // Milliseconds spent stamping this frame's share (0 when it has none).
     double stampForFrame(int frame, bool measured) {
@@ -58,13 +67,19 @@ public:
         const auto start = std::chrono::steady_clock::now();
         for (; stamped_ < due; ++stamped_) {
             const glm::vec3 d{normal_(rng_), normal_(rng_), normal_(rng_)};
-            if (const auto hit = pickFromCentre(bvh_, d, model_))
-                stamp_.press(renderer_.normalMap(), craterAt(*hit, 0.15f, 0.04f, metresPerUnit_));
+            // Depth follows the radius, as the window's +/- keep the shape.
+            if (const auto hit = pickFromCentre(bvh_, d, model_)) {
+                const render::TexelPatch patch = stamp_.press(
+                    renderer_.normalMap(), craterAt(*hit, radiusM_, radiusM_ * kDepthPerRadius, metresPerUnit_));
+                texels_.push_back(double(patchTexels(patch)));
+            }
         }
         glFinish();
         return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     }
     int stamped() const { return stamped_; }
+    // Texels each crater rewrote: what its cost follows.
+    const std::vector<double>& texels() const { return texels_; }
 
 private:
     render::Renderer& renderer_;
@@ -72,7 +87,9 @@ private:
     MeshBvh bvh_;
     glm::mat4 model_;
     float metresPerUnit_;
+    float radiusM_;
     int total_, frames_;
+    std::vector<double> texels_;
     int stamped_ = 0;
     // A normal distribution per axis gives directions uniform on the sphere.
     std::mt19937 rng_{12345};
@@ -92,7 +109,7 @@ int runBench(const BenchCommand& command) {
     render::Renderer renderer({command.cubeSize}, session.normalMap);
     render::OffscreenTarget target(command.scene.size.x, command.scene.size.y);
     const render::CameraPose camera = initialCamera(session.scene);
-    CraterRain rain(renderer, session.scene, command.craters, command.frames);
+    CraterRain rain(renderer, session.scene, command.craters, command.craterRadius, command.frames);
 
     renderer.setTiming(render::Timing::Finish);
     std::vector<double> frameMs, captureMs, mainMs, mirrorMs, craterMs;
@@ -133,6 +150,7 @@ int runBench(const BenchCommand& command) {
     out["mirror_ms"] = percentile(mirrorMs, 0.5);
     if (command.craters > 0) {
         out["crater_ms"] = percentile(craterMs, 0.5);
+        out["crater_texels"] = percentile(rain.texels(), 0.5);
         out["craters"] = rain.stamped();
         out["normal_map_size"] = fmt::format("{}x{}", renderer.normalMap().width(), renderer.normalMap().height());
     }

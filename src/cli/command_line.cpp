@@ -185,6 +185,8 @@ Result<Command> parseCommandLine(const std::vector<std::string>& args) {
     addCubeSizeOption(*benchCmd, bench.cubeSize);
     benchCmd->add_flag("--no-ball", bench.noBall, "The same scene without the ball and its capture");
     benchCmd->add_option("--craters", bench.craters, "Stamp N craters across the run")->check(CLI::Range(0, 1000000));
+    benchCmd->add_option("--crater-radius", bench.craterRadius, "Radius of those craters in metres (0.15)")
+        ->check(CLI::PositiveNumber);
     benchCmd->add_option("--normal-map-size", bench.normalMapWidth, "A flat normal map this wide")
         ->check(CLI::Range(4, kMaxDimension));
 

@@ -54,7 +54,8 @@ struct BenchCommand {
     int cubeSize = 0; // 0: auto
     bool noBall = false;
     int craters = 0;
-    int normalMapWidth = 0; // 0: the scene's map
+    float craterRadius = 0.15f; // metres
+    int normalMapWidth = 0;     // 0: the scene's map
 };
 
 struct HelpText {

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace dimple {
 namespace {
@@ -30,7 +31,7 @@ Vertex blend(const Vertex (&v)[3], glm::vec3 w, glm::vec2 mapSize, glm::vec2 tex
 struct Bounds {
     glm::vec2 min{INFINITY}, max{-INFINITY};
     void grow(glm::vec2 p) { min = glm::min(min, p), max = glm::max(max, p); }
-    bool empty() const { return !(min.x <= max.x); }
+    bool empty() const { return !(min.x <= max.x && min.y <= max.y); }
 
     TexelRect rect(glm::ivec2 mapSize) const {
         const glm::ivec2 lo = glm::clamp(glm::ivec2(glm::floor(min)), glm::ivec2(0), mapSize);
@@ -38,6 +39,34 @@ struct Bounds {
         return {lo.x, lo.y, hi.x - lo.x, hi.y - lo.y};
     }
 };
+
+// The texels of the triangle's plane (its affine map from texels to
+// positions, extended beyond its edges as the padding extends it) whose
+// point lies within `reach` of `center`: an ellipse in texel space, whose
+// bounds are returned. nullopt where the map has no inverse (a sliver whose
+// texels all map onto a line): then only the triangle's own bounds bound it.
+std::optional<Bounds> reachInTexels(const Vertex (&v)[3], const glm::vec2 (&texel)[3], glm::vec3 center, float reach) {
+    const glm::mat2 uv(texel[1] - texel[0], texel[2] - texel[0]);
+    if (!(std::abs(glm::determinant(uv)) > kMinTexelArea)) return std::nullopt;
+    // Position = p0 + a * (q - q0), a = [p1 - p0, p2 - p0] * uv^-1.
+    const glm::mat2 toEdges = glm::inverse(uv);
+    const glm::vec3 e1 = v[1].position - v[0].position, e2 = v[2].position - v[0].position;
+    const glm::vec3 au = toEdges[0][0] * e1 + toEdges[0][1] * e2, av = toEdges[1][0] * e1 + toEdges[1][1] * e2;
+    const glm::mat2 metric(glm::dot(au, au), glm::dot(au, av), glm::dot(au, av), glm::dot(av, av));
+    const float det = glm::determinant(metric);
+    if (!(det > 1e-12f * metric[0][0] * metric[1][1])) return std::nullopt;
+    const glm::mat2 inverse = glm::inverse(metric);
+    const glm::vec3 toCenter = center - v[0].position;
+    const glm::vec2 nearest = inverse * glm::vec2(glm::dot(au, toCenter), glm::dot(av, toCenter));
+    const glm::vec3 miss = toCenter - (nearest.x * au + nearest.y * av);
+    const float spare = reach * reach - glm::dot(miss, miss);
+    Bounds b;
+    if (spare < 0.0f) return b; // the plane passes beyond reach
+    const glm::vec2 half = std::sqrt(spare) * glm::sqrt(glm::vec2(inverse[0][0], inverse[1][1]));
+    b.grow(texel[0] + nearest - half);
+    b.grow(texel[0] + nearest + half);
+    return b;
+}
 
 } // namespace
 
@@ -84,13 +113,27 @@ CraterFootprint craterFootprint(const Mesh& mesh, const MeshBvh& bvh, const Crat
         }
         glm::vec3 weights[3];
         if (!padTriangle(texel, weights)) continue;
-        Bounds& half = (texel[0].x + texel[1].x + texel[2].x) < 1.5f * size.x ? west : east;
+        glm::vec2 q[3];
+        Bounds padded;
         for (int i = 0; i < 3; ++i) {
-            const glm::vec2 q = weights[i].x * texel[0] + weights[i].y * texel[1] + weights[i].z * texel[2];
-            out.vertices.push_back(blend(v, weights[i], size, q));
-            all.grow(q), half.grow(q);
+            q[i] = weights[i].x * texel[0] + weights[i].y * texel[1] + weights[i].z * texel[2];
+            padded.grow(q[i]);
+        }
+        // On a fine map a triangle spans many crater widths, and the stamp
+        // writes only the texels within reach: only those need bounding.
+        // The margin covers rounding in the rasteriser's interpolation.
+        if (const auto within = reachInTexels(v, texel, crater.center, craterReach(crater))) {
+            padded.min = glm::max(padded.min, within->min - 1.0f);
+            padded.max = glm::min(padded.max, within->max + 1.0f);
+            if (padded.empty()) continue;
+        }
+        for (int i = 0; i < 3; ++i) {
+            out.vertices.push_back(blend(v, weights[i], size, q[i]));
             exact.push_back(v[i]);
         }
+        Bounds& half = (texel[0].x + texel[1].x + texel[2].x) < 1.5f * size.x ? west : east;
+        all.grow(padded.min), all.grow(padded.max);
+        half.grow(padded.min), half.grow(padded.max);
     }
     if (all.empty()) return out;
     out.vertices.insert(out.vertices.end(), exact.begin(), exact.end());

@@ -28,10 +28,11 @@ struct CraterFootprint {
     // order the exact triangles overwrite the padding wherever the mesh
     // covers a texel, so only texels no triangle covers keep padded values.
     std::vector<Vertex> vertices;
-    // Bounds of those vertices in texels, clipped to the map. One rectangle,
-    // or two when the footprint straddles the u wrap (one on each side), so
-    // the cost follows the crater's size and not the map's. Empty: the
-    // crater touches nothing.
+    // Bounds, in texels and clipped to the map, of what the stamp may write:
+    // the texels of those triangles whose points lie within the crater's
+    // reach. One rectangle, or two when the footprint straddles the u wrap
+    // (one on each side), so the cost follows the crater's size and not the
+    // map's. Empty: the crater touches nothing.
     std::vector<TexelRect> rects;
 };
 
