@@ -1,6 +1,9 @@
 // The tangent frame a normal map is read in, shared by the mirror pass (which
 // reads the map) and the crater stamp (which writes it): both must agree on
-// what "tangent space" means, down to the interpolation.
+// what "tangent space" means. Both take the mesh's per-vertex frames: the
+// stamp interpolates them across its triangles, the mirror evaluates the
+// same frames exactly on the sphere (mirror.glsl); the two differ by far
+// less than a crater's slopes.
 
 // Gram-Schmidt, so the interpolated tangent stays perpendicular to the
 // interpolated normal; the handedness comes from the vertex.

@@ -20,8 +20,8 @@ namespace {
 
 // The measuring conditions.
 constexpr int kWidth = 640, kHeight = 360, kCubeSize = 512;
-// Silhouettes: GPU and tracer may disagree on which side a pixel centre
-// falls, and the ball's polygons sit a hair inside the true sphere.
+// Silhouettes: GPU (single precision) and tracer (double) may disagree on
+// which side of an edge a pixel centre falls.
 constexpr int kSilhouetteBand = 2;
 // Fewer ball pixels than this would make one pixel worth more than 0.05%.
 constexpr int kMinBallPixels = 2000;

@@ -52,7 +52,8 @@ void Autosave::tick(AutosaveClock::time_point now, std::uint64_t state, bool uns
     if (now - changedAt_ < kQuiet && now - pendingSince_ < kMaxDelay) return;
     writingState_ = state;
     pending_ = false;
-    writing_ = std::async(std::launch::async, [path = path_, image = download()] { return saveNormalMap(path, image); });
+    writing_ =
+        std::async(std::launch::async, [path = path_, image = download()] { return saveNormalMap(path, image); });
 }
 
 Result<bool> Autosave::settle(std::uint64_t state, bool unsaved, const Download& download) {

@@ -1,5 +1,7 @@
 #include "app/window.h"
 
+#include "gl/keep_loaded.h"
+
 #include <epoxy/gl.h>
 #include <GLFW/glfw3.h>
 #include <fmt/format.h>
@@ -33,6 +35,7 @@ Result<std::unique_ptr<Window>> Window::open(glm::ivec2 size, const std::string&
     window->window_ = handle;
     glfwSetWindowUserPointer(handle, window.get());
     glfwMakeContextCurrent(handle);
+    gl::keepLoadedLibrariesForLeakReports();
     glfwSetKeyCallback(handle, onKey);
     glfwSetCursorPosCallback(handle, onCursor);
     glfwSetMouseButtonCallback(handle, onButton);

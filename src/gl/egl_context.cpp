@@ -1,4 +1,5 @@
 #include "gl/egl_context.h"
+#include "gl/keep_loaded.h"
 
 #include <epoxy/egl.h>
 #include <fmt/format.h>
@@ -60,6 +61,7 @@ Result<std::unique_ptr<EglContext>> EglContext::create(bool debug) {
             eglTerminate(display);
             continue;
         }
+        keepLoadedLibrariesForLeakReports();
         auto out = std::unique_ptr<EglContext>(new EglContext());
         out->display_ = display;
         out->context_ = context;
