@@ -112,7 +112,7 @@ int runBench(const BenchCommand& command) {
     CraterRain rain(renderer, session.scene, command.craters, command.craterRadius, command.frames);
 
     renderer.setTiming(render::Timing::Finish);
-    std::vector<double> frameMs, captureMs, mainMs, mirrorMs, craterMs;
+    std::vector<double> frameMs, captureMs, mainMs, mirrorMs, presentMs, craterMs;
     std::vector<double> faces, drawCalls;
     for (int i = -kWarmupFrames; i < command.frames; ++i) {
         const double t = std::max(i, 0) * kFrameStepS;
@@ -135,6 +135,7 @@ int runBench(const BenchCommand& command) {
         captureMs.push_back(s.ms.capture);
         mainMs.push_back(s.ms.main);
         mirrorMs.push_back(s.ms.mirror);
+        presentMs.push_back(s.ms.present);
         faces.push_back(s.captureFaces);
         drawCalls.push_back(s.drawCalls);
     }
@@ -148,6 +149,7 @@ int runBench(const BenchCommand& command) {
     out["capture_ms"] = percentile(captureMs, 0.5);
     out["main_ms"] = percentile(mainMs, 0.5);
     out["mirror_ms"] = percentile(mirrorMs, 0.5);
+    out["present_ms"] = percentile(presentMs, 0.5);
     if (command.craters > 0) {
         out["crater_ms"] = percentile(craterMs, 0.5);
         out["crater_texels"] = percentile(rain.texels(), 0.5);
