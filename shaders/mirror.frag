@@ -18,6 +18,8 @@ void main() {
     if (!spherePoint(incoming, surface)) discard;
     vec3 world = u_mirror.centerRadius.xyz + surface;
     vec4 clip = u_view.viewProj * vec4(world, 1.0);
+    // In front of the near plane, as the clipper would have it.
+    if (clip.z < -clip.w) discard;
     gl_FragDepth = 0.5 * clip.z / clip.w + 0.5;
 
     SurfaceFrame at = sphereFrame(surface);

@@ -3,7 +3,7 @@
 
 layout(std140, binding = UBO_MIRROR) uniform Mirror {
     mat4 model;        // object -> world
-    vec4 centerRadius; // world centre of the capture, xyz; w bounding radius
+    vec4 centerRadius; // world centre of the capture and the sphere, xyz; w the sphere's radius
     vec4 params;       // x reflectance, y tint, z reflection mode, w view mode
 } u_mirror;
 
@@ -11,9 +11,12 @@ layout(std140, binding = UBO_MIRROR) uniform Mirror {
 // where it misses.
 bool spherePoint(vec3 incoming, out vec3 surface) {
     vec3 oc = u_view.eye.xyz - u_mirror.centerRadius.xyz;
+    float r = u_mirror.centerRadius.w;
     float b = dot(oc, incoming);
-    float c = dot(oc, oc) - u_mirror.centerRadius.w * u_mirror.centerRadius.w;
-    float disc = b * b - c;
+    // r^2 - (distance from the centre to the ray)^2, rather than b^2 - c,
+    // which cancels away the outline's precision when the eye is far.
+    vec3 closest = oc - b * incoming;
+    float disc = r * r - dot(closest, closest);
     surface = oc + (-b - sqrt(max(disc, 0.0))) * incoming;
     return disc >= 0.0;
 }

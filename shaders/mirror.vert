@@ -5,8 +5,8 @@
 // The mirror is drawn as one quad that covers its outline, and each pixel
 // finds the sphere under it (mirror.frag). Rasterising the 96x48 mesh cost
 // llvmpipe more than shading it: triangles of a few pixels each shade whole
-// 4x4 blocks, so most lanes did work no pixel kept (`dimple bench`: mirror_ms
-// from 6.4 to the figure in the README, 1280x720).
+// 4x4 blocks, so most lanes did work no pixel kept (`dimple bench`, static
+// scene, 1280x720: mirror_ms 6.4 with the mesh, 3.3 with the quad).
 //
 // The quad lies in the plane through the centre facing the eye, sized to
 // hold the cone of rays that touch the sphere: every such ray crosses that

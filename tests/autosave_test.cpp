@@ -87,10 +87,11 @@ TEST_F(AutosaveTest, SettleWritesOnlyWhatTheFileLacks) {
     ASSERT_TRUE(settled);
     EXPECT_FALSE(*settled) << "the file holds state 3 already";
     EXPECT_EQ(downloads, 1);
-    // Undone back to what the map's file holds: the autosave is not needed.
+    // Undone back to what the map's file holds: still kept, since the
+    // person may want it back; only a save lets it go.
     settled = autosave.settle(0, false, download());
     ASSERT_TRUE(settled);
-    EXPECT_FALSE(written());
+    EXPECT_TRUE(written());
 }
 
 TEST_F(AutosaveTest, SavingTheMapDeletesItsAutosave) {

@@ -10,6 +10,7 @@
 #include "support/sphere_map.h"
 #include "support/temp_dir.h"
 
+#include <algorithm>
 #include <cstring>
 
 namespace dimple::test {
@@ -86,6 +87,49 @@ TEST_F(SurfaceEditsTest, ResetRestoresTheLoadedMapAndCanBeUndone) {
     EXPECT_TRUE(sameMap(bench.map(), dented));
     ASSERT_TRUE(edits.redo());
     EXPECT_TRUE(sameMap(bench.map(), loaded));
+}
+
+// The state names the texels: back to the loaded ones by any road is the
+// loaded state, which is how the editor tells unsaved work from none.
+TEST_F(SurfaceEditsTest, StatesFollowTheTexels) {
+    Bench bench;
+    render::SurfaceEdits edits(bench.renderer.normalMap(), bench.renderer.mirrorMesh());
+    const std::uint64_t loaded = edits.state();
+    edits.press(bench.toward(kPlaces[0]));
+    const std::uint64_t one = edits.state();
+    edits.press(bench.toward(kPlaces[3]));
+    const std::uint64_t two = edits.state();
+    EXPECT_NE(one, loaded);
+    EXPECT_NE(two, one);
+    edits.reset();
+    EXPECT_EQ(edits.state(), loaded) << "reset";
+    edits.undo();
+    EXPECT_EQ(edits.state(), two);
+    edits.undo();
+    EXPECT_EQ(edits.state(), one);
+    edits.redo();
+    EXPECT_EQ(edits.state(), two);
+    edits.undo();
+    edits.press(bench.toward(kPlaces[1]));
+    EXPECT_NE(edits.state(), two) << "a new crater after an undo is a new state";
+    EXPECT_NE(edits.state(), one);
+}
+
+// Read back in bands of a few rows, the map is the one read at once.
+TEST_F(SurfaceEditsTest, BandedDownloadReadsTheWholeMap) {
+    Bench bench;
+    const NormalMapImage whole = bench.renderer.normalMap().download();
+    const NormalMapImage banded = bench.renderer.normalMap().download(3 * kWidth * sizeof(glm::vec4) + 5);
+    EXPECT_TRUE(sameMap(whole, banded));
+    // And both are what was uploaded, to half-float precision (2^-11 of
+    // values up to 1).
+    const NormalMapImage painted = paintedMap(kWidth, kHeight);
+    float worst = 0.0f;
+    for (std::size_t i = 0; i < painted.texels.size(); ++i) {
+        const glm::vec4 d = glm::abs(painted.texels[i] - whole.texels[i]);
+        worst = std::max({worst, d.x, d.y, d.z, d.w});
+    }
+    EXPECT_LT(worst, 1e-3f);
 }
 
 TEST_F(SurfaceEditsTest, HistoryIsBoundedInStepsAndBytes) {

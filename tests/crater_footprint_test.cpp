@@ -158,7 +158,8 @@ TEST(CraterFootprint, RectanglesHoldEveryTexelTheStampCanWrite) {
                     for (int x = lo.x; x < hi.x; ++x) {
                         const glm::vec2 q(float(x) + 0.5f, float(y) + 0.5f);
                         if (!inside(q, t)) continue;
-                        const float b1 = cross2(q - t[0], t[2] - t[0]) / area, b2 = cross2(t[1] - t[0], q - t[0]) / area;
+                        const float b1 = cross2(q - t[0], t[2] - t[0]) / area;
+                        const float b2 = cross2(t[1] - t[0], q - t[0]) / area;
                         const glm::vec3 p = (1.0f - b1 - b2) * v[0].position + b1 * v[1].position + b2 * v[2].position;
                         if (glm::distance(p, crater.center) >= craterReach(crater)) continue;
                         ++written;

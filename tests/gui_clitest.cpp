@@ -187,13 +187,34 @@ TEST_F(Gui, UnsavedDentsAreKeptOnQuitAndComeBackOnTheNextStart) {
     EXPECT_GT(compareMiddle(readRgbPng(shot), dented).agree, m.compared * 9 / 10);
 }
 
-TEST_F(Gui, TakingTheRestoredDentsOffAndQuittingDropsTheAutosave) {
+// Taking the restore off is not letting go of it: the autosave stays until
+// the map is saved.
+TEST_F(Gui, TakingTheRestoredDentsOffKeepsTheAutosaveUntilASave) {
     ASSERT_EQ(run({"--size", "320x200"}, "Space@2").status, 0);
-    ASSERT_TRUE(std::filesystem::exists(dir.file("normal_map.autosave.png")));
+    const std::vector<std::uint8_t> kept = readFileBytes(dir.file("normal_map.autosave.png"));
     const ProcessResult undone = run({"--size", "320x200"}, "Ctrl+Z@3");
     ASSERT_EQ(undone.status, 0) << undone.err;
+    EXPECT_EQ(readFileBytes(dir.file("normal_map.autosave.png")), kept);
+    const ProcessResult saved = run({"--size", "320x200"}, "Ctrl+Z@3,Ctrl+S@4");
+    ASSERT_EQ(saved.status, 0) << saved.err;
     EXPECT_FALSE(std::filesystem::exists(dir.file("normal_map.autosave.png")));
-    EXPECT_FALSE(std::filesystem::exists(dir.file("normal_map.png")));
+    EXPECT_TRUE(std::filesystem::exists(dir.file("normal_map.png")));
+}
+
+// --save-normal-map sends two maps' saves to one file: the dents of the
+// first are kept, and never put on the second.
+TEST_F(Gui, ADroppedMapSavedToTheSameFileIsNotGivenTheDentsOfTheLast) {
+    const std::string other = dir.file("other.png"), out = dir.file("out.png");
+    ASSERT_EQ(runDimple({"render", "--out", dir.file("still.png"), "--size", "64x64", "--crater", "0,1,0",
+                         "--save-normal-map", other})
+                  .status,
+              0);
+    const ProcessResult r = run({"--size", "320x200", "--save-normal-map", out}, "Space@2,drop=" + other + "@3");
+    EXPECT_EQ(r.status, 0) << "the new map has no unsaved edits to lose: " << r.err;
+    EXPECT_NE(r.out.find("unsaved edits kept in " + dir.file("out.autosave.png")), std::string::npos) << r.out;
+    EXPECT_NE(r.err.find("holds edits of another map"), std::string::npos) << r.err;
+    EXPECT_NE(r.out.find("loaded the normal map " + other), std::string::npos) << r.out;
+    EXPECT_TRUE(std::filesystem::exists(dir.file("out.autosave.png")));
 }
 
 TEST_F(Gui, AnAutosaveThatCannotBeReadIsLeftAloneAndTheQuitSaysTheDentsAreLost) {

@@ -217,6 +217,34 @@ INSTANTIATE_TEST_SUITE_P(AllLayouts, PngRoundTrip,
                                          RoundTripCase{4, 8}, RoundTripCase{1, 16}, RoundTripCase{2, 16},
                                          RoundTripCase{3, 16}, RoundTripCase{4, 16}));
 
+TEST(Png, TextChunksRoundTrip) {
+    Image16 image = noise(3, 2, 4);
+    image.text = {{"dimple base map", "512x256 00ff"}, {"Comment", std::string(kMaxPngTextBytes, 'x')}};
+    EXPECT_EQ(decode(encodePng(image, 16)).text, image.text);
+}
+
+// Read from the bytes in hand, never from what a chunk declares: too long,
+// without a key or with a bad CRC, it is not read, and the image still is.
+TEST(Png, TextChunksThatAreOddAreSkipped) {
+    const auto text = [](const std::string& body) { return Bytes(body.begin(), body.end()); };
+    const Bytes scanlines = {0, 1, 2};
+    const Bytes good = handMadePng(2, 1, 8, Grey, scanlines, {{"tEXt", text(std::string("key") + '\0' + "value")}});
+    EXPECT_EQ(decode(good).text, (std::vector<PngText>{{"key", "value"}}));
+    const Bytes tooLong =
+        handMadePng(2, 1, 8, Grey, scanlines,
+                    {{"tEXt", text(std::string("key") + '\0' + std::string(kMaxPngTextBytes + 1, 'x'))}});
+    EXPECT_TRUE(decode(tooLong).text.empty());
+    const Bytes noKey = handMadePng(2, 1, 8, Grey, scanlines, {{"tEXt", text(std::string(1, '\0') + "value")}});
+    EXPECT_TRUE(decode(noKey).text.empty());
+    const Bytes noNul = handMadePng(2, 1, 8, Grey, scanlines, {{"tEXt", text("keyvalue")}});
+    EXPECT_TRUE(decode(noNul).text.empty());
+    Bytes badCrc = good;
+    badCrc[8 + 25 + 8] ^= 1; // the key's first letter, after IHDR and the chunk's length and type
+    const Image16 image = decode(badCrc);
+    EXPECT_TRUE(image.text.empty());
+    EXPECT_EQ(image.pixels, decode(good).pixels);
+}
+
 TEST(Png, EightBitEncodeRoundsToTheNearestLevel) {
     Image16 image{3, 1, 1, {200 * 257 + 128, 200 * 257 + 129, 65535 - 100}, 16};
     EXPECT_EQ(decode(encodePng(image, 8)).pixels, (std::vector<std::uint16_t>{200 * 257, 201 * 257, 65535}));

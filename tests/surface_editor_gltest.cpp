@@ -156,9 +156,31 @@ TEST_F(SurfaceEditorTest, KeptEditsComeBackInTheNextEditorAsOneUndoableStep) {
     EXPECT_EQ(again.undoSteps(), 1u);
     ASSERT_TRUE(again.undo());
     EXPECT_EQ(changedTexels(flatNormalMap(512, 256), next.normalMap().download()), 0);
-    // Undone, nothing is unsaved: settling deletes the autosave.
+    EXPECT_FALSE(again.unsaved());
+    // Only a save lets the autosave go.
     ASSERT_TRUE(again.keepUnsaved());
+    EXPECT_TRUE(std::filesystem::exists(dir.file("saved.autosave.png")));
+    ASSERT_TRUE(again.save());
     EXPECT_FALSE(std::filesystem::exists(dir.file("saved.autosave.png")));
+}
+
+TEST_F(SurfaceEditorTest, AnAutosaveOfAnotherMapIsNeitherRestoredNorReplaced) {
+    ASSERT_TRUE(editor.pressAtCrosshair(scene, atBall));
+    ASSERT_TRUE(editor.keepUnsaved());
+    const std::vector<std::uint8_t> kept = readFileBytes(dir.file("saved.autosave.png"));
+    // Another map, saved to the same file: the autosave is not its.
+    NormalMapImage other = flatNormalMap(512, 256);
+    other.texels[7].w = 0.25f;
+    render::Renderer next{{16}, other};
+    app::SurfaceEditor again{next, dir.file("saved.png"), {}};
+    const auto note = again.restoreAutosave(16384);
+    ASSERT_TRUE(note);
+    EXPECT_TRUE(note->error);
+    EXPECT_NE(note->text.find("another map"), std::string::npos) << note->text;
+    EXPECT_EQ(changedTexels(other, next.normalMap().download()), 0);
+    ASSERT_TRUE(again.pressAtCrosshair(scene, atBall));
+    EXPECT_FALSE(again.keepUnsaved());
+    EXPECT_EQ(readFileBytes(dir.file("saved.autosave.png")), kept);
 }
 
 TEST_F(SurfaceEditorTest, SavingDeletesTheAutosave) {
@@ -170,12 +192,12 @@ TEST_F(SurfaceEditorTest, SavingDeletesTheAutosave) {
     EXPECT_TRUE(std::filesystem::exists(dir.file("saved.png")));
 }
 
-TEST_F(SurfaceEditorTest, AnAutosaveOfAnotherSizeIsNeitherRestoredNorReplaced) {
+TEST_F(SurfaceEditorTest, AnAutosaveThatNamesNoMapIsNeitherRestoredNorReplaced) {
     ASSERT_TRUE(saveNormalMap(dir.file("saved.autosave.png"), flatNormalMap(64, 32)));
     const auto note = editor.restoreAutosave(16384);
     ASSERT_TRUE(note);
     EXPECT_TRUE(note->error);
-    EXPECT_NE(note->text.find("64x32"), std::string::npos) << note->text;
+    EXPECT_NE(note->text.find("does not name the map"), std::string::npos) << note->text;
     EXPECT_FALSE(editor.unsaved());
     ASSERT_TRUE(editor.pressAtCrosshair(scene, atBall));
     EXPECT_FALSE(editor.keepUnsaved()) << "keeping the edits would replace that file";

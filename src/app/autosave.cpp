@@ -58,11 +58,7 @@ void Autosave::tick(AutosaveClock::time_point now, std::uint64_t state, bool uns
 
 Result<bool> Autosave::settle(std::uint64_t state, bool unsaved, const Download& download) {
     finish();
-    if (!unsaved) {
-        remove();
-        return false;
-    }
-    if (fileState_ == state) return false;
+    if (!unsaved || fileState_ == state) return false;
     if (blocked_) return Error{*blocked_};
     if (Status written = saveNormalMap(path_, download()); !written) {
         failed_ = true;

@@ -47,8 +47,10 @@ class Autosave {
     void tick(AutosaveClock::time_point now, std::uint64_t state, bool unsaved, const Download& download);
 
     // Before the editor goes away, on this thread: unsaved contents are
-    // written unless the file already holds them; with nothing unsaved the
-    // autosave is deleted. Returns whether it wrote.
+    // written unless the file already holds them. Returns whether it wrote.
+    // Nothing unsaved deletes nothing: an autosave the person undid back
+    // to the map may still be what they wanted, and only a save of the map
+    // (mapSaved) makes it redundant for sure.
     Result<bool> settle(std::uint64_t state, bool unsaved, const Download& download);
 
     // The map's file now holds everything: delete ours, then follow the map

@@ -1,5 +1,6 @@
 #include "app/surface_editor.h"
 
+#include "core/hash.h"
 #include "render/crater_stamp.h"
 #include "sim/picking.h"
 
@@ -18,6 +19,15 @@ namespace {
 // Each +/- press; five presses about triple the radius.
 constexpr float kResizeFactor = 1.25f;
 constexpr float kMinRadiusM = 0.01f;
+
+// The tEXt keyword an autosave names its map with.
+constexpr const char* kBaseKey = "dimple base map";
+
+std::string baseOf(const render::NormalMap& map) {
+    const NormalMapImage image = map.download();
+    return fmt::format("{}x{} {:016x}", image.width, image.height,
+                       hashBytes(image.texels.data(), image.texels.size() * sizeof(glm::vec4)));
+}
 
 Result<Crater> craterFromCentre(const MeshBvh& bvh, const Scene& scene, glm::vec3 direction, CraterSize size) {
     const glm::mat4 model = render::Renderer::mirrorParams(scene).model;
@@ -50,7 +60,7 @@ std::string editSavePath(const std::string& saveOption, const std::string& loade
 
 SurfaceEditor::SurfaceEditor(render::Renderer& renderer, std::string savePath, CraterSize size)
     : mesh_(renderer.mirrorMesh()), bvh_(mesh_), edits_(renderer.normalMap(), mesh_), savePath_(std::move(savePath)),
-      size_(size), savedState_(edits_.state()), autosave_(app::autosavePath(savePath_)) {}
+      size_(size), savedState_(edits_.state()), base_(baseOf(edits_.map())), autosave_(app::autosavePath(savePath_)) {}
 
 Status SurfaceEditor::pressFromCentre(const Scene& scene, glm::vec3 direction) {
     auto crater = craterFromCentre(bvh_, scene, direction, size_);
@@ -113,7 +123,11 @@ Status SurfaceEditor::saveAs(const std::string& path) {
 }
 
 Autosave::Download SurfaceEditor::download() const {
-    return [this] { return edits_.map().download(); };
+    return [this] {
+        NormalMapImage image = edits_.map().download();
+        image.text = {{kBaseKey, base_}};
+        return image;
+    };
 }
 
 std::optional<SurfaceEditor::Note> SurfaceEditor::restoreAutosave(int maxTextureSize) {
@@ -127,6 +141,10 @@ std::optional<SurfaceEditor::Note> SurfaceEditor::restoreAutosave(int maxTexture
     };
     auto image = loadNormalMap(path, maxTextureSize);
     if (!image) return declined(image.error().message);
+    const auto base = std::find_if(image->text.begin(), image->text.end(),
+                                   [](const PngText& t) { return t.key == kBaseKey; });
+    if (base == image->text.end()) return declined("it does not name the map it was made from");
+    if (base->text != base_) return declined("it holds edits of another map");
     const render::NormalMap& map = edits_.map();
     if (image->width != map.width() || image->height != map.height())
         return declined(fmt::format("it is {}x{}, the map {}x{}", image->width, image->height, map.width(),

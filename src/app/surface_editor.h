@@ -62,12 +62,16 @@ class SurfaceEditor {
     std::size_t redoSteps() const { return edits_.redoSteps(); }
     // Edits the map's file lacks: made since it was loaded or last saved.
     bool unsaved() const { return edits_.state() != savedState_; }
+    // The map as it is now counts as the start: the command line's craters,
+    // which the same command line presses again, are not unsaved work.
+    void takeAsStart() { savedState_ = edits_.state(); }
 
     // Unsaved edits kept beside the save path (app/autosave.h).
     const std::string& autosavePath() const { return autosave_.path(); }
     // Puts the edits an autosave holds on the map, as one undoable step.
     // Returns what happened for the person to read, if anything did: a file
-    // that cannot be read or is not this map's size is left as it is.
+    // that cannot be read, or holds edits of another map (its tEXt names
+    // the map it was made from), is left as it is.
     struct Note {
         std::string text;
         bool error;
@@ -89,6 +93,9 @@ class SurfaceEditor {
     std::string savePath_;
     CraterSize size_;
     std::uint64_t savedState_;
+    // Names the map the edits start from (a hash of its texels as loaded),
+    // written into the autosave so that it is restored onto that map only.
+    std::string base_;
     Autosave autosave_;
 };
 

@@ -80,9 +80,10 @@ Status parseEntry(std::string_view entry, std::vector<ScriptedEvent>& out) {
         first < 1 || last < first)
         return bad("the frame is not a number from 1, or a range A-B of them");
     if (last - first >= kMaxRange) return bad(fmt::format("a range spans at most {} frames", kMaxRange));
-    for (int f = first; f <= last; ++f) {
+    for (int f = first;; ++f) {
         out.push_back(*event);
         out.back().frame = f;
+        if (f == last) break; // not f <= last: last may be INT_MAX
     }
     return Ok{};
 }

@@ -143,6 +143,7 @@ Status App::start() {
         if (auto pressed = editor_->pressFromCentre(session_.scene, direction); !pressed) return pressed;
     // After the command line's craters: the autosave is the whole map as it
     // was left, those craters included.
+    editor_->takeAsStart();
     if (const auto note = editor_->restoreAutosave(kMaxTextureSize)) report(note->text, note->error);
     if (const char* events = std::getenv("DIMPLE_TEST_EVENTS")) {
         auto parsed = parseTestEvents(events);

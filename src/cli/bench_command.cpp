@@ -1,5 +1,6 @@
 #include "cli/headless.h"
 #include "app/session.h"
+#include "app/surface_editor.h"
 #include "gl/debug.h"
 #include "render/crater_stamp.h"
 #include "render/renderer.h"
@@ -40,8 +41,8 @@ double mean(const std::vector<double>& values) {
     return values.empty() ? 0.0 : sum / double(values.size());
 }
 
-// The window's default crater, 0.04 m deep for 0.15 m across.
-constexpr float kDepthPerRadius = 0.04f / 0.15f;
+// The window's default crater's proportions.
+constexpr float kDepthPerRadius = app::CraterSize{}.depthM / app::CraterSize{}.radiusM;
 
 std::size_t patchTexels(const render::TexelPatch& patch) {
     std::size_t n = 0;

@@ -44,7 +44,4 @@ private:
     std::array<Frustum, 6> faces_{};
 };
 
-// FNV-1a: the tracker only needs "changed or not", not a strong hash.
-std::uint64_t hashBytes(const void* data, std::size_t size, std::uint64_t seed = 14695981039346656037ull);
-
 } // namespace dimple

@@ -15,7 +15,8 @@ MirrorBlock mirrorBlock(const MirrorParams& m, ReflectionMode mode, MirrorView m
 }
 
 MirrorPass::MirrorPass()
-    : emptyVao_(gl::VertexArray::create("mirror vao")), program_(gl::linkProgram("mirror program", {"mirror.vert", "mirror.frag"})),
+    : emptyVao_(gl::VertexArray::create("mirror vao")),
+      program_(gl::linkProgram("mirror program", {"mirror.vert", "mirror.frag"})),
       uniforms_(gl::Buffer::create("mirror uniforms")) {
     glNamedBufferStorage(uniforms_.id(), sizeof(MirrorBlock), nullptr, GL_DYNAMIC_STORAGE_BIT);
 }

@@ -1,5 +1,7 @@
 #include "render/normal_map.h"
 
+#include <algorithm>
+
 namespace dimple::render {
 
 NormalMap::NormalMap(const NormalMapImage& image) { upload(image); }
@@ -22,13 +24,20 @@ void NormalMap::upload(const NormalMapImage& image) {
     glTextureSubImage2D(texture_.id(), 0, 0, 0, width_, height_, GL_RGBA, GL_FLOAT, image.texels.data());
 }
 
-NormalMapImage NormalMap::download() const {
+NormalMapImage NormalMap::download(std::size_t maxBandBytes) const {
     NormalMapImage image;
     image.width = width_;
     image.height = height_;
     image.texels.resize(std::size_t(width_) * std::size_t(height_));
-    glGetTextureImage(texture_.id(), 0, GL_RGBA, GL_FLOAT, static_cast<GLsizei>(image.texels.size() * sizeof(glm::vec4)),
-                      image.texels.data());
+    const std::size_t rowBytes = std::size_t(width_) * sizeof(glm::vec4);
+    const int band = int(std::clamp<std::size_t>(maxBandBytes / rowBytes, 1, std::size_t(height_)));
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    for (int y = 0; y < height_; y += band) {
+        const int rows = std::min(band, height_ - y);
+        glGetTextureSubImage(texture_.id(), 0, 0, y, 0, width_, rows, 1, GL_RGBA, GL_FLOAT,
+                             static_cast<GLsizei>(rowBytes * std::size_t(rows)),
+                             image.texels.data() + std::size_t(y) * std::size_t(width_));
+    }
     return image;
 }
 

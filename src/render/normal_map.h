@@ -18,7 +18,9 @@ public:
 
     // Replaces the contents; reallocates when the size differs.
     void upload(const NormalMapImage& image);
-    NormalMapImage download() const;
+    // Read back in bands of rows of at most maxBandBytes each: one read of a
+    // 16384x8192 map would be 2 GiB, past what GLsizei can say.
+    NormalMapImage download(std::size_t maxBandBytes = std::size_t(256) << 20) const;
 
 private:
     void allocate(int width, int height);

@@ -1,6 +1,7 @@
 #include "render/renderer.h"
 
 #include "bindings.h"
+#include "core/hash.h"
 #include "core/color.h"
 #include "core/cube_size.h"
 

@@ -1,6 +1,7 @@
 #include "render/scene_pass.h"
 
 #include "bindings.h"
+#include "core/hash.h"
 #include "core/color.h"
 #include "gl/program.h"
 

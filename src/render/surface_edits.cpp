@@ -22,6 +22,8 @@ bool SurfaceEdits::press(const Crater& crater) {
 
 void SurfaceEdits::reset() {
     record(loaded_.restore(map_));
+    // The texels are the loaded ones again: so is the state.
+    state_ = kLoadedState;
 }
 
 void SurfaceEdits::replace(const NormalMapImage& image) {

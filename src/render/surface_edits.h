@@ -73,8 +73,9 @@ class SurfaceEdits {
     std::deque<Step> undo_; // newest at the back
     std::deque<Step> redo_;
     std::size_t keptBytes_ = 0;
-    std::uint64_t state_ = 0;
-    std::uint64_t lastState_ = 0;
+    static constexpr std::uint64_t kLoadedState = 0;
+    std::uint64_t state_ = kLoadedState;
+    std::uint64_t lastState_ = kLoadedState;
 };
 
 } // namespace dimple::render

@@ -95,6 +95,7 @@ Result<NormalMapImage> loadNormalMap(const std::string& path, int maxTextureSize
     NormalMapImage map;
     map.width = image.width;
     map.height = image.height;
+    map.text = image.text;
     map.texels.resize(std::size_t(map.width) * map.height);
     const auto channels = static_cast<std::size_t>(image.channels);
     for (int y = 0; y < image.height; ++y) {
@@ -125,6 +126,7 @@ Status saveNormalMap(const std::string& path, const NormalMapImage& map) {
     image.width = map.width;
     image.height = map.height;
     image.channels = 4;
+    image.text = map.text;
     image.pixels.resize(map.texels.size() * 4);
     std::uint16_t* out = image.pixels.data();
     for (int y = map.height - 1; y >= 0; --y) {

@@ -4,6 +4,7 @@
 // In memory it is laid out as the renderer uploads it.
 
 #include "core/result.h"
+#include "scene/png_image.h"
 
 #include <glm/glm.hpp>
 
@@ -17,6 +18,7 @@ namespace dimple {
 struct NormalMapImage {
     int width = 0, height = 0;
     std::vector<glm::vec4> texels;
+    std::vector<PngText> text; // the file's tEXt chunks, read and written as they are
 };
 
 // Refuses (with the path) anything but RGB or RGBA, anything larger than

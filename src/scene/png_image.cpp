@@ -3,6 +3,7 @@
 #include "core/atomic_file.h"
 
 #include <png.h>
+#include <zlib.h>
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -114,6 +115,33 @@ std::string sizeProblem(std::span<const std::uint8_t> bytes, const PngLimits& li
     return {};
 }
 
+// The tEXt chunks before the first IDAT, walked in the bytes already read,
+// so nothing is allocated for what a chunk merely declares. A chunk whose
+// length runs past the file, or whose CRC is wrong, ends the walk (libpng
+// then reports the file); an oversized or keyless tEXt is skipped.
+std::vector<PngText> textChunks(std::span<const std::uint8_t> bytes) {
+    std::vector<PngText> texts;
+    std::size_t at = 8; // after the signature
+    while (at + 12 <= bytes.size() && texts.size() < std::size_t(kMaxPngTexts)) {
+        const std::uint32_t length = bigEndian32(bytes.data() + at);
+        const std::uint8_t* type = bytes.data() + at + 4;
+        if (length > bytes.size() - at - 12) break;
+        const std::uint8_t* data = type + 4;
+        const auto crc = static_cast<std::uint32_t>(crc32(crc32(0, Z_NULL, 0), type, uInt(4 + length)));
+        if (crc != bigEndian32(data + length)) break;
+        if (std::memcmp(type, "IDAT", 4) == 0) break;
+        if (std::memcmp(type, "tEXt", 4) == 0 && length <= kMaxPngTextBytes + 80) {
+            const auto* end = data + length;
+            const auto* nul = std::find(data, end, std::uint8_t{0});
+            const std::size_t keyLength = std::size_t(nul - data);
+            if (nul != end && keyLength >= 1 && keyLength <= 79 && std::size_t(end - nul - 1) <= kMaxPngTextBytes)
+                texts.push_back({std::string(data, nul), std::string(nul + 1, end)});
+        }
+        at += 12 + std::size_t(length);
+    }
+    return texts;
+}
+
 Error problem(const std::string& source, const std::string& what) {
     return Error{source + ": " + what};
 }
@@ -139,6 +167,7 @@ Result<Image16> decodePng(std::span<const std::uint8_t> bytes, const std::string
     // Skip every ancillary chunk but tRNS: none of them changes raw values,
     // and libpng allocates (and clears) whatever size an sCAL or text chunk
     // declares, so a 250-byte file could cost 2 GB and seconds of memset.
+    // tEXt chunks are read by textChunks() instead, from the bytes in hand.
     png_set_keep_unknown_chunks(structs.png, PNG_HANDLE_CHUNK_NEVER, nullptr, -1);
 
     const std::string corrupt = "truncated or corrupt PNG: ";
@@ -150,6 +179,7 @@ Result<Image16> decodePng(std::span<const std::uint8_t> bytes, const std::string
         return problem(source, "unsupported PNG layout"); // cannot happen after png_set_expand
 
     Image16 image;
+    image.text = textChunks(bytes);
     image.width = static_cast<int>(layout.width);
     image.height = static_cast<int>(layout.height);
     image.channels = layout.channels;
@@ -243,11 +273,13 @@ int colorTypeFor(int channels) {
 }
 
 // setjmp frame: no C++ objects.
-bool writeRows(png_structp png, png_infop info, const Image16* image, int bitDepth, png_bytepp rows) {
+bool writeRows(png_structp png, png_infop info, const Image16* image, int bitDepth, png_textp texts, int textCount,
+               png_bytepp rows) {
     if (setjmp(png_jmpbuf(png))) return false;
     png_set_IHDR(png, info, static_cast<png_uint_32>(image->width), static_cast<png_uint_32>(image->height), bitDepth,
                  colorTypeFor(image->channels), PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
                  PNG_FILTER_TYPE_DEFAULT);
+    if (textCount > 0) png_set_text(png, info, texts, textCount);
     png_write_info(png, info);
     png_write_image(png, rows);
     png_write_end(png, nullptr);
@@ -292,7 +324,16 @@ std::vector<std::uint8_t> encodePng(const Image16& image, int bitDepth) {
     if (structs.png) structs.info = png_create_info_struct(structs.png);
     if (!structs.info) return {};
     png_set_write_fn(structs.png, &writer, writeToMemory, flushNothing);
-    if (!writeRows(structs.png, structs.info, &image, bitDepth, rows.data())) return {};
+    // libpng copies them; it only wants non-const pointers.
+    std::vector<png_text> texts(image.text.size());
+    for (std::size_t i = 0; i < texts.size(); ++i) {
+        texts[i].compression = PNG_TEXT_COMPRESSION_NONE;
+        texts[i].key = const_cast<char*>(image.text[i].key.c_str());
+        texts[i].text = const_cast<char*>(image.text[i].text.c_str());
+        texts[i].text_length = image.text[i].text.size();
+    }
+    if (!writeRows(structs.png, structs.info, &image, bitDepth, texts.data(), int(texts.size()), rows.data()))
+        return {};
     return out;
 }
 

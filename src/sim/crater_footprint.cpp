@@ -45,9 +45,9 @@ struct Bounds {
 // point lies within `reach` of `center`: an ellipse in texel space, whose
 // bounds are returned. nullopt where the map has no inverse (a sliver whose
 // texels all map onto a line): then only the triangle's own bounds bound it.
+// The triangle has area in texels (padTriangle accepted it), so uv inverts.
 std::optional<Bounds> reachInTexels(const Vertex (&v)[3], const glm::vec2 (&texel)[3], glm::vec3 center, float reach) {
     const glm::mat2 uv(texel[1] - texel[0], texel[2] - texel[0]);
-    if (!(std::abs(glm::determinant(uv)) > kMinTexelArea)) return std::nullopt;
     // Position = p0 + a * (q - q0), a = [p1 - p0, p2 - p0] * uv^-1.
     const glm::mat2 toEdges = glm::inverse(uv);
     const glm::vec3 e1 = v[1].position - v[0].position, e2 = v[2].position - v[0].position;
