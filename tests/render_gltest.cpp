@@ -182,6 +182,28 @@ TEST_F(Mirror, StraightDownAndUpCamerasRender) {
     }
 }
 
+// A tenth of a radius from the mirror its outline spans more than the view
+// (its angular radius is 65 degrees, the view's corners 50); from inside
+// there is no outside to see. In the normals view, which shows the mirror
+// alone on black, that is no black pixel and nothing but black.
+TEST_F(Mirror, FillsTheViewUpCloseAndVanishesFromInside) {
+    Scene scene = emptyScene();
+    FrameRequest normals;
+    normals.view = render::MirrorView::Normals;
+    const auto blackShare = [](const RgbImage& image) {
+        int black = 0;
+        for (std::size_t i = 0; i < image.rgb.size(); i += 3)
+            black += image.rgb[i] == 0 && image.rgb[i + 1] == 0 && image.rgb[i + 2] == 0;
+        return double(black) / double(image.width * image.height);
+    };
+    const glm::vec3 c = scene.ball.center;
+    const float r = scene.ball.radius;
+    scene.camera = {c + glm::vec3(0.3f, 0.2f, 1.0f) * (1.1f * r / glm::length(glm::vec3(0.3f, 0.2f, 1.0f))), c, 60};
+    EXPECT_EQ(blackShare(renderFrame(scene, normals)), 0.0);
+    scene.camera = {c + glm::vec3(0, 0, 0.5f * r), c + glm::vec3(0, 0, 2 * r), 60};
+    EXPECT_EQ(blackShare(renderFrame(scene, normals)), 1.0);
+}
+
 } // namespace
 } // namespace dimple::test
 
