@@ -118,6 +118,11 @@ void GuiPanel::drawEdits(PanelValues& v, const PanelReadout& r, std::vector<Comm
     ImGui::SameLine();
     if (ImGui::Button("reset (R)")) out.push_back({Action::Reset});
     ImGui::TextDisabled("%zu to undo, %zu to redo", r.undoSteps, r.redoSteps);
+    // Where unsaved dents are kept meanwhile, so nobody wonders.
+    if (r.unsaved)
+        ImGui::TextDisabled("unsaved edits (autosave: %s)", r.autosavePath.c_str());
+    else
+        ImGui::TextDisabled("no unsaved edits");
     if (ImGui::Button("save (Ctrl+S)")) out.push_back({Action::Save});
     ImGui::SameLine();
     ImGui::TextDisabled("%s", r.savePath.c_str());

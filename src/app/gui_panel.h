@@ -31,6 +31,8 @@ struct PanelReadout {
     const render::FrameStats& stats;
     std::size_t undoSteps, redoSteps;
     const std::string& savePath;
+    bool unsaved;
+    const std::string& autosavePath;
 };
 
 class GuiPanel {

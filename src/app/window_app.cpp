@@ -368,7 +368,10 @@ void App::applyPanelValues() {
 void App::drawGui(const render::FrameStats& stats) {
     gui_.beginFrame(!window_.cursorCaptured());
     const std::vector<Command> commands =
-        panel_.draw(values_, {stats, editor_->undoSteps(), editor_->redoSteps(), editor_->savePath()}, simTimeS_);
+        panel_.draw(values_,
+                    {stats, editor_->undoSteps(), editor_->redoSteps(), editor_->savePath(), editor_->unsaved(),
+                     editor_->autosavePath()},
+                    simTimeS_);
     gui_.endFrame();
     applyPanelValues();
     for (const Command& command : commands)
