@@ -108,5 +108,13 @@ TEST_F(Window, ScreenshotIntoMissingDirectoryExitsTwoBeforeOpening) {
     EXPECT_EQ(dir.entries(), std::vector<std::string>{});
 }
 
+TEST_F(Window, SavingIntoAMissingDirectoryExitsTwoBeforeOpening) {
+    const ProcessResult r =
+        runInWindow({"--frames", "2", "--save-normal-map", dir.file("missing/map.png")}, dir.path(), "Space@1");
+    expectUsageError(r);
+    EXPECT_NE(r.err.find("missing"), std::string::npos) << r.err;
+    EXPECT_EQ(dir.entries(), std::vector<std::string>{});
+}
+
 } // namespace
 } // namespace dimple::test

@@ -28,8 +28,11 @@ int runWindow(const WindowCommand& command) {
         if (status == 0) std::printf("no display: rendered the scene headless to %s\n", render.outPath.c_str());
         return status;
     }
-    if (!command.screenshotPath.empty())
-        if (auto ok = checkOutputPath(command.screenshotPath); !ok) return fail(ok.error());
+    // Ctrl+S and the autosave beside it write here: a directory that is not
+    // there would only surface as a failed save after the dents were made.
+    for (const std::string& out : {command.screenshotPath, command.craters.saveNormalMapPath})
+        if (!out.empty())
+            if (auto ok = checkOutputPath(out); !ok) return fail(ok.error());
     // Limits need a context; the window's own is checked when it opens.
     auto session = app::loadSession(command.scene, 16384);
     if (!session) return fail(session.error());
