@@ -226,7 +226,26 @@ TEST(Cli, BenchPrintsOneJsonObject) {
         ASSERT_TRUE(out.contains(key) && out[key].is_number()) << key;
         EXPECT_GT(out[key].get<double>(), 0.0) << key;
     }
-    EXPECT_FALSE(out.value("gl_renderer", std::string{}).empty());
+    const std::string renderer = out.value("gl_renderer", std::string{});
+    EXPECT_FALSE(renderer.empty());
+    // The clock the passes were timed with, and the figures that chose it.
+    const std::string timer = out.value("pass_timer", std::string{});
+    EXPECT_TRUE(timer == "glfinish" || timer == "timer_query") << timer;
+    ASSERT_TRUE(out.contains("pass_timer_check"));
+    EXPECT_GT(out["pass_timer_check"]["fenced_ms"].value("main", 0.0), 0.0);
+}
+
+// At a size where the passes do real work, llvmpipe's unfenced timer queries
+// put one pass's work in another's query (the main pass reads a few percent
+// of its fenced time), so the bench keeps to fences there.
+TEST(Cli, BenchTimesLlvmpipeWithFences) {
+    const ProcessResult r = runDimple({"bench", "--frames", "2", "--size", "640x360"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    const nlohmann::json out = nlohmann::json::parse(r.out, nullptr, false);
+    ASSERT_TRUE(out.is_object()) << r.out;
+    if (out.value("gl_renderer", std::string{}).find("llvmpipe") == std::string::npos)
+        GTEST_SKIP() << "not llvmpipe: its queries may well be right";
+    EXPECT_EQ(out.value("pass_timer", std::string{}), "glfinish") << out["pass_timer_check"].dump();
 }
 
 // --craters: each frame's share of craters is timed and measured in texels,

@@ -1,6 +1,7 @@
 #include "cli/headless.h"
 #include "app/session.h"
 #include "app/surface_editor.h"
+#include "core/pass_timer.h"
 #include "gl/debug.h"
 #include "render/crater_stamp.h"
 #include "render/renderer.h"
@@ -11,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cstdio>
 #include <random>
@@ -23,8 +25,11 @@ namespace {
 
 // Each benchmarked frame advances the scene by this much, so moving objects move.
 constexpr double kFrameStepS = 1.0 / 60.0;
-// Frames rendered before measuring: first-use shader compiles and allocations.
-constexpr int kWarmupFrames = 3;
+// Frames rendered before measuring: the first for first-use shader compiles
+// and allocations, then two fenced and two with timer queries, which decide
+// the clock (core/pass_timer.h).
+constexpr int kWarmupFrames = 5;
+constexpr int kFirstQueryFrame = -2;
 
 double percentile(std::vector<double> values, double p) {
     if (values.empty()) return 0.0;
@@ -113,14 +118,21 @@ int runBench(const BenchCommand& command) {
     CraterRain rain(renderer, session.scene, command.craters, command.craterRadius, command.frames);
 
     renderer.setTiming(render::Timing::Finish);
+    std::array<double, 4> fencedMs{}, queriedMs{};
+    bool queries = false;
     std::vector<double> frameMs, captureMs, mainMs, mirrorMs, presentMs, craterMs;
     std::vector<double> faces, drawCalls;
     for (int i = -kWarmupFrames; i < command.frames; ++i) {
+        if (i == kFirstQueryFrame) renderer.setTiming(render::Timing::Queries);
+        if (i == 0) {
+            queries = timerQueriesBelievable(queriedMs, fencedMs);
+            renderer.setTiming(queries ? render::Timing::Queries : render::Timing::Finish);
+        }
         const double t = std::max(i, 0) * kFrameStepS;
         const render::FrameContext frame{session.scene, t, camera, command.scene.size,
                                          render::MirrorView::Shaded, session.scene.ball.reflections, !command.noBall};
         // One render per frame, so the capture's change tracking sees each
-        // frame once. Passes are fenced by glFinish to time them apart; the
+        // frame once. Timed by glFinish, passes are fenced apart and the
         // frame time includes those fences, which on llvmpipe cost little
         // because its passes run to completion anyway.
         const double stampMs = rain.stampForFrame(std::max(i, 0), i >= 0);
@@ -129,8 +141,15 @@ int runBench(const BenchCommand& command) {
         renderer.render(frame, target.target());
         glFinish();
         const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-        if (i < 0) continue;
         const render::FrameStats& s = renderer.lastStats();
+        if (i < 0) {
+            if (i > -kWarmupFrames) {
+                std::array<double, 4>& sum = i < kFirstQueryFrame ? fencedMs : queriedMs;
+                const std::array<double, 4> passes{s.ms.capture, s.ms.main, s.ms.mirror, s.ms.present};
+                for (std::size_t p = 0; p < sum.size(); ++p) sum[p] += passes[p];
+            }
+            continue;
+        }
         frameMs.push_back(ms + stampMs);
         if (stampMs > 0.0) craterMs.push_back(stampMs);
         captureMs.push_back(s.ms.capture);
@@ -151,6 +170,13 @@ int runBench(const BenchCommand& command) {
     out["main_ms"] = percentile(mainMs, 0.5);
     out["mirror_ms"] = percentile(mirrorMs, 0.5);
     out["present_ms"] = percentile(presentMs, 0.5);
+    out["pass_timer"] = queries ? "timer_query" : "glfinish";
+    // What decided it: each pass over the warm-up's two frames by each clock.
+    const char* const kPassNames[] = {"capture", "main", "mirror", "present"};
+    for (std::size_t p = 0; p < fencedMs.size(); ++p) {
+        out["pass_timer_check"]["fenced_ms"][kPassNames[p]] = fencedMs[p];
+        out["pass_timer_check"]["queried_ms"][kPassNames[p]] = queriedMs[p];
+    }
     if (command.craters > 0) {
         out["crater_ms"] = percentile(craterMs, 0.5);
         out["crater_texels"] = percentile(rain.texels(), 0.5);

@@ -41,7 +41,9 @@ Renderer::Renderer(const RendererOptions& options, const NormalMapImage& normalM
     : mirrorMesh_(makeUvSphere(kMirrorSegments, kMirrorRings)),
       views_("view uniforms", ScenePass::kMaxViews), sceneUniforms_(gl::Buffer::create("scene uniforms")),
       capture_(std::make_unique<CubeCapture>(options.cubeSize > 0 ? options.cubeSize : kMinAutoCubeSize)),
-      autoCubeSize_(options.cubeSize <= 0), normalMap_(normalMap) {
+      autoCubeSize_(options.cubeSize <= 0), normalMap_(normalMap),
+      queries_{gl::Query::create(GL_TIME_ELAPSED, "capture time"), gl::Query::create(GL_TIME_ELAPSED, "main time"),
+               gl::Query::create(GL_TIME_ELAPSED, "mirror time"), gl::Query::create(GL_TIME_ELAPSED, "present time")} {
     // Bilinear taps across a face edge must read the neighbouring face, or
     // every cube seam shows in the mirror.
     glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
@@ -86,21 +88,41 @@ void Renderer::ensureMainTarget(int width, int height) {
         throw std::runtime_error("main framebuffer is incomplete");
 }
 
+namespace {
+double& passTime(PassTimes& times, int pass) {
+    double PassTimes::*const kSlots[] = {&PassTimes::capture, &PassTimes::main, &PassTimes::mirror, &PassTimes::present};
+    return times.*kSlots[pass];
+}
+} // namespace
+
 template <typename F>
-double Renderer::timed(F&& pass) {
-    if (timing_ == Timing::Off) {
-        pass();
-        return 0.0;
-    }
-    glFinish();
+void Renderer::timed(Pass pass, F&& draw) {
+    const bool fence = timing_ == Timing::Finish;
+    const bool query = timing_ == Timing::Queries;
+    if (fence) glFinish();
     const auto start = std::chrono::steady_clock::now();
-    pass();
+    if (query) glBeginQuery(GL_TIME_ELAPSED, queries_[pass].id());
+    draw();
+    if (query) glEndQuery(GL_TIME_ELAPSED);
+    queried_[pass] = query;
+    if (!fence) return;
     glFinish();
-    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    passTime(stats_.ms, pass) = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+// After the frame: waits for the GPU, once, rather than after each pass.
+void Renderer::readQueries() {
+    for (int pass = 0; pass < kPasses; ++pass) {
+        if (!queried_[pass]) continue;
+        GLuint64 ns = 0;
+        glGetQueryObjectui64v(queries_[pass].id(), GL_QUERY_RESULT, &ns);
+        passTime(stats_.ms, pass) = double(ns) * 1e-6;
+    }
 }
 
 void Renderer::render(const FrameContext& frame, const RenderTarget& target) {
     stats_ = {};
+    queried_.fill(false);
     chooseCubeSize(frame);
     stats_.cubeSize = capture_->size();
     const Scene& scene = frame.scene;
@@ -116,8 +138,7 @@ void Renderer::render(const FrameContext& frame, const RenderTarget& target) {
                                  hashBytes(&block, sizeof(block))};
         const int stale = tracker_.staleFaces(setup, scene_.tracked());
         if (stale != 0)
-            stats_.ms.capture =
-                timed([&] { capture_->draw(mirror.captureCenter, mirror.radius, stale, scene_, views_, stats_); });
+            timed(kCapture, [&] { capture_->draw(mirror.captureCenter, mirror.radius, stale, scene_, views_, stats_); });
     }
 
     ensureMainTarget(frame.size.x, frame.size.y);
@@ -133,14 +154,15 @@ void Renderer::render(const FrameContext& frame, const RenderTarget& target) {
     // The mirror first: the depth it leaves rejects every scene fragment
     // behind it before shading, so the mirror's pixels are shaded once.
     if (frame.drawBall)
-        stats_.ms.mirror = timed([&] {
+        timed(kMirror, [&] {
             mirror_.draw(camera, views_, mirror, frame.reflections, frame.mirrorView, capture_->texture(),
                          capture_->distanceTexture(), normalMap_.texture(), stats_);
         });
     // The normals view shows the mirror alone, on black.
-    if (shaded) stats_.ms.main = timed([&] { scene_.draw(camera, views_, stats_); });
-    stats_.ms.present = timed([&] { present_.draw(mainColor_.id(), target.framebuffer, target.width, target.height); });
+    if (shaded) timed(kMain, [&] { scene_.draw(camera, views_, stats_); });
+    timed(kPresent, [&] { present_.draw(mainColor_.id(), target.framebuffer, target.width, target.height); });
     ++stats_.drawCalls;
+    readQueries();
 }
 
 } // namespace dimple::render

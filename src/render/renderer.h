@@ -12,13 +12,15 @@
 #include "render/present_pass.h"
 #include "render/scene_pass.h"
 
+#include <array>
 #include <memory>
 
 namespace dimple::render {
 
 enum class Timing {
-    Off,    // no measurement, no stalls
-    Finish, // glFinish around each pass: the only honest clock on llvmpipe
+    Off,     // no measurement, no stalls
+    Finish,  // glFinish around each pass: the only honest clock on llvmpipe
+    Queries, // a GL_TIME_ELAPSED query around each pass, read after the frame: the GPU's own clock, no stalls between
 };
 
 struct RendererOptions {
@@ -47,8 +49,10 @@ public:
 private:
     void ensureMainTarget(int width, int height);
     void chooseCubeSize(const FrameContext& frame);
+    enum Pass { kCapture, kMain, kMirror, kPresent, kPasses };
     template <typename F>
-    double timed(F&& pass);
+    void timed(Pass pass, F&& draw);
+    void readQueries();
 
     Mesh mirrorMesh_;
     gl::UniformSlots<ViewBlock> views_;
@@ -67,6 +71,8 @@ private:
     gl::Framebuffer mainFramebuffer_;
 
     Timing timing_ = Timing::Off;
+    std::array<gl::Query, kPasses> queries_;
+    std::array<bool, kPasses> queried_{};
     FrameStats stats_;
 };
 
