@@ -90,7 +90,8 @@ void Renderer::ensureMainTarget(int width, int height) {
 
 namespace {
 double& passTime(PassTimes& times, int pass) {
-    double PassTimes::*const kSlots[] = {&PassTimes::capture, &PassTimes::main, &PassTimes::mirror, &PassTimes::present};
+    double PassTimes::*const kSlots[] = {&PassTimes::capture, &PassTimes::main, &PassTimes::mirror,
+                                         &PassTimes::present};
     return times.*kSlots[pass];
 }
 } // namespace
@@ -107,7 +108,8 @@ void Renderer::timed(Pass pass, F&& draw) {
     queried_[pass] = query;
     if (!fence) return;
     glFinish();
-    passTime(stats_.ms, pass) = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    const auto elapsed = std::chrono::steady_clock::now() - start;
+    passTime(stats_.ms, pass) = std::chrono::duration<double, std::milli>(elapsed).count();
 }
 
 // After the frame: waits for the GPU, once, rather than after each pass.
@@ -138,7 +140,8 @@ void Renderer::render(const FrameContext& frame, const RenderTarget& target) {
                                  hashBytes(&block, sizeof(block))};
         const int stale = tracker_.staleFaces(setup, scene_.tracked());
         if (stale != 0)
-            timed(kCapture, [&] { capture_->draw(mirror.captureCenter, mirror.radius, stale, scene_, views_, stats_); });
+            timed(kCapture,
+                  [&] { capture_->draw(mirror.captureCenter, mirror.radius, stale, scene_, views_, stats_); });
     }
 
     ensureMainTarget(frame.size.x, frame.size.y);
