@@ -5,6 +5,7 @@
 #include "scene/mesh.h"
 #include "sim/crater_footprint.h"
 #include "sim/crater_profile.h"
+#include "support/fine_sphere.h"
 
 #include <gtest/gtest.h>
 
@@ -14,15 +15,8 @@
 namespace dimple {
 namespace {
 
-// The renderer's mirror mesh.
-const Mesh& sphere() {
-    static const Mesh mesh = makeUvSphere(128, 64);
-    return mesh;
-}
-const MeshBvh& sphereBvh() {
-    static const MeshBvh bvh(sphere());
-    return bvh;
-}
+const Mesh& sphere() { return test::fineSphere(); }
+const MeshBvh& sphereBvh() { return test::fineSphereBvh(); }
 
 Crater craterFacing(glm::vec3 direction, float radius = 0.15f) {
     const glm::vec3 n = glm::normalize(direction);

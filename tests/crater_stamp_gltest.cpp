@@ -8,6 +8,7 @@
 #include "sim/crater_profile.h"
 #include "sim/picking.h"
 #include "support/sphere_map.h"
+#include "support/named_direction.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -98,15 +99,7 @@ TEST_F(CraterStampTest, HeightFollowsTheProfile) {
     EXPECT_NEAR(deepest, -0.05f, 1e-3f);
 }
 
-struct FootprintCase {
-    const char* name;
-    glm::vec3 direction;
-};
-void PrintTo(const FootprintCase& c, std::ostream* os) {
-    *os << c.name;
-}
-
-class CraterFootprintTest : public GlTest, public ::testing::WithParamInterface<FootprintCase> {};
+class CraterFootprintTest : public GlTest, public ::testing::WithParamInterface<NamedDirection> {};
 
 TEST_P(CraterFootprintTest, TexelsOutsideItAreBitIdentical) {
     const glm::vec3 where = GetParam().direction;
@@ -129,10 +122,10 @@ TEST_P(CraterFootprintTest, TexelsOutsideItAreBitIdentical) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Places, CraterFootprintTest,
-                         ::testing::Values(FootprintCase{"equator", {0.3f, 0.1f, 1.0f}},
-                                           FootprintCase{"seam", {0.05f, 0.2f, -1.0f}},
-                                           FootprintCase{"north_pole", {0.0f, 1.0f, 0.0f}},
-                                           FootprintCase{"near_south_pole", {0.1f, -1.0f, -0.1f}}),
+                         ::testing::Values(NamedDirection{"equator", {0.3f, 0.1f, 1.0f}},
+                                           NamedDirection{"seam", {0.05f, 0.2f, -1.0f}},
+                                           NamedDirection{"north_pole", {0.0f, 1.0f, 0.0f}},
+                                           NamedDirection{"near_south_pole", {0.1f, -1.0f, -0.1f}}),
                          [](const auto& info) { return std::string(info.param.name); });
 
 TEST_F(CraterStampTest, OverlappingCratersCompose) {

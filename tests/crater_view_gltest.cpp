@@ -5,6 +5,7 @@
 
 #include "app/surface_editor.h"
 #include "gl/gl_fixture.h"
+#include "support/named_direction.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -77,15 +78,7 @@ std::vector<float> radialProfile(const RgbImage& image) {
     return sum;
 }
 
-struct PlaceCase {
-    const char* name;
-    glm::vec3 direction;
-};
-void PrintTo(const PlaceCase& c, std::ostream* os) {
-    *os << c.name;
-}
-
-class CraterHeadOn : public GlTest, public ::testing::WithParamInterface<PlaceCase> {};
+class CraterHeadOn : public GlTest, public ::testing::WithParamInterface<NamedDirection> {};
 
 TEST_P(CraterHeadOn, LooksLikeTheSameCraterOnTheEquator) {
     static const RgbImage equator = renderHeadOn({1, 0, 0.3f}, true);
@@ -121,10 +114,10 @@ TEST_P(CraterHeadOn, LooksLikeTheSameCraterOnTheEquator) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Places, CraterHeadOn,
-                         ::testing::Values(PlaceCase{"equator_front", {0, 0, 1}}, PlaceCase{"north_pole", {0, 1, 0}},
-                                           PlaceCase{"south_pole", {0, -1, 0}}, PlaceCase{"seam", {0, 0, -1}},
-                                           PlaceCase{"seam_near_the_north_pole", {0, 0.8f, -0.6f}},
-                                           PlaceCase{"beside_the_south_pole", {0.15f, -1, 0.1f}}),
+                         ::testing::Values(NamedDirection{"equator_front", {0, 0, 1}}, NamedDirection{"north_pole", {0, 1, 0}},
+                                           NamedDirection{"south_pole", {0, -1, 0}}, NamedDirection{"seam", {0, 0, -1}},
+                                           NamedDirection{"seam_near_the_north_pole", {0, 0.8f, -0.6f}},
+                                           NamedDirection{"beside_the_south_pole", {0.15f, -1, 0.1f}}),
                          [](const auto& info) { return std::string(info.param.name); });
 
 class MirrorShading : public GlTest {};

@@ -4,6 +4,7 @@
 
 #include "scene/mesh.h"
 #include "sim/picking.h"
+#include "support/fine_sphere.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
@@ -14,14 +15,7 @@
 namespace dimple {
 namespace {
 
-const Mesh& sphere() {
-    static const Mesh mesh = makeUvSphere(128, 64);
-    return mesh;
-}
-const MeshBvh& bvh() {
-    static const MeshBvh b(sphere());
-    return b;
-}
+const MeshBvh& bvh() { return test::fineSphereBvh(); }
 
 // The 128x64 polygon dips below the unit sphere by at most
 // 1 - cos(theta / 2), theta the quad diagonal's angle (see mesh_bvh_test):

@@ -5,6 +5,7 @@
 #include "scene/mesh.h"
 #include "sim/collide.h"
 #include "sim/projectiles.h"
+#include "support/fine_sphere.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
@@ -16,16 +17,8 @@
 namespace dimple {
 namespace {
 
-// A finely tessellated mirror (the renderer's is 96x48): these tests are
-// about the simulation, so the mesh only has to be a close sphere.
-const Mesh& mirrorMesh() {
-    static const Mesh mesh = makeUvSphere(128, 64);
-    return mesh;
-}
-const MeshBvh& mirrorBvh() {
-    static const MeshBvh bvh(mirrorMesh());
-    return bvh;
-}
+// A close sphere stands in for the mirror: these tests are about the simulation.
+const MeshBvh& mirrorBvh() { return test::fineSphereBvh(); }
 
 // A flat face of this mesh lies inside the unit sphere by at most about
 // 1 - cos(pi / 128)^2 = 6e-4 at its middle; the hit point is on the face.
