@@ -49,6 +49,8 @@ const BadInputCase kBadInputCases[] = {
     {"BenchFramesZero", {"bench", "--frames", "0"}, "--frames"},
     {"CubeSizeTooSmall", {"render", "--out", "{OUT}", "--cube-size", "3"}, "--cube-size"},
     {"TimeNegative", {"render", "--out", "{OUT}", "--time", "-1"}, "--time"},
+    {"TimeNotANumber", {"render", "--out", "{OUT}", "--time", "nan"}, "nan"},
+    {"BenchCraterRadiusNotANumber", {"bench", "--craters", "1", "--crater-radius", "nan"}, "nan"},
     {"OutMissing", {"render"}, "--out"},
     {"OutIntoMissingDirectory", {"render", "--out", "{OUTDIR}/missing/x.png"}, "missing"},
     {"ScreenshotIntoMissingDirectory", {"--screenshot", "{OUTDIR}/missing/x.png"}, "missing"},

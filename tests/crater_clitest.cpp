@@ -125,6 +125,9 @@ INSTANTIATE_TEST_SUITE_P(
                       BadCraterCase{
                           "NegativeRadius", {"--crater", "0,0,1", "--crater-radius", "-1"}, "--crater-radius"},
                       BadCraterCase{"ZeroDepth", {"--crater", "0,0,1", "--crater-depth", "0"}, "--crater-depth"},
+                      BadCraterCase{"RadiusNotANumber", {"--crater", "0,0,1", "--crater-radius", "nan"}, "nan"},
+                      // Finite as a double, infinite as the float it is kept in.
+                      BadCraterCase{"RadiusPastFloat", {"--crater", "0,0,1", "--crater-radius", "1e39"}, "1e39"},
                       BadCraterCase{"SaveIntoMissingDirectory",
                                     {"--crater", "0,0,1", "--save-normal-map", "{OUTDIR}/missing/map.png"},
                                     "missing"},

@@ -15,8 +15,9 @@ namespace {
 // checked again once a context exists.
 constexpr int kMaxDimension = 16384;
 
-Result<float> parseFloat(std::string_view s, const std::string& whole) {
-    float value = 0.0f;
+template <typename T = float>
+Result<T> parseFloat(std::string_view s, const std::string& whole) {
+    T value = 0;
     const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
     if (ec != std::errc() || end != s.data() + s.size() || !std::isfinite(value))
         return Error{fmt::format("'{}' is not a finite number (in '{}')", s, whole)};
@@ -65,11 +66,14 @@ struct FloatRange {
     bool minAllowed; // false: min itself is out of range
 };
 
-void addBoundedFloat(CLI::App& app, const std::string& name, float& out, FloatRange range, const std::string& help) {
+// CLI11's own number checks take NaN for in range, and a double that
+// overflows the float it is stored in.
+template <typename T>
+void addBoundedFloat(CLI::App& app, const std::string& name, T& out, FloatRange range, const std::string& help) {
     app.add_option_function<std::string>(
         name,
         [&out, name, range](const std::string& s) {
-            const float v = orThrow(parseFloat(s, s), name);
+            const T v = orThrow(parseFloat<T>(s, s), name);
             if (v > range.max || v < range.min || (v == range.min && !range.minAllowed))
                 throw CLI::ValidationError(name, fmt::format("{} is out of range {}{}..{}]", s,
                                                              range.minAllowed ? "[" : "(", range.min, range.max));
@@ -77,6 +81,8 @@ void addBoundedFloat(CLI::App& app, const std::string& name, float& out, FloatRa
         },
         help);
 }
+
+constexpr FloatRange kCraterMetres{0.0f, 1000.0f, false};
 
 void addCraterOptions(CLI::App& app, CraterOptions& o) {
     app.add_option_function<std::vector<std::string>>(
@@ -100,8 +106,8 @@ void addCraterOptions(CLI::App& app, CraterOptions& o) {
     addBoundedFloat(app, "--gravity", o.gravity, {0.0f, 1000.0f, true}, "Projectile gravity in m/s^2, down (9.81)");
     addBoundedFloat(app, "--projectile-speed", o.projectileSpeed, {0.0f, 100000.0f, false},
                     "Projectile muzzle speed in m/s (20)");
-    app.add_option("--crater-radius", o.radius, "Crater radius in metres")->check(CLI::PositiveNumber);
-    app.add_option("--crater-depth", o.depth, "Crater depth in metres")->check(CLI::PositiveNumber);
+    addBoundedFloat(app, "--crater-radius", o.radius, kCraterMetres, "Crater radius in metres");
+    addBoundedFloat(app, "--crater-depth", o.depth, kCraterMetres, "Crater depth in metres");
     app.add_option("--save-normal-map", o.saveNormalMapPath, "Write the dented normal map here (16-bit PNG)");
 }
 
@@ -168,7 +174,7 @@ Result<Command> parseCommandLine(const std::vector<std::string>& args) {
     addSceneOptions(*renderCmd, render.scene, true);
     addCraterOptions(*renderCmd, render.craters);
     renderCmd->add_option("--out", render.outPath, "Output PNG")->required();
-    renderCmd->add_option("--time", render.timeS, "Simulate to this time in seconds")->check(CLI::Range(0.0, 1.0e6));
+    addBoundedFloat(*renderCmd, "--time", render.timeS, {0.0f, 1.0e6f, true}, "Simulate to this time in seconds");
     addCubeSizeOption(*renderCmd, render.cubeSize);
     renderCmd->add_option_function<std::string>(
         "--view",
@@ -185,8 +191,8 @@ Result<Command> parseCommandLine(const std::vector<std::string>& args) {
     addCubeSizeOption(*benchCmd, bench.cubeSize);
     benchCmd->add_flag("--no-ball", bench.noBall, "The same scene without the ball and its capture");
     benchCmd->add_option("--craters", bench.craters, "Stamp N craters across the run")->check(CLI::Range(0, 1000000));
-    benchCmd->add_option("--crater-radius", bench.craterRadius, "Radius of those craters in metres (0.15)")
-        ->check(CLI::PositiveNumber);
+    addBoundedFloat(*benchCmd, "--crater-radius", bench.craterRadius, kCraterMetres,
+                    "Radius of those craters in metres (0.15)");
     benchCmd->add_option("--normal-map-size", bench.normalMapWidth, "A flat normal map this wide")
         ->check(CLI::Range(4, kMaxDimension));
 
