@@ -25,10 +25,8 @@ bool sameMap(const NormalMapImage& a, const NormalMapImage& b) {
 
 struct Bench {
     render::Renderer renderer{{16}, paintedMap(kWidth, kHeight)};
-    MeshBvh bvh{renderer.mirrorMesh()};
-
     Crater toward(glm::vec3 direction) const {
-        return craterAt(*pickFromCentre(bvh, direction, glm::mat4(1.0f)), 0.3f, 0.05f, 1.0f);
+        return craterAt(*pickFromCentre(renderer.mirrorBvh(), direction, glm::mat4(1.0f)), 0.3f, 0.05f, 1.0f);
     }
     NormalMapImage map() { return renderer.normalMap().download(); }
 };
@@ -39,7 +37,7 @@ class SurfaceEditsTest : public GlTest {};
 
 TEST_F(SurfaceEditsTest, UndoRestoresEachPreviousMapBitExactly) {
     Bench bench;
-    render::SurfaceEdits edits(bench.renderer.normalMap(), bench.renderer.mirrorMesh());
+    render::SurfaceEdits edits(bench.renderer.normalMap(), bench.renderer.mirrorBvh());
     std::vector<NormalMapImage> states{bench.map()};
     for (glm::vec3 place : kPlaces) {
         ASSERT_TRUE(edits.press(bench.toward(place)));
@@ -56,7 +54,7 @@ TEST_F(SurfaceEditsTest, UndoRestoresEachPreviousMapBitExactly) {
 
 TEST_F(SurfaceEditsTest, RedoReappliesBitExactlyUntilANewCrater) {
     Bench bench;
-    render::SurfaceEdits edits(bench.renderer.normalMap(), bench.renderer.mirrorMesh());
+    render::SurfaceEdits edits(bench.renderer.normalMap(), bench.renderer.mirrorBvh());
     edits.press(bench.toward(kPlaces[0]));
     edits.press(bench.toward(kPlaces[1]));
     const NormalMapImage pressed = bench.map();
@@ -77,7 +75,7 @@ TEST_F(SurfaceEditsTest, RedoReappliesBitExactlyUntilANewCrater) {
 TEST_F(SurfaceEditsTest, ResetRestoresTheLoadedMapAndCanBeUndone) {
     Bench bench;
     const NormalMapImage loaded = bench.map();
-    render::SurfaceEdits edits(bench.renderer.normalMap(), bench.renderer.mirrorMesh());
+    render::SurfaceEdits edits(bench.renderer.normalMap(), bench.renderer.mirrorBvh());
     edits.press(bench.toward(kPlaces[0]));
     edits.press(bench.toward(kPlaces[3]));
     const NormalMapImage dented = bench.map();
@@ -93,7 +91,7 @@ TEST_F(SurfaceEditsTest, ResetRestoresTheLoadedMapAndCanBeUndone) {
 // loaded state, which is how the editor tells unsaved work from none.
 TEST_F(SurfaceEditsTest, StatesFollowTheTexels) {
     Bench bench;
-    render::SurfaceEdits edits(bench.renderer.normalMap(), bench.renderer.mirrorMesh());
+    render::SurfaceEdits edits(bench.renderer.normalMap(), bench.renderer.mirrorBvh());
     const std::uint64_t loaded = edits.state();
     edits.press(bench.toward(kPlaces[0]));
     const std::uint64_t one = edits.state();
@@ -134,13 +132,13 @@ TEST_F(SurfaceEditsTest, BandedDownloadReadsTheWholeMap) {
 
 TEST_F(SurfaceEditsTest, HistoryIsBoundedInStepsAndBytes) {
     Bench bench;
-    render::SurfaceEdits bySteps(bench.renderer.normalMap(), bench.renderer.mirrorMesh(), {3, std::size_t(1) << 30});
+    render::SurfaceEdits bySteps(bench.renderer.normalMap(), bench.renderer.mirrorBvh(), {3, std::size_t(1) << 30});
     for (int i = 0; i < 6; ++i)
         bySteps.press(bench.toward(kPlaces[i % 4]));
     EXPECT_EQ(bySteps.undoSteps(), 3u);
 
     // A whole-map reset of 256x128 half-float RGBA is 256 KiB: over this budget.
-    render::SurfaceEdits byBytes(bench.renderer.normalMap(), bench.renderer.mirrorMesh(), {100, 200 << 10});
+    render::SurfaceEdits byBytes(bench.renderer.normalMap(), bench.renderer.mirrorBvh(), {100, 200 << 10});
     for (int i = 0; i < 40; ++i)
         byBytes.press(bench.toward(kPlaces[i % 4]));
     EXPECT_LT(byBytes.undoSteps(), 40u);
@@ -152,7 +150,7 @@ TEST_F(SurfaceEditsTest, HistoryIsBoundedInStepsAndBytes) {
 TEST_F(SurfaceEditsTest, SavedMapLoadsAndRendersTheSameBall) {
     TempDir dir;
     Bench bench;
-    render::SurfaceEdits edits(bench.renderer.normalMap(), bench.renderer.mirrorMesh());
+    render::SurfaceEdits edits(bench.renderer.normalMap(), bench.renderer.mirrorBvh());
     for (glm::vec3 place : kPlaces)
         edits.press(bench.toward(place));
     const std::string path = dir.file("dented.png");
@@ -187,7 +185,7 @@ TEST_F(SurfaceEditsTest, SavedMapLoadsAndRendersTheSameBall) {
 TEST_F(SurfaceEditsTest, FailedSaveSaysWhyAndKeepsTheOldFileAndTheEdits) {
     TempDir dir;
     Bench bench;
-    render::SurfaceEdits edits(bench.renderer.normalMap(), bench.renderer.mirrorMesh());
+    render::SurfaceEdits edits(bench.renderer.normalMap(), bench.renderer.mirrorBvh());
     edits.press(bench.toward(kPlaces[0]));
     const std::string path = dir.file("map.png");
     ASSERT_TRUE(edits.save(path));
@@ -224,7 +222,7 @@ TEST_F(SurfaceEditsTest, ReleasesEveryGlObject) {
     const int live = gl::liveObjectCount();
     {
         Bench bench;
-        render::SurfaceEdits edits(bench.renderer.normalMap(), bench.renderer.mirrorMesh());
+        render::SurfaceEdits edits(bench.renderer.normalMap(), bench.renderer.mirrorBvh());
         edits.press(bench.toward(kPlaces[0]));
         edits.reset();
         edits.undo();

@@ -22,8 +22,7 @@ struct Stamped {
 };
 
 Crater craterToward(const render::Renderer& renderer, glm::vec3 direction, float radius, float depth) {
-    const MeshBvh bvh(renderer.mirrorMesh());
-    const auto hit = pickFromCentre(bvh, direction, glm::mat4(1.0f));
+    const auto hit = pickFromCentre(renderer.mirrorBvh(), direction, glm::mat4(1.0f));
     EXPECT_TRUE(hit);
     return craterAt(*hit, radius, depth, 1.0f);
 }
@@ -32,7 +31,7 @@ Crater craterToward(const render::Renderer& renderer, glm::vec3 direction, float
 NormalMapImage press(const NormalMapImage& start, const std::vector<glm::vec3>& directions, float radius = 0.3f,
                      float depth = 0.05f) {
     render::Renderer renderer({64}, start);
-    render::CraterStamp stamp(renderer.mirrorMesh());
+    render::CraterStamp stamp(renderer.mirrorBvh());
     for (glm::vec3 d : directions)
         stamp.press(renderer.normalMap(), craterToward(renderer, d, radius, depth));
     return renderer.normalMap().download();
@@ -169,7 +168,7 @@ TEST_F(CraterStampTest, OverlappingCratersCompose) {
 TEST_F(CraterStampTest, ACraterThatMissesTheMeshChangesNothing) {
     render::Renderer renderer({64}, paintedMap(kWidth, kHeight));
     const NormalMapImage before = renderer.normalMap().download();
-    render::CraterStamp stamp(renderer.mirrorMesh());
+    render::CraterStamp stamp(renderer.mirrorBvh());
     const render::TexelPatch patch = stamp.press(renderer.normalMap(), {{0, 0, 3}, {0, 0, 1}, 0.2f, 0.05f});
     EXPECT_TRUE(patch.rects().empty());
     const NormalMapImage after = renderer.normalMap().download();
@@ -180,7 +179,7 @@ TEST_F(CraterStampTest, ReleasesEveryGlObject) {
     const int live = gl::liveObjectCount();
     {
         render::Renderer renderer({64}, flatNormalMap(kWidth, kHeight));
-        render::CraterStamp stamp(renderer.mirrorMesh());
+        render::CraterStamp stamp(renderer.mirrorBvh());
         stamp.press(renderer.normalMap(), craterToward(renderer, {0, 0, -1}, 0.2f, 0.05f));
     }
     EXPECT_EQ(gl::liveObjectCount(), live);

@@ -17,11 +17,10 @@ namespace {
 // The renderer's mirror, map and a stamp, with shots stepped at a frame rate.
 struct Range {
     render::Renderer renderer{{16}, flatNormalMap(512, 256)};
-    MeshBvh bvh{renderer.mirrorMesh()};
-    render::CraterStamp stamp{renderer.mirrorMesh()};
+    render::CraterStamp stamp{renderer.mirrorBvh()};
 
     std::vector<Impact> run(Projectiles& sim, const Scene& scene, double untilS, double frameS) {
-        const MirrorBody mirror{bvh, render::Renderer::mirrorParams(scene).model};
+        const MirrorBody mirror{renderer.mirrorBvh(), render::Renderer::mirrorParams(scene).model};
         std::vector<Impact> impacts;
         for (double t = 0.0; t < untilS + 0.5 * frameS; t += frameS) {
             const std::size_t before = impacts.size();
@@ -79,7 +78,7 @@ TEST_P(ProjectileCraterAt, DeepestWhereTheShotWasAimed) {
     sim.fire({from, target - from}, 0.0);
     ASSERT_EQ(range.run(sim, scene, 1.0, 1.0 / 60.0).size(), 1u);
 
-    const auto hit = range.bvh.firstHit({2.0f * unit, -unit});
+    const auto hit = range.renderer.mirrorBvh().firstHit({2.0f * unit, -unit});
     ASSERT_TRUE(hit);
     const NormalMapImage map = range.map();
     std::size_t deepest = 0;

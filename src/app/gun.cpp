@@ -13,7 +13,7 @@ void pressShotCrater(SurfaceEditor& editor, CraterSize size, const Impact& impac
 
 } // namespace
 
-Gun::Gun(const ProjectileSettings& settings, const std::vector<glm::vec3>& shootAt, const Mesh& mirror,
+Gun::Gun(const ProjectileSettings& settings, const std::vector<glm::vec3>& shootAt, const MeshBvh& mirror,
          const render::CameraPose& start)
     : projectiles_(settings), bvh_(mirror) {
     for (glm::vec3 at : shootAt)

@@ -15,7 +15,7 @@ namespace dimple::app {
 class Gun {
   public:
     // Fires one shot at time 0 toward each of `shootAt` (world points).
-    Gun(const ProjectileSettings& settings, const std::vector<glm::vec3>& shootAt, const Mesh& mirror,
+    Gun(const ProjectileSettings& settings, const std::vector<glm::vec3>& shootAt, const MeshBvh& mirror,
         const render::CameraPose& start);
 
     // The shots in flight this frame, to draw.
@@ -30,7 +30,7 @@ class Gun {
   private:
     Projectiles projectiles_;
     Trigger trigger_;
-    MeshBvh bvh_;
+    const MeshBvh& bvh_;
     std::vector<Impact> impacts_;
     std::vector<Object> drawn_;
 };

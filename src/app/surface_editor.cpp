@@ -43,10 +43,9 @@ Result<Crater> craterFromCentre(const MeshBvh& bvh, const Scene& scene, glm::vec
 Status pressCraters(render::Renderer& renderer, const Scene& scene, const std::vector<glm::vec3>& directions,
                     CraterSize size) {
     if (directions.empty()) return Ok{};
-    const MeshBvh bvh(renderer.mirrorMesh());
-    render::CraterStamp stamp(renderer.mirrorMesh());
+    render::CraterStamp stamp(renderer.mirrorBvh());
     for (glm::vec3 d : directions) {
-        auto crater = craterFromCentre(bvh, scene, d, size);
+        auto crater = craterFromCentre(renderer.mirrorBvh(), scene, d, size);
         if (!crater) return crater.error();
         stamp.press(renderer.normalMap(), *crater);
     }
@@ -59,7 +58,7 @@ std::string editSavePath(const std::string& saveOption, const std::string& loade
 }
 
 SurfaceEditor::SurfaceEditor(render::Renderer& renderer, std::string savePath, CraterSize size)
-    : mesh_(renderer.mirrorMesh()), bvh_(mesh_), edits_(renderer.normalMap(), mesh_), savePath_(std::move(savePath)),
+    : bvh_(renderer.mirrorBvh()), edits_(renderer.normalMap(), bvh_), savePath_(std::move(savePath)),
       size_(size), savedState_(edits_.state()), base_(baseOf(edits_.map())), autosave_(app::autosavePath(savePath_)) {}
 
 Status SurfaceEditor::pressFromCentre(const Scene& scene, glm::vec3 direction) {

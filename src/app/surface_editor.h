@@ -87,8 +87,7 @@ class SurfaceEditor {
     void resize(float factor);
     Autosave::Download download() const;
 
-    const Mesh& mesh_;
-    MeshBvh bvh_;
+    const MeshBvh& bvh_;
     render::SurfaceEdits edits_;
     std::string savePath_;
     CraterSize size_;

@@ -122,7 +122,7 @@ class App {
 App::App(Window& window, Session session, const WindowSettings& settings, const StoredSettings& stored)
     : window_(window), session_(std::move(session)), settings_(settings), stored_(stored),
       renderer_({settings.cubeSize}, session_.normalMap), gui_(window.handle()), camera_(initialCamera(session_.scene)),
-      gun_(settings.projectiles, settings.shootAt, renderer_.mirrorMesh(), camera_.pose()),
+      gun_(settings.projectiles, settings.shootAt, renderer_.mirrorBvh(), camera_.pose()),
       appliedCubeSize_(settings.cubeSize) {
     values_.reflections = session_.scene.ball.reflections;
     values_.tint = session_.scene.ball.tint;

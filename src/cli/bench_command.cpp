@@ -60,7 +60,7 @@ std::size_t patchTexels(const render::TexelPatch& patch) {
 class CraterRain {
 public:
     CraterRain(render::Renderer& renderer, const Scene& scene, int craters, float radiusM, int frames)
-        : renderer_(renderer), stamp_(renderer.mirrorMesh()), bvh_(renderer.mirrorMesh()),
+        : renderer_(renderer), stamp_(renderer.mirrorBvh()),
           model_(render::Renderer::mirrorParams(scene).model), metresPerUnit_(scene.ball.radius),
           radiusM_(radiusM), total_(craters), frames_(frames) {}
 
@@ -74,7 +74,7 @@ public:
         for (; stamped_ < due; ++stamped_) {
             const glm::vec3 d{normal_(rng_), normal_(rng_), normal_(rng_)};
             // Depth follows the radius, as the window's +/- keep the shape.
-            if (const auto hit = pickFromCentre(bvh_, d, model_)) {
+            if (const auto hit = pickFromCentre(renderer_.mirrorBvh(), d, model_)) {
                 const render::TexelPatch patch = stamp_.press(
                     renderer_.normalMap(), craterAt(*hit, radiusM_, radiusM_ * kDepthPerRadius, metresPerUnit_));
                 texels_.push_back(double(patchTexels(patch)));
@@ -90,7 +90,6 @@ public:
 private:
     render::Renderer& renderer_;
     render::CraterStamp stamp_;
-    MeshBvh bvh_;
     glm::mat4 model_;
     float metresPerUnit_;
     float radiusM_;

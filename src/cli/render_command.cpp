@@ -36,13 +36,13 @@ Result<std::vector<Object>> shoot(render::Renderer& renderer, const Scene& scene
                                      at.x, at.y, at.z)};
         projectiles.fire({muzzle, at - muzzle}, 0.0);
     }
-    const MeshBvh bvh(renderer.mirrorMesh());
     std::vector<Impact> impacts;
-    projectiles.advanceTo(command.timeS, scene, {bvh, render::Renderer::mirrorParams(scene).model}, impacts);
+    projectiles.advanceTo(command.timeS, scene, {renderer.mirrorBvh(), render::Renderer::mirrorParams(scene).model},
+                          impacts);
     CraterLaw law;
     law.radius = command.craters.radius;
     law.depth = command.craters.depth;
-    render::CraterStamp stamp(renderer.mirrorMesh());
+    render::CraterStamp stamp(renderer.mirrorBvh());
     for (const Impact& impact : impacts) stamp.press(renderer.normalMap(), craterFromImpact(impact, law));
     projectiles.appendObjects(scene, command.timeS, drawn);
     return drawn;

@@ -21,8 +21,8 @@ static_assert(sizeof(StampBlock) == 3 * 16);
 
 } // namespace
 
-CraterStamp::CraterStamp(const Mesh& mesh)
-    : mesh_(&mesh), bvh_(mesh),
+CraterStamp::CraterStamp(const MeshBvh& bvh)
+    : bvh_(&bvh),
       program_(gl::linkProgram("crater stamp program", {"crater_stamp.vert", "crater_stamp.frag"})),
       uniforms_(gl::Buffer::create("crater stamp uniforms")), vao_(gl::VertexArray::create("crater stamp vao")),
       framebuffer_(gl::Framebuffer::create("crater stamp")) {
@@ -43,7 +43,7 @@ void CraterStamp::upload(const std::vector<Vertex>& vertices) {
 }
 
 TexelPatch CraterStamp::press(NormalMap& map, const Crater& crater) {
-    const CraterFootprint fp = craterFootprint(*mesh_, bvh_, crater, {map.width(), map.height()});
+    const CraterFootprint fp = craterFootprint(bvh_->mesh(), *bvh_, crater, {map.width(), map.height()});
     if (fp.rects.empty()) return {};
     // Reading the texels being written needs them elsewhere first. A texture
     // barrier with texelFetch at gl_FragCoord would also do, but only if no

@@ -19,9 +19,9 @@ namespace dimple::render {
 
 class CraterStamp {
   public:
-    // The mesh the map belongs to (Renderer::mirrorMesh()); it must outlive
-    // the stamp.
-    explicit CraterStamp(const Mesh& mesh);
+    // The BVH of the mesh the map belongs to (Renderer::mirrorBvh()); it
+    // must outlive the stamp.
+    explicit CraterStamp(const MeshBvh& bvh);
 
     // Returns the texels the crater overwrote, as they were: keep it to
     // undo, or drop it. Empty when the crater touches no triangle.
@@ -30,8 +30,7 @@ class CraterStamp {
   private:
     void upload(const std::vector<Vertex>& vertices);
 
-    const Mesh* mesh_;
-    MeshBvh bvh_;
+    const MeshBvh* bvh_;
     gl::Program program_;
     gl::Buffer uniforms_;
     gl::Buffer vertices_;

@@ -38,7 +38,7 @@ View cameraView(const CameraPose& camera, glm::ivec2 size) {
 }
 
 Renderer::Renderer(const RendererOptions& options, const NormalMapImage& normalMap)
-    : mirrorMesh_(makeUvSphere(kMirrorSegments, kMirrorRings)),
+    : mirrorMesh_(makeUvSphere(kMirrorSegments, kMirrorRings)), mirrorBvh_(mirrorMesh_),
       views_("view uniforms", ScenePass::kMaxViews), sceneUniforms_(gl::Buffer::create("scene uniforms")),
       capture_(std::make_unique<CubeCapture>(options.cubeSize > 0 ? options.cubeSize : kMinAutoCubeSize)),
       autoCubeSize_(options.cubeSize <= 0), normalMap_(normalMap),

@@ -11,6 +11,7 @@
 #include "render/offscreen_target.h"
 #include "render/present_pass.h"
 #include "render/scene_pass.h"
+#include "sim/mesh_bvh.h"
 
 #include <array>
 #include <memory>
@@ -34,7 +35,9 @@ public:
     void render(const FrameContext& frame, const RenderTarget& target);
 
     NormalMap& normalMap() { return normalMap_; }
-    const Mesh& mirrorMesh() const { return mirrorMesh_; }
+    // The mirror's mesh, through its BVH (mirrorBvh().mesh()), built once:
+    // picking, projectiles and the crater stamp all query it.
+    const MeshBvh& mirrorBvh() const { return mirrorBvh_; }
     const FrameStats& lastStats() const { return stats_; }
     void setTiming(Timing timing) { timing_ = timing; }
     // 0: auto. A fixed size otherwise.
@@ -55,6 +58,7 @@ private:
     void readQueries();
 
     Mesh mirrorMesh_;
+    MeshBvh mirrorBvh_;
     gl::UniformSlots<ViewBlock> views_;
     gl::Buffer sceneUniforms_;
     ScenePass scene_;

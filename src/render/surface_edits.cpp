@@ -10,8 +10,8 @@ TexelRect wholeMap(const NormalMap& map) {
 }
 } // namespace
 
-SurfaceEdits::SurfaceEdits(NormalMap& map, const Mesh& mesh, EditLimits limits)
-    : map_(map), stamp_(mesh), limits_(limits), loaded_(map, {wholeMap(map)}) {}
+SurfaceEdits::SurfaceEdits(NormalMap& map, const MeshBvh& mirror, EditLimits limits)
+    : map_(map), stamp_(mirror), limits_(limits), loaded_(map, {wholeMap(map)}) {}
 
 bool SurfaceEdits::press(const Crater& crater) {
     TexelPatch before = stamp_.press(map_, crater);

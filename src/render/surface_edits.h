@@ -26,9 +26,10 @@ struct EditLimits {
 
 class SurfaceEdits {
   public:
-    // Remembers the map's current contents as "as loaded". The map and mesh
-    // must outlive this, and nothing else may write the map meanwhile.
-    SurfaceEdits(NormalMap& map, const Mesh& mesh, EditLimits limits = {});
+    // Remembers the map's current contents as "as loaded". The map and the
+    // mesh's BVH must outlive this, and nothing else may write the map
+    // meanwhile.
+    SurfaceEdits(NormalMap& map, const MeshBvh& mirror, EditLimits limits = {});
 
     // False when the crater touched nothing (nothing to undo either).
     bool press(const Crater& crater);

@@ -50,6 +50,8 @@ public:
     // of `center`, in ascending order.
     void trianglesNear(glm::vec3 center, float radius, std::vector<std::uint32_t>& out) const;
 
+    const Mesh& mesh() const { return *mesh_; }
+
     // Bounds of the triangles kept; both zero for a mesh with none.
     glm::vec3 boundsMin() const;
     glm::vec3 boundsMax() const;
