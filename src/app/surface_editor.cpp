@@ -1,6 +1,5 @@
 #include "app/surface_editor.h"
 
-#include "core/hash.h"
 #include "render/crater_stamp.h"
 #include "sim/picking.h"
 
@@ -22,12 +21,6 @@ constexpr float kMinRadiusM = 0.01f;
 
 // The tEXt keyword an autosave names its map with.
 constexpr const char* kBaseKey = "dimple base map";
-
-std::string baseOf(const render::NormalMap& map) {
-    const NormalMapImage image = map.download();
-    return fmt::format("{}x{} {:016x}", image.width, image.height,
-                       hashBytes(image.texels.data(), image.texels.size() * sizeof(glm::vec4)));
-}
 
 Result<Crater> craterFromCentre(const MeshBvh& bvh, const Scene& scene, glm::vec3 direction, CraterSize size) {
     const glm::mat4 model = render::Renderer::mirrorParams(scene).model;
@@ -59,7 +52,7 @@ std::string editSavePath(const std::string& saveOption, const std::string& loade
 
 SurfaceEditor::SurfaceEditor(render::Renderer& renderer, std::string savePath, CraterSize size)
     : bvh_(renderer.mirrorBvh()), edits_(renderer.normalMap(), bvh_), savePath_(std::move(savePath)),
-      size_(size), savedState_(edits_.state()), base_(baseOf(edits_.map())), autosave_(app::autosavePath(savePath_)) {}
+      size_(size), savedState_(edits_.state()), base_(edits_.map().uploadedName()), autosave_(app::autosavePath(savePath_)) {}
 
 Status SurfaceEditor::pressFromCentre(const Scene& scene, glm::vec3 direction) {
     auto crater = craterFromCentre(bvh_, scene, direction, size_);

@@ -92,8 +92,8 @@ class SurfaceEditor {
     std::string savePath_;
     CraterSize size_;
     std::uint64_t savedState_;
-    // Names the map the edits start from (a hash of its texels as loaded),
-    // written into the autosave so that it is restored onto that map only.
+    // Names the map the edits start from (NormalMap::uploadedName), written
+    // into the autosave so that it is restored onto that map only.
     std::string base_;
     Autosave autosave_;
 };

@@ -6,6 +6,8 @@
 #include "gl/object.h"
 #include "scene/normal_map_file.h"
 
+#include <string>
+
 namespace dimple::render {
 
 class NormalMap {
@@ -18,6 +20,9 @@ public:
 
     // Replaces the contents; reallocates when the size differs.
     void upload(const NormalMapImage& image);
+    // Names what the last upload put there (its size and a hash of its
+    // texels): the map an editor starts from, without reading it back.
+    const std::string& uploadedName() const { return uploadedName_; }
     // Read back in bands of rows of at most maxBandBytes each: one read of a
     // 16384x8192 map would be 2 GiB, past what GLsizei can say.
     NormalMapImage download(std::size_t maxBandBytes = std::size_t(256) << 20) const;
@@ -28,6 +33,7 @@ private:
     int width_ = 0;
     int height_ = 0;
     gl::Texture texture_;
+    std::string uploadedName_;
 };
 
 } // namespace dimple::render
