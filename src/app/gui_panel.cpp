@@ -3,7 +3,7 @@
 #include <imgui.h>
 
 #include <algorithm>
-#include <cstdio>
+#include <cfloat>
 
 namespace dimple::app {
 

@@ -46,8 +46,6 @@ class GuiPanel {
     void note(std::string text, bool error, double nowS);
     // Remembered in the path fields, for the next load.
     void setPaths(const std::string& normalMap, const std::string& scene);
-    std::string normalMapPath() const { return normalMapPath_.data(); }
-    std::string scenePath() const { return scenePath_.data(); }
 
     // Between Gui::beginFrame and endFrame.
     std::vector<Command> draw(PanelValues& values, const PanelReadout& readout, double nowS);

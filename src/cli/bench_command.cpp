@@ -51,7 +51,8 @@ constexpr float kDepthPerRadius = app::CraterSize{}.depthM / app::CraterSize{}.r
 
 std::size_t patchTexels(const render::TexelPatch& patch) {
     std::size_t n = 0;
-    for (const TexelRect& r : patch.rects()) n += std::size_t(r.width) * std::size_t(r.height);
+    for (const TexelRect& r : patch.rects())
+        n += std::size_t(r.texels());
     return n;
 }
 

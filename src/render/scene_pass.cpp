@@ -49,7 +49,7 @@ ScenePass::ScenePass()
 int ScenePass::groupOf(std::size_t i, const View& view) const {
     const int shape = i < shapeBegin_[1] ? 0 : i < shapeBegin_[2] ? 1 : 2;
     if (shape != int(Shape::Sphere)) return shape;
-    const Sphere& b = bounds_[i];
+    const Sphere& b = tracked_[i].bounds;
     const float distance = glm::distance(b.center, view.eye);
     const float radiusPx = distance > b.radius ? view.focalPx * b.radius / distance : 1e9f;
     return radiusPx >= kSphereLod1BelowPx ? 2 : radiusPx >= kSphereLod2BelowPx ? 3 : 4;
@@ -66,13 +66,11 @@ void ScenePass::reserve(std::size_t objects) {
 
 void ScenePass::update(const Scene& scene, double timeS, std::span<const Object> transient) {
     instances_.clear();
-    bounds_.clear();
     tracked_.clear();
     auto add = [&](const Object& o, int shape) {
         if (static_cast<int>(o.shape) != shape) return;
         const ObjectInstance& inst = instances_.emplace_back(instanceOf(o, timeS));
-        bounds_.push_back({glm::vec3(inst.center), boundingRadius(o)});
-        tracked_.push_back({bounds_.back(), hashBytes(&inst, sizeof(inst))});
+        tracked_.push_back({{glm::vec3(inst.center), boundingRadius(o)}, hashBytes(&inst, sizeof(inst))});
     };
     for (int shape = 0; shape < kShapes; ++shape) {
         shapeBegin_[std::size_t(shape)] = instances_.size();
@@ -92,7 +90,8 @@ void ScenePass::draw(const View& view, const gl::UniformSlots<ViewBlock>& views,
     const std::size_t region = std::size_t(nextRegion_++ % kMaxViews) * capacity_;
     for (auto& group : visible_) group.clear();
     for (std::size_t i = 0; i < instances_.size(); ++i)
-        if (intersects(view.frustum, bounds_[i])) visible_[std::size_t(groupOf(i, view))].push_back(instances_[i]);
+        if (intersects(view.frustum, tracked_[i].bounds))
+            visible_[std::size_t(groupOf(i, view))].push_back(instances_[i]);
     staging_.clear();
     std::array<std::size_t, kGroups> first{};
     for (int g = 0; g < kGroups; ++g) {

@@ -57,7 +57,6 @@ private:
     int nextRegion_ = 0;
 
     std::vector<ObjectInstance> instances_; // sorted by shape
-    std::vector<Sphere> bounds_;            // parallel to instances_
     std::vector<TrackedObject> tracked_;    // parallel to instances_
     std::array<std::size_t, kShapes + 1> shapeBegin_{};
     std::array<std::vector<ObjectInstance>, kGroups> visible_;

@@ -117,8 +117,8 @@ std::string sizeProblem(std::span<const std::uint8_t> bytes, const PngLimits& li
 
 // The tEXt chunks before the first IDAT, walked in the bytes already read,
 // so nothing is allocated for what a chunk merely declares. A chunk whose
-// length runs past the file, or whose CRC is wrong, ends the walk (libpng
-// then reports the file); an oversized or keyless tEXt is skipped.
+// length runs past the file ends the walk (libpng then reports the file); an
+// oversized or keyless tEXt, or one whose CRC is wrong, is skipped.
 std::vector<PngText> textChunks(std::span<const std::uint8_t> bytes) {
     std::vector<PngText> texts;
     std::size_t at = 8; // after the signature
@@ -127,10 +127,13 @@ std::vector<PngText> textChunks(std::span<const std::uint8_t> bytes) {
         const std::uint8_t* type = bytes.data() + at + 4;
         if (length > bytes.size() - at - 12) break;
         const std::uint8_t* data = type + 4;
-        const auto crc = static_cast<std::uint32_t>(crc32(crc32(0, Z_NULL, 0), type, uInt(4 + length)));
-        if (crc != bigEndian32(data + length)) break;
         if (std::memcmp(type, "IDAT", 4) == 0) break;
-        if (std::memcmp(type, "tEXt", 4) == 0 && length <= kMaxPngTextBytes + 80) {
+        // Only a tEXt's CRC matters here; libpng checks the others.
+        const auto crcHolds = [&] {
+            return static_cast<std::uint32_t>(crc32(crc32(0, Z_NULL, 0), type, uInt(4 + length))) ==
+                   bigEndian32(data + length);
+        };
+        if (std::memcmp(type, "tEXt", 4) == 0 && length <= kMaxPngTextBytes + 80 && crcHolds()) {
             const auto* end = data + length;
             const auto* nul = std::find(data, end, std::uint8_t{0});
             const std::size_t keyLength = std::size_t(nul - data);
