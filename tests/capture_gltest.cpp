@@ -6,6 +6,7 @@
 
 #include "gl/gl_fixture.h"
 #include "scene/normal_map_file.h"
+#include "support/scene_builders.h"
 
 namespace dimple::test {
 namespace {
@@ -40,16 +41,10 @@ TEST_F(IncrementalCapture, MovingSceneMatchesAFreshCaptureEveryFrame) {
     }
 }
 
-Scene staticDemo() {
-    Scene scene = demoScene();
-    for (Object& o : scene.objects) o.orbit.reset();
-    return scene;
-}
-
 constexpr FrameRequest kSmall{{160, 90}, 0.0, ReflectionMode::Corrected, render::MirrorView::Shaded, 256};
 
 TEST_F(IncrementalCapture, StaticSceneCapturesNothingAfterTheFirstFrame) {
-    const Scene scene = staticDemo();
+    const Scene scene = stillDemoScene();
     render::Renderer tracking({256}, flatNormalMap(64, 32));
     FrameRequest request = kSmall;
     renderFrame(tracking, scene, request);
@@ -62,7 +57,7 @@ TEST_F(IncrementalCapture, StaticSceneCapturesNothingAfterTheFirstFrame) {
 }
 
 TEST_F(IncrementalCapture, MovingTheMirrorRecapturesEveryFace) {
-    Scene scene = staticDemo();
+    Scene scene = stillDemoScene();
     render::Renderer tracking({256}, flatNormalMap(64, 32));
     const FrameRequest request = kSmall;
     renderFrame(tracking, scene, request);

@@ -8,6 +8,7 @@
 #include "sim/picking.h"
 
 #include <epoxy/gl.h>
+#include <glm/gtc/matrix_transform.hpp>
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
@@ -102,6 +103,12 @@ private:
     std::normal_distribution<float> normal_;
 };
 
+// The scene's camera turned about the vertical through its target.
+render::CameraPose orbited(const render::CameraPose& start, glm::vec3 target, float degrees) {
+    const glm::mat3 turn = glm::mat3(glm::rotate(glm::mat4(1.0f), glm::radians(degrees), glm::vec3(0, 1, 0)));
+    return {target + turn * (start.position - target), turn * start.forward, start.fovYDeg};
+}
+
 } // namespace
 
 int runBench(const BenchCommand& command) {
@@ -114,7 +121,7 @@ int runBench(const BenchCommand& command) {
 
     render::Renderer renderer({command.cubeSize}, session.normalMap);
     render::OffscreenTarget target(command.scene.size.x, command.scene.size.y);
-    const render::CameraPose camera = initialCamera(session.scene);
+    const render::CameraPose startCamera = initialCamera(session.scene);
     CraterRain rain(renderer, session.scene, command.craters, command.craterRadius, command.frames);
 
     renderer.setTiming(render::Timing::Finish);
@@ -122,6 +129,7 @@ int runBench(const BenchCommand& command) {
     bool queries = false;
     std::vector<double> frameMs, captureMs, mainMs, mirrorMs, presentMs, craterMs;
     std::vector<double> faces, drawCalls;
+    int mirrorReused = 0;
     for (int i = -kWarmupFrames; i < command.frames; ++i) {
         if (i == kFirstQueryFrame) renderer.setTiming(render::Timing::Queries);
         if (i == 0) {
@@ -129,6 +137,8 @@ int runBench(const BenchCommand& command) {
             renderer.setTiming(queries ? render::Timing::Queries : render::Timing::Finish);
         }
         const double t = std::max(i, 0) * kFrameStepS;
+        const render::CameraPose camera =
+            orbited(startCamera, session.scene.camera.target, float(t) * command.orbitDegPerS);
         const render::FrameContext frame{session.scene, t, camera, command.scene.size,
                                          render::MirrorView::Shaded, session.scene.ball.reflections, !command.noBall};
         // One render per frame, so the capture's change tracking sees each
@@ -157,6 +167,7 @@ int runBench(const BenchCommand& command) {
         mirrorMs.push_back(s.ms.mirror);
         presentMs.push_back(s.ms.present);
         faces.push_back(s.captureFaces);
+        mirrorReused += s.mirrorReused;
         drawCalls.push_back(s.drawCalls);
     }
     if (const auto errors = gl::takeDebugErrors(); !errors.empty())
@@ -184,6 +195,7 @@ int runBench(const BenchCommand& command) {
         out["normal_map_size"] = fmt::format("{}x{}", renderer.normalMap().width(), renderer.normalMap().height());
     }
     out["capture_faces_per_frame"] = mean(faces);
+    out["mirror_reused_frames"] = mirrorReused;
     out["draw_calls_per_frame"] = mean(drawCalls);
     out["cube_size"] = renderer.cubeSize();
     out["size"] = fmt::format("{}x{}", command.scene.size.x, command.scene.size.y);

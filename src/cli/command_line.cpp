@@ -195,6 +195,8 @@ Result<Command> parseCommandLine(const std::vector<std::string>& args) {
                     "Radius of those craters in metres (0.15)");
     benchCmd->add_option("--normal-map-size", bench.normalMapWidth, "A flat normal map this wide")
         ->check(CLI::Range(4, kMaxDimension));
+    addBoundedFloat(*benchCmd, "--orbit", bench.orbitDegPerS, {-36000.0f, 36000.0f, true},
+                    "Circle the camera about its target's vertical at this many degrees per second (0)");
 
     app.require_subcommand(0, 1);
     std::vector<std::string> reversed(args.rbegin(), args.rend());

@@ -56,6 +56,7 @@ struct BenchCommand {
     int craters = 0;
     float craterRadius = 0.15f; // metres
     int normalMapWidth = 0;     // 0: the scene's map
+    float orbitDegPerS = 0.0f;  // the camera circles its target: every frame a new view
 };
 
 struct HelpText {

@@ -81,4 +81,25 @@ bool intersects(const Frustum& frustum, const Sphere& sphere) {
     return true;
 }
 
+PixelRect pixelBounds(const glm::mat4& viewProj, const Sphere& sphere, glm::ivec2 viewport) {
+    const PixelRect all{0, 0, viewport.x, viewport.y};
+    // The box around the sphere holds it, and while the whole box lies in
+    // front of the eye, its projection is the hull of its corners' ones.
+    glm::vec2 lo(INFINITY), hi(-INFINITY);
+    for (int corner = 0; corner < 8; ++corner) {
+        const glm::vec3 side{corner & 1 ? 1.0f : -1.0f, corner & 2 ? 1.0f : -1.0f, corner & 4 ? 1.0f : -1.0f};
+        const glm::vec4 clip = viewProj * glm::vec4(sphere.center + sphere.radius * side, 1.0f);
+        if (clip.w <= 1e-6f) return all;
+        const glm::vec2 px = (glm::vec2(clip) / clip.w * 0.5f + 0.5f) * glm::vec2(viewport);
+        lo = glm::min(lo, px);
+        hi = glm::max(hi, px);
+    }
+    // Clamped before the conversion, which a corner near the eye's plane overflows.
+    const glm::vec2 limit = glm::vec2(viewport) + 2.0f;
+    const glm::ivec2 first = glm::max(glm::ivec2(glm::floor(glm::clamp(lo, glm::vec2(-2.0f), limit))) - 1, glm::ivec2(0));
+    const glm::ivec2 end = glm::min(glm::ivec2(glm::ceil(glm::clamp(hi, glm::vec2(-2.0f), limit))) + 1, viewport);
+    if (end.x <= first.x || end.y <= first.y) return {};
+    return {first.x, first.y, end.x - first.x, end.y - first.y};
+}
+
 } // namespace dimple

@@ -52,4 +52,15 @@ struct Frustum {
 Frustum frustumOf(const glm::mat4& viewProj);
 bool intersects(const Frustum& frustum, const Sphere& sphere);
 
+// Pixels, lower-left origin as the GL counts them.
+struct PixelRect {
+    int x = 0, y = 0, width = 0, height = 0;
+    bool operator==(const PixelRect&) const = default;
+};
+
+// Every pixel whose centre sees the sphere, and a pixel more for the GPU's
+// rounding, clipped to the viewport. The whole viewport when the sphere
+// reaches behind the eye, where projecting it says nothing useful.
+PixelRect pixelBounds(const glm::mat4& viewProj, const Sphere& sphere, glm::ivec2 viewport);
+
 } // namespace dimple

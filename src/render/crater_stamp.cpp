@@ -52,7 +52,7 @@ TexelPatch CraterStamp::press(NormalMap& map, const Crater& crater) {
     TexelPatch before(map, fp.rects);
     upload(fp.vertices);
 
-    glNamedFramebufferTexture(framebuffer_.id(), GL_COLOR_ATTACHMENT0, map.texture(), 0);
+    glNamedFramebufferTexture(framebuffer_.id(), GL_COLOR_ATTACHMENT0, map.writableTexture(), 0);
     glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.id());
     glViewport(0, 0, map.width(), map.height());
     glDisable(GL_DEPTH_TEST);

@@ -58,6 +58,7 @@ struct FrameStats {
     int drawCalls = 0;
     int captureFaces = 0;
     int cubeSize = 0;
+    bool mirrorReused = false; // the mirror's pixels were last frame's (render/mirror_reuse.h)
 };
 
 } // namespace dimple::render

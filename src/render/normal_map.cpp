@@ -25,7 +25,7 @@ void NormalMap::allocate(int width, int height) {
 
 void NormalMap::upload(const NormalMapImage& image) {
     if (image.width != width_ || image.height != height_ || !texture_) allocate(image.width, image.height);
-    glTextureSubImage2D(texture_.id(), 0, 0, 0, width_, height_, GL_RGBA, GL_FLOAT, image.texels.data());
+    glTextureSubImage2D(writableTexture(), 0, 0, 0, width_, height_, GL_RGBA, GL_FLOAT, image.texels.data());
     uploadedName_ = fmt::format("{}x{} {:016x}", width_, height_,
                                 hashBytes(image.texels.data(), image.texels.size() * sizeof(glm::vec4)));
 }

@@ -6,6 +6,7 @@
 #include "gl/object.h"
 #include "scene/normal_map_file.h"
 
+#include <cstdint>
 #include <string>
 
 namespace dimple::render {
@@ -16,7 +17,14 @@ public:
 
     int width() const { return width_; }
     int height() const { return height_; }
+    // For reading. Whatever writes the texels takes writableTexture(), so
+    // revision() tells whether anything drawn from the map is out of date.
     GLuint texture() const { return texture_.id(); }
+    GLuint writableTexture() {
+        ++revision_;
+        return texture_.id();
+    }
+    std::uint64_t revision() const { return revision_; }
 
     // Replaces the contents; reallocates when the size differs.
     void upload(const NormalMapImage& image);
@@ -34,6 +42,7 @@ private:
     int height_ = 0;
     gl::Texture texture_;
     std::string uploadedName_;
+    std::uint64_t revision_ = 0;
 };
 
 } // namespace dimple::render

@@ -62,7 +62,12 @@ MirrorParams Renderer::mirrorParams(const Scene& scene) {
 
 void Renderer::setCubeSize(int size) {
     autoCubeSize_ = size <= 0;
-    if (size > 0 && size != capture_->size()) capture_ = std::make_unique<CubeCapture>(size);
+    if (size > 0 && size != capture_->size()) replaceCapture(size);
+}
+
+void Renderer::replaceCapture(int size) {
+    capture_ = std::make_unique<CubeCapture>(size);
+    ++environmentRevision_;
 }
 
 void Renderer::chooseCubeSize(const FrameContext& frame) {
@@ -71,7 +76,7 @@ void Renderer::chooseCubeSize(const FrameContext& frame) {
     const float radiusPx = projectedRadiusPx(frame.camera.position, ball.center, ball.radius,
                                              glm::radians(frame.camera.fovYDeg), frame.size.y);
     const int size = autoCubeSize(radiusPx, capture_->size());
-    if (size != capture_->size()) capture_ = std::make_unique<CubeCapture>(size);
+    if (size != capture_->size()) replaceCapture(size);
 }
 
 void Renderer::ensureMainTarget(int width, int height) {
@@ -79,8 +84,8 @@ void Renderer::ensureMainTarget(int width, int height) {
     mainSize_ = {width, height};
     mainColor_ = gl::Texture::create(GL_TEXTURE_2D, "main colour");
     mainDepth_ = gl::Texture::create(GL_TEXTURE_2D, "main depth");
-    glTextureStorage2D(mainColor_.id(), 1, GL_RGBA16F, width, height);
-    glTextureStorage2D(mainDepth_.id(), 1, GL_DEPTH_COMPONENT32F, width, height);
+    glTextureStorage2D(mainColor_.id(), 1, kMainColorFormat, width, height);
+    glTextureStorage2D(mainDepth_.id(), 1, kMainDepthFormat, width, height);
     mainFramebuffer_ = gl::Framebuffer::create("main");
     glNamedFramebufferTexture(mainFramebuffer_.id(), GL_COLOR_ATTACHMENT0, mainColor_.id(), 0);
     glNamedFramebufferTexture(mainFramebuffer_.id(), GL_DEPTH_ATTACHMENT, mainDepth_.id(), 0);
@@ -139,14 +144,17 @@ void Renderer::render(const FrameContext& frame, const RenderTarget& target) {
         const CaptureSetup setup{mirror.captureCenter, CubeCapture::nearPlane(mirror.radius), capture_->size(),
                                  hashBytes(&block, sizeof(block))};
         const int stale = tracker_.staleFaces(setup, scene_.tracked());
-        if (stale != 0)
+        if (stale != 0) {
             timed(kCapture,
                   [&] { capture_->draw(mirror.captureCenter, mirror.radius, stale, scene_, views_, stats_); });
+            ++environmentRevision_;
+        }
     }
 
     ensureMainTarget(frame.size.x, frame.size.y);
     const View camera = cameraView(frame.camera, frame.size);
-    views_.write(camera.uniformSlot, viewBlock(camera));
+    const ViewBlock cameraBlock = viewBlock(camera);
+    views_.write(camera.uniformSlot, cameraBlock);
     glBindFramebuffer(GL_FRAMEBUFFER, mainFramebuffer_.id());
     glViewport(0, 0, frame.size.x, frame.size.y);
     glDisable(GL_SCISSOR_TEST);
@@ -158,8 +166,14 @@ void Renderer::render(const FrameContext& frame, const RenderTarget& target) {
     // behind it before shading, so the mirror's pixels are shaded once.
     if (frame.drawBall)
         timed(kMirror, [&] {
+            const MirrorInputs inputs{cameraBlock, mirrorBlock(mirror, frame.reflections, frame.mirrorView),
+                                      frame.size, environmentRevision_, normalMap_.revision()};
+            stats_.mirrorReused = mirrorReuse_.restore(inputs, mainColor_.id(), mainDepth_.id());
+            if (stats_.mirrorReused) return;
             mirror_.draw(camera, views_, mirror, frame.reflections, frame.mirrorView, capture_->texture(),
                          capture_->distanceTexture(), normalMap_.texture(), stats_);
+            mirrorReuse_.keep(inputs, pixelBounds(camera.viewProj, {mirror.captureCenter, mirror.radius}, frame.size),
+                              mainColor_.id(), mainDepth_.id());
         });
     // The normals view shows the mirror alone, on black.
     if (shaded) timed(kMain, [&] { scene_.draw(camera, views_, stats_); });

@@ -7,6 +7,7 @@
 #include "render/cube_capture.h"
 #include "render/frame.h"
 #include "render/mirror_pass.h"
+#include "render/mirror_reuse.h"
 #include "render/normal_map.h"
 #include "render/offscreen_target.h"
 #include "render/present_pass.h"
@@ -52,6 +53,7 @@ public:
 private:
     void ensureMainTarget(int width, int height);
     void chooseCubeSize(const FrameContext& frame);
+    void replaceCapture(int size);
     enum Pass { kCapture, kMain, kMirror, kPresent, kPasses };
     template <typename F>
     void timed(Pass pass, F&& draw);
@@ -64,8 +66,10 @@ private:
     ScenePass scene_;
     std::unique_ptr<CubeCapture> capture_;
     CaptureTracker tracker_;
+    std::uint64_t environmentRevision_ = 0; // bumped by every capture and new cube
     bool autoCubeSize_ = false;
     MirrorPass mirror_;
+    MirrorReuse mirrorReuse_;
     PresentPass present_;
     NormalMap normalMap_;
 

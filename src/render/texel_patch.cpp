@@ -61,9 +61,10 @@ TexelPatch::TexelPatch(const NormalMap& map, std::vector<TexelRect> rects) : rec
 
 TexelPatch TexelPatch::restore(NormalMap& map) const {
     TexelPatch overwritten(map, rects_);
+    const GLuint target = map.writableTexture();
     for (std::size_t i = 0; i < rects_.size(); ++i) {
         const TexelRect& r = rects_[i];
-        glCopyImageSubData(texture_.id(), GL_TEXTURE_2D, 0, offsets_[i].x, offsets_[i].y, 0, map.texture(),
+        glCopyImageSubData(texture_.id(), GL_TEXTURE_2D, 0, offsets_[i].x, offsets_[i].y, 0, target,
                            GL_TEXTURE_2D, 0, r.x, r.y, 0, r.width, r.height, 1);
     }
     return overwritten;

@@ -11,6 +11,7 @@ struct ViewBlock {
     glm::mat4 invViewProj;
     glm::mat4 view;
     glm::vec4 eye;
+    bool operator==(const ViewBlock&) const = default;
 };
 
 struct SceneBlock {
@@ -24,6 +25,7 @@ struct MirrorBlock {
     glm::mat4 model;
     glm::vec4 centerRadius;
     glm::vec4 params; // reflectance, tint, reflection mode, view mode
+    bool operator==(const MirrorBlock&) const = default;
 };
 
 static_assert(sizeof(ViewBlock) == 3 * 64 + 16);

@@ -25,4 +25,11 @@ inline Object unlitSphere(glm::vec3 center, float radius, glm::vec3 color) {
     return o;
 }
 
+// The demo scene with nothing orbiting: every frame of it is the same.
+inline Scene stillDemoScene() {
+    Scene scene = demoScene();
+    for (Object& o : scene.objects) o.orbit.reset();
+    return scene;
+}
+
 } // namespace dimple::test

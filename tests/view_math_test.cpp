@@ -1,0 +1,76 @@
+#include "core/view_math.h"
+
+#include <glm/gtc/constants.hpp>
+#include <gtest/gtest.h>
+
+#include <optional>
+#include <random>
+
+namespace dimple {
+namespace {
+
+constexpr glm::ivec2 kViewport{1280, 720};
+
+glm::mat4 camera(glm::vec3 eye, glm::vec3 forward) {
+    return perspectiveInfinite(glm::radians(60.0f), float(kViewport.x) / float(kViewport.y), 0.05f) *
+           lookAlong(eye, forward);
+}
+
+// Where a point lands, in pixels, or nothing behind the eye.
+std::optional<glm::vec2> pixelOf(const glm::mat4& viewProj, glm::vec3 p) {
+    const glm::vec4 clip = viewProj * glm::vec4(p, 1.0f);
+    if (clip.w <= 0.0f) return std::nullopt;
+    return (glm::vec2(clip) / clip.w * 0.5f + 0.5f) * glm::vec2(kViewport);
+}
+
+bool holds(const PixelRect& r, glm::ivec2 pixel) {
+    return pixel.x >= r.x && pixel.x < r.x + r.width && pixel.y >= r.y && pixel.y < r.y + r.height;
+}
+
+// What the mirror's reuse copies must hold every pixel the sphere covers,
+// or a reused frame loses part of the ball; and it must stay near the
+// sphere's own outline, or the copy costs as much as shading.
+TEST(PixelBounds, HoldEveryPixelOfTheSphereAndLittleMore) {
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<float> unit(-1.0f, 1.0f);
+    std::normal_distribution<float> normal;
+    const glm::mat4 viewProj = camera({0, 1.6f, 6}, {0, -0.1f, -1});
+    for (int trial = 0; trial < 200; ++trial) {
+        // At least three radii from the eye, as a mirror in a scene is.
+        const Sphere s{{4.0f * unit(rng), 1.0f + 2.0f * unit(rng), -2.5f + 2.5f * unit(rng)},
+                       0.2f + 0.8f * (unit(rng) + 1.0f)};
+        const PixelRect r = pixelBounds(viewProj, s, kViewport);
+        glm::vec2 lo(INFINITY), hi(-INFINITY);
+        for (int i = 0; i < 2000; ++i) {
+            const glm::vec3 d = glm::normalize(glm::vec3(normal(rng), normal(rng), normal(rng)));
+            const auto px = pixelOf(viewProj, s.center + s.radius * d);
+            ASSERT_TRUE(px) << "the trials keep the spheres in front of the eye";
+            const glm::ivec2 pixel(glm::floor(*px));
+            if (pixel.x < 0 || pixel.y < 0 || pixel.x >= kViewport.x || pixel.y >= kViewport.y) continue;
+            EXPECT_TRUE(holds(r, pixel)) << "trial " << trial << ": pixel " << pixel.x << "," << pixel.y;
+            lo = glm::min(lo, *px);
+            hi = glm::max(hi, *px);
+        }
+        if (lo.x > hi.x) continue;
+        // A box's corners project outside its sphere's outline, the more the
+        // nearer the sphere: at three radii, within half as much again, plus
+        // the pixel of margin each way. Clipping to the viewport only shrinks both.
+        const glm::vec2 extent = hi - lo;
+        EXPECT_LE(r.width, 1.5f * extent.x + 4.0f) << "trial " << trial;
+        EXPECT_LE(r.height, 1.5f * extent.y + 4.0f) << "trial " << trial;
+    }
+}
+
+TEST(PixelBounds, SphereReachingBehindTheEyeGetsTheWholeViewport) {
+    const glm::mat4 viewProj = camera({0, 0, 0}, {0, 0, -1});
+    EXPECT_EQ(pixelBounds(viewProj, {{0, 0, -0.5f}, 1.0f}, kViewport), (PixelRect{0, 0, kViewport.x, kViewport.y}));
+}
+
+TEST(PixelBounds, SphereOutsideTheViewGetsNothing) {
+    const glm::mat4 viewProj = camera({0, 0, 0}, {0, 0, -1});
+    const PixelRect r = pixelBounds(viewProj, {{30, 0, -5}, 1.0f}, kViewport);
+    EXPECT_EQ(r.width * r.height, 0);
+}
+
+} // namespace
+} // namespace dimple
