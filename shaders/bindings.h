@@ -23,6 +23,7 @@
 #define UBO_SCENE 1  // sky and light
 #define UBO_MIRROR 2 // the mirror's transform and shading parameters
 #define UBO_STAMP 3  // one crater being stamped
+#define UBO_CUBE_FACES 4 // the capture's faces, for drawing them in one pass (render/cube_capture.h)
 
 // Texture units.
 #define TEX_ENVIRONMENT 0 // cube map captured around the mirror: rgb linear, a distance

@@ -67,5 +67,32 @@ TEST_F(IncrementalCapture, MovingTheMirrorRecapturesEveryFace) {
     EXPECT_EQ(differingBytes(moved, freshFrame(scene, request)), 0u);
 }
 
+// One layered pass per capture must give the texels one pass per face does:
+// the same vertices through the same matrices, only routed by gl_Layer.
+// Compared through the frames, with the camera close enough that the mirror
+// fills most of them and reads all around the cube, and on moving frames, so
+// that some captures draw only some faces.
+TEST_F(IncrementalCapture, LayeredCaptureGivesTheFramesOnePassPerFaceDoes) {
+    if (!render::layeredDrawSupported()) GTEST_SKIP() << "no GL_ARB_shader_viewport_layer_array";
+    Scene scene = demoScene();
+    scene.camera.position = scene.ball.center + glm::vec3(0.3f, 0.4f, 2.2f);
+    scene.camera.target = scene.ball.center;
+    render::Renderer faces({256, CaptureMethod::Faces}, flatNormalMap(64, 32));
+    render::Renderer layered({256, CaptureMethod::Layered}, flatNormalMap(64, 32));
+    FrameRequest request{{240, 240}};
+    request.cubeSize = 256;
+    for (int frame = 0; frame <= 6; ++frame) {
+        request.timeS = frame * 0.4;
+        const RgbImage a = renderFrame(faces, scene, request);
+        const RgbImage b = renderFrame(layered, scene, request);
+        EXPECT_EQ(layered.lastStats().captureMethod, CaptureMethod::Layered);
+        EXPECT_EQ(layered.lastStats().captureFaces, faces.lastStats().captureFaces);
+        EXPECT_EQ(differingBytes(a, b), 0u) << "frame " << frame;
+    }
+    // Fewer draws: one per group for all the faces, where one pass per face
+    // repeats them for each.
+    EXPECT_LT(layered.lastStats().drawCalls, faces.lastStats().drawCalls);
+}
+
 } // namespace
 } // namespace dimple::test

@@ -119,7 +119,10 @@ int runBench(const BenchCommand& command) {
     if (command.normalMapWidth > 0)
         session.normalMap = flatNormalMap(command.normalMapWidth, std::max(command.normalMapWidth / 2, 2));
 
-    render::Renderer renderer({command.cubeSize}, session.normalMap);
+    if (command.capture == CaptureMethod::Layered && !render::layeredDrawSupported())
+        return fail(Error{"--capture layered: this GL cannot choose a layer in the vertex shader "
+                          "(no GL_ARB_shader_viewport_layer_array)"});
+    render::Renderer renderer({command.cubeSize, command.capture}, session.normalMap);
     render::OffscreenTarget target(command.scene.size.x, command.scene.size.y);
     const render::CameraPose startCamera = initialCamera(session.scene);
     CraterRain rain(renderer, session.scene, command.craters, command.craterRadius, command.frames);
@@ -195,6 +198,14 @@ int runBench(const BenchCommand& command) {
         out["normal_map_size"] = fmt::format("{}x{}", renderer.normalMap().width(), renderer.normalMap().height());
     }
     out["capture_faces_per_frame"] = mean(faces);
+    // What the capture settled on, and what `auto` measured to choose it;
+    // a scene that captured too few times to tell is "undecided".
+    const auto method = renderer.captureMethod().chosen();
+    out["capture_method"] = method ? captureMethodName(*method) : "undecided";
+    if (const auto measured = renderer.captureMethod().measuredMsPerFace()) {
+        out["capture_method_ms_per_face"]["faces"] = (*measured)[0];
+        out["capture_method_ms_per_face"]["layered"] = (*measured)[1];
+    }
     out["mirror_reused_frames"] = mirrorReused;
     out["draw_calls_per_frame"] = mean(drawCalls);
     out["cube_size"] = renderer.cubeSize();

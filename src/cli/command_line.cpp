@@ -195,6 +195,15 @@ Result<Command> parseCommandLine(const std::vector<std::string>& args) {
                     "Radius of those craters in metres (0.15)");
     benchCmd->add_option("--normal-map-size", bench.normalMapWidth, "A flat normal map this wide")
         ->check(CLI::Range(4, kMaxDimension));
+    benchCmd->add_option_function<std::string>(
+        "--capture",
+        [&bench](const std::string& s) {
+            if (s == "auto") bench.capture.reset();
+            else if (s == "faces") bench.capture = CaptureMethod::Faces;
+            else if (s == "layered") bench.capture = CaptureMethod::Layered;
+            else throw CLI::ValidationError("--capture", fmt::format("'{}' is not faces, layered or auto", s));
+        },
+        "faces (a pass per cube face), layered (one pass, gl_Layer) or auto (default: the faster, timed)");
     addBoundedFloat(*benchCmd, "--orbit", bench.orbitDegPerS, {-36000.0f, 36000.0f, true},
                     "Circle the camera about its target's vertical at this many degrees per second (0)");
 

@@ -3,6 +3,7 @@
 // comes back as an Error, --help as its text, so the fuzzer and the tests
 // drive exactly what `dimple` runs.
 
+#include "core/capture_method.h"
 #include "core/result.h"
 #include "app/session.h"
 
@@ -57,6 +58,7 @@ struct BenchCommand {
     float craterRadius = 0.15f; // metres
     int normalMapWidth = 0;     // 0: the scene's map
     float orbitDegPerS = 0.0f;  // the camera circles its target: every frame a new view
+    std::optional<CaptureMethod> capture; // nullopt: auto
 };
 
 struct HelpText {

@@ -9,10 +9,29 @@
 
 namespace dimple::render {
 
+namespace {
+
+// Twin of the CubeFaces block in shaders/object_layered.vert.
+struct CubeFacesBlock {
+    glm::mat4 viewProj[6];
+    glm::ivec4 faces[2];
+    glm::ivec4 count;
+};
+static_assert(sizeof(CubeFacesBlock) == 6 * 64 + 3 * 16);
+
+void checkComplete(GLuint framebuffer) {
+    if (glCheckNamedFramebufferStatus(framebuffer, GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+        throw std::runtime_error("environment cube framebuffer is incomplete");
+}
+
+} // namespace
+
 CubeCapture::CubeCapture(int size)
     : size_(size), color_(gl::Texture::create(GL_TEXTURE_CUBE_MAP, "environment cube")),
       depth_(gl::Texture::create(GL_TEXTURE_CUBE_MAP, "environment depth")),
-      distance_(gl::Texture::create(GL_TEXTURE_CUBE_MAP, "environment distance")) {
+      distance_(gl::Texture::create(GL_TEXTURE_CUBE_MAP, "environment distance")),
+      layered_(gl::Framebuffer::create("environment, all faces")),
+      faceBlock_(gl::Buffer::create("environment faces")) {
     // One level: a perfect mirror samples level 0 only, and mip generation
     // of a 512 cube costs as much as rendering it on llvmpipe.
     glTextureStorage2D(color_.id(), 1, GL_RGBA16F, size, size);
@@ -35,9 +54,14 @@ CubeCapture::CubeCapture(int size)
         glNamedFramebufferTextureLayer(fb.id(), GL_COLOR_ATTACHMENT1, distance_.id(), 0, face);
         glNamedFramebufferTextureLayer(fb.id(), GL_DEPTH_ATTACHMENT, depth_.id(), 0, face);
         glNamedFramebufferDrawBuffers(fb.id(), 2, kDrawBuffers);
-        if (glCheckNamedFramebufferStatus(fb.id(), GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-            throw std::runtime_error("environment cube framebuffer is incomplete");
+        checkComplete(fb.id());
     }
+    glNamedFramebufferTexture(layered_.id(), GL_COLOR_ATTACHMENT0, color_.id(), 0);
+    glNamedFramebufferTexture(layered_.id(), GL_COLOR_ATTACHMENT1, distance_.id(), 0);
+    glNamedFramebufferTexture(layered_.id(), GL_DEPTH_ATTACHMENT, depth_.id(), 0);
+    glNamedFramebufferDrawBuffers(layered_.id(), 2, kDrawBuffers);
+    checkComplete(layered_.id());
+    glNamedBufferStorage(faceBlock_.id(), sizeof(CubeFacesBlock), nullptr, GL_DYNAMIC_STORAGE_BIT);
 }
 
 View CubeCapture::faceView(glm::vec3 center, float mirrorRadius, int face, int size) {
@@ -45,23 +69,45 @@ View CubeCapture::faceView(glm::vec3 center, float mirrorRadius, int face, int s
                     kFirstViewSlot + face, size);
 }
 
-void CubeCapture::draw(glm::vec3 center, float mirrorRadius, int faceMask, ScenePass& scene,
+void CubeCapture::draw(glm::vec3 center, float mirrorRadius, int faceMask, CaptureMethod method, ScenePass& scene,
                        gl::UniformSlots<ViewBlock>& views, FrameStats& stats) {
     glViewport(0, 0, size_, size_);
     glDisable(GL_SCISSOR_TEST);
     const GLfloat clearColor[4] = {0, 0, 0, float(SKY_DISTANCE)};
     static constexpr GLfloat kFarDepth = 1.0f;
+    std::array<View, 6> drawn;
+    std::array<int, 6> drawnFace{};
+    std::size_t count = 0;
+    CubeFacesBlock block{};
     for (int face = 0; face < 6; ++face) {
-        if (!(faceMask & (1 << face))) continue;
         const View view = faceView(center, mirrorRadius, face, size_);
+        block.viewProj[face] = view.viewProj;
+        if (!(faceMask & (1 << face))) continue;
         views.write(view.uniformSlot, viewBlock(view));
+        block.faces[count / 4][int(count % 4)] = face;
+        drawnFace[count] = face;
+        drawn[count++] = view;
+        // Faces are cleared one by one either way: a layered clear would
+        // also wipe the faces that are not drawn again.
         const GLuint fb = faces_[std::size_t(face)].id();
-        glBindFramebuffer(GL_FRAMEBUFFER, fb);
         glClearNamedFramebufferfv(fb, GL_COLOR, 0, clearColor);
         glClearNamedFramebufferfv(fb, GL_COLOR, 1, &clearColor[3]);
         glClearNamedFramebufferfv(fb, GL_DEPTH, 0, &kFarDepth);
-        scene.draw(view, views, stats);
-        ++stats.captureFaces;
+    }
+    if (count == 0) return;
+    stats.captureFaces += int(count);
+    const std::span<const View> faces(drawn.data(), count);
+    if (method == CaptureMethod::Layered) {
+        block.count.x = int(count);
+        glNamedBufferSubData(faceBlock_.id(), 0, sizeof(block), &block);
+        glBindBufferBase(GL_UNIFORM_BUFFER, UBO_CUBE_FACES, faceBlock_.id());
+        glBindFramebuffer(GL_FRAMEBUFFER, layered_.id());
+        scene.drawLayered(faces, views, stats);
+    }
+    for (std::size_t i = 0; i < count; ++i) {
+        glBindFramebuffer(GL_FRAMEBUFFER, faces_[std::size_t(drawnFace[i])].id());
+        if (method == CaptureMethod::Layered) scene.drawSky(drawn[i], views, stats);
+        else scene.draw(drawn[i], views, stats);
     }
 }
 

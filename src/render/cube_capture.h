@@ -4,6 +4,7 @@
 // alpha holds the distance from the centre, and a second cube holds that
 // distance alone for the corrected reflection lookup to search against.
 
+#include "core/capture_method.h"
 #include "gl/object.h"
 #include "render/frame.h"
 
@@ -26,8 +27,11 @@ public:
     // taps a third cheaper on llvmpipe. Written by the same draws.
     GLuint distanceTexture() const { return distance_.id(); }
 
-    // Renders the faces whose bit is set in faceMask (bit i = GL face i).
-    void draw(glm::vec3 center, float mirrorRadius, int faceMask, ScenePass& scene,
+    // Renders the faces whose bit is set in faceMask (bit i = GL face i):
+    // one pass per face, or their objects in one layered pass, whose copies
+    // gl_Layer sends to each face (GL_ARB_shader_viewport_layer_array).
+    // Both give the same texels.
+    void draw(glm::vec3 center, float mirrorRadius, int faceMask, CaptureMethod method, ScenePass& scene,
               gl::UniformSlots<ViewBlock>& views, FrameStats& stats);
 
     static View faceView(glm::vec3 center, float mirrorRadius, int face, int size);
@@ -41,6 +45,8 @@ private:
     gl::Texture depth_;
     std::array<gl::Framebuffer, 6> faces_;
     gl::Texture distance_;
+    gl::Framebuffer layered_; // every face at once
+    gl::Buffer faceBlock_;    // UBO_CUBE_FACES
 };
 
 } // namespace dimple::render

@@ -2,6 +2,7 @@
 // What one frame is drawn from. The renderer reads this and nothing else:
 // no input, no clocks, so the headless and windowed paths draw the same.
 
+#include "core/capture_method.h"
 #include "core/view_math.h"
 #include "gl/uniform_slots.h"
 #include "render/uniforms.h"
@@ -58,6 +59,7 @@ struct FrameStats {
     int drawCalls = 0;
     int captureFaces = 0;
     int cubeSize = 0;
+    CaptureMethod captureMethod = CaptureMethod::Faces; // of the faces captured, if any
     bool mirrorReused = false; // the mirror's pixels were last frame's (render/mirror_reuse.h)
 };
 

@@ -29,6 +29,13 @@ SceneBlock sceneBlock(const Scene& scene) {
     return b;
 }
 
+CaptureMethodChooser chooserFor(std::optional<CaptureMethod> asked, bool layeredWorks) {
+    if (asked == CaptureMethod::Layered && !layeredWorks)
+        throw std::runtime_error("layered capture asked for, and this GL has no GL_ARB_shader_viewport_layer_array");
+    if (!asked && !layeredWorks) return CaptureMethodChooser(CaptureMethod::Faces);
+    return CaptureMethodChooser(asked);
+}
+
 } // namespace
 
 View cameraView(const CameraPose& camera, glm::ivec2 size) {
@@ -41,7 +48,8 @@ Renderer::Renderer(const RendererOptions& options, const NormalMapImage& normalM
     : mirrorMesh_(makeUvSphere(kMirrorSegments, kMirrorRings)), mirrorBvh_(mirrorMesh_),
       views_("view uniforms", ScenePass::kMaxViews), sceneUniforms_(gl::Buffer::create("scene uniforms")),
       capture_(std::make_unique<CubeCapture>(options.cubeSize > 0 ? options.cubeSize : kMinAutoCubeSize)),
-      autoCubeSize_(options.cubeSize <= 0), normalMap_(normalMap),
+      captureMethod_(chooserFor(options.capture, scene_.canDrawLayered())), autoCubeSize_(options.cubeSize <= 0),
+      normalMap_(normalMap),
       queries_{gl::Query::create(GL_TIME_ELAPSED, "capture time"), gl::Query::create(GL_TIME_ELAPSED, "main time"),
                gl::Query::create(GL_TIME_ELAPSED, "mirror time"), gl::Query::create(GL_TIME_ELAPSED, "present time")} {
     // Bilinear taps across a face edge must read the neighbouring face, or
@@ -145,8 +153,20 @@ void Renderer::render(const FrameContext& frame, const RenderTarget& target) {
                                  hashBytes(&block, sizeof(block))};
         const int stale = tracker_.staleFaces(setup, scene_.tracked());
         if (stale != 0) {
-            timed(kCapture,
-                  [&] { capture_->draw(mirror.captureCenter, mirror.radius, stale, scene_, views_, stats_); });
+            const CaptureMethod method = captureMethod_.next();
+            const bool measure = captureMethod_.measuring();
+            if (measure) glFinish();
+            const auto start = std::chrono::steady_clock::now();
+            timed(kCapture, [&] {
+                capture_->draw(mirror.captureCenter, mirror.radius, stale, method, scene_, views_, stats_);
+            });
+            if (measure) {
+                // Fenced, whatever the timing mode: a few frames at the start.
+                glFinish();
+                const std::chrono::duration<double, std::milli> ms = std::chrono::steady_clock::now() - start;
+                captureMethod_.record(method, ms.count() / stats_.captureFaces);
+            }
+            stats_.captureMethod = method;
             ++environmentRevision_;
         }
     }

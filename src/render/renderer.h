@@ -16,6 +16,7 @@
 
 #include <array>
 #include <memory>
+#include <optional>
 
 namespace dimple::render {
 
@@ -26,7 +27,14 @@ enum class Timing {
 };
 
 struct RendererOptions {
+    // Implicit, so that {size} reads as it always has.
+    RendererOptions(int cubeSize = 0, std::optional<CaptureMethod> capture = std::nullopt)
+        : cubeSize(cubeSize), capture(capture) {}
+
     int cubeSize = 0; // 0: auto, from the mirror's size on screen
+    // nullopt: auto, by timing both (core/capture_method.h). Layered needs
+    // render::layeredDrawSupported(); without it, auto keeps to faces.
+    std::optional<CaptureMethod> capture;
 };
 
 class Renderer {
@@ -40,6 +48,7 @@ public:
     // picking, projectiles and the crater stamp all query it.
     const MeshBvh& mirrorBvh() const { return mirrorBvh_; }
     const FrameStats& lastStats() const { return stats_; }
+    const CaptureMethodChooser& captureMethod() const { return captureMethod_; }
     void setTiming(Timing timing) { timing_ = timing; }
     // 0: auto. A fixed size otherwise.
     void setCubeSize(int size);
@@ -66,6 +75,7 @@ private:
     ScenePass scene_;
     std::unique_ptr<CubeCapture> capture_;
     CaptureTracker tracker_;
+    CaptureMethodChooser captureMethod_;
     std::uint64_t environmentRevision_ = 0; // bumped by every capture and new cube
     bool autoCubeSize_ = false;
     MirrorPass mirror_;

@@ -33,6 +33,8 @@ constexpr std::array<float, 2> kSphereLodRatios{0.25f, 0.0625f};
 constexpr float kSphereLod1BelowPx = 48.0f;
 constexpr float kSphereLod2BelowPx = 12.0f;
 
+bool layeredDrawSupported() { return epoxy_has_gl_extension("GL_ARB_shader_viewport_layer_array"); }
+
 ScenePass::ScenePass()
     : objectProgram_(gl::linkProgram("object program", {"object.vert", "object.frag"})),
       skyProgram_(gl::linkProgram("sky program", {"fullscreen.vert", "sky.frag"})),
@@ -44,6 +46,8 @@ ScenePass::ScenePass()
     groupRanges_ = {all(plane), all(box), sphere.lods[0], sphere.lods[1], sphere.lods[2]};
     groupShape_ = {int(Shape::Plane), int(Shape::Box), int(Shape::Sphere), int(Shape::Sphere), int(Shape::Sphere)};
     reserve(64);
+    if (layeredDrawSupported())
+        layeredProgram_ = gl::linkProgram("layered object program", {"object_layered.vert", "object.frag"});
 }
 
 int ScenePass::groupOf(std::size_t i, const View& view) const {
@@ -82,31 +86,33 @@ void ScenePass::update(const Scene& scene, double timeS, std::span<const Object>
     nextRegion_ = 0;
 }
 
-void ScenePass::draw(const View& view, const gl::UniformSlots<ViewBlock>& views, FrameStats& stats) {
-    views.bind(UBO_VIEW, view.uniformSlot);
-
+template <typename Visible>
+std::array<std::size_t, ScenePass::kGroups> ScenePass::stage(const View& lodView, Visible&& visible) {
     // Each view of the frame writes its own region, so no draw waits on a
     // buffer another view's draw still reads.
     const std::size_t region = std::size_t(nextRegion_++ % kMaxViews) * capacity_;
     for (auto& group : visible_) group.clear();
     for (std::size_t i = 0; i < instances_.size(); ++i)
-        if (intersects(view.frustum, tracked_[i].bounds))
-            visible_[std::size_t(groupOf(i, view))].push_back(instances_[i]);
+        if (visible(tracked_[i].bounds)) visible_[std::size_t(groupOf(i, lodView))].push_back(instances_[i]);
     staging_.clear();
     std::array<std::size_t, kGroups> first{};
     for (int g = 0; g < kGroups; ++g) {
-        first[std::size_t(g)] = staging_.size();
+        first[std::size_t(g)] = region + staging_.size();
         staging_.insert(staging_.end(), visible_[std::size_t(g)].begin(), visible_[std::size_t(g)].end());
     }
     if (!staging_.empty())
         glNamedBufferSubData(instanceBuffer_.id(), static_cast<GLintptr>(region * sizeof(ObjectInstance)),
                              static_cast<GLsizeiptr>(staging_.size() * sizeof(ObjectInstance)), staging_.data());
+    return first;
+}
 
+void ScenePass::drawGroups(const gl::Program& program, const std::array<std::size_t, kGroups>& first, int repeat,
+                           FrameStats& stats) {
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
     glDepthMask(GL_TRUE);
     glDisable(GL_BLEND);
-    glUseProgram(objectProgram_.id());
+    glUseProgram(program.id());
     for (int g = 0; g < kGroups; ++g) {
         const auto count = static_cast<GLsizei>(visible_[std::size_t(g)].size());
         if (count == 0) continue;
@@ -116,14 +122,42 @@ void ScenePass::draw(const View& view, const gl::UniformSlots<ViewBlock>& views,
         if (shape == int(Shape::Plane)) glDisable(GL_CULL_FACE);
         else glEnable(GL_CULL_FACE);
         const IndexRange range = groupRanges_[std::size_t(g)];
-        glBindVertexArray(meshes_[std::size_t(shape)].vao());
+        const GLuint vao = meshes_[std::size_t(shape)].vao();
+        glBindVertexArray(vao);
+        if (repeat != 1) glVertexArrayBindingDivisor(vao, VBO_INSTANCES, GLuint(repeat));
         glDrawElementsInstancedBaseInstance(GL_TRIANGLES, GLsizei(range.count), GL_UNSIGNED_INT,
-                                            reinterpret_cast<const void*>(std::uintptr_t(range.first) * 4), count,
-                                            static_cast<GLuint>(region + first[std::size_t(g)]));
+                                            reinterpret_cast<const void*>(std::uintptr_t(range.first) * 4),
+                                            count * repeat, static_cast<GLuint>(first[std::size_t(g)]));
+        if (repeat != 1) glVertexArrayBindingDivisor(vao, VBO_INSTANCES, 1);
         ++stats.drawCalls;
     }
+}
 
+void ScenePass::draw(const View& view, const gl::UniformSlots<ViewBlock>& views, FrameStats& stats) {
+    views.bind(UBO_VIEW, view.uniformSlot);
+    const auto first = stage(view, [&](const Sphere& bounds) { return intersects(view.frustum, bounds); });
+    drawGroups(objectProgram_, first, 1, stats);
+    drawSky(view, views, stats);
+}
+
+void ScenePass::drawLayered(std::span<const View> faces, const gl::UniformSlots<ViewBlock>& views,
+                            FrameStats& stats) {
+    // Every face's view shares the eye, which the shading reads from the view block.
+    views.bind(UBO_VIEW, faces.front().uniformSlot);
+    // An object in any of the faces is drawn into all of them; the clipper
+    // drops what falls outside each.
+    const auto first = stage(faces.front(), [&](const Sphere& bounds) {
+        for (const View& face : faces)
+            if (intersects(face.frustum, bounds)) return true;
+        return false;
+    });
+    drawGroups(*layeredProgram_, first, int(faces.size()), stats);
+}
+
+void ScenePass::drawSky(const View& view, const gl::UniformSlots<ViewBlock>& views, FrameStats& stats) {
+    views.bind(UBO_VIEW, view.uniformSlot);
     // Last, on the far plane: it shades only the pixels no object covered.
+    glEnable(GL_DEPTH_TEST);
     glDisable(GL_CULL_FACE);
     glDepthFunc(GL_LEQUAL);
     glDepthMask(GL_FALSE);

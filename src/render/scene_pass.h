@@ -11,6 +11,8 @@
 #include "scene/mesh_lod.h"
 
 #include <array>
+#include <optional>
+#include <span>
 #include <vector>
 
 namespace dimple::render {
@@ -22,6 +24,10 @@ struct ObjectInstance {
     glm::vec4 checker; // linear
 };
 static_assert(sizeof(ObjectInstance) == 64);
+
+// Whether this GL can send a vertex to a layer (GL_ARB_shader_viewport_layer_array),
+// which the layered capture needs.
+bool layeredDrawSupported();
 
 class ScenePass {
 public:
@@ -41,15 +47,29 @@ public:
 
     // Draws into the bound framebuffer, whose viewport is already set.
     void draw(const View& view, const gl::UniformSlots<ViewBlock>& views, FrameStats& stats);
+    // The objects of several cube faces in one draw per group, into the
+    // bound layered framebuffer; UBO_CUBE_FACES must say which faces, in
+    // this order. The sky is then drawn per face (drawSky).
+    bool canDrawLayered() const { return layeredProgram_.has_value(); }
+    void drawLayered(std::span<const View> faces, const gl::UniformSlots<ViewBlock>& views, FrameStats& stats);
+    void drawSky(const View& view, const gl::UniformSlots<ViewBlock>& views, FrameStats& stats);
 
 private:
     void reserve(std::size_t objects);
+    // Culls into visible_ and uploads the survivors, group after group, to
+    // the next region of the instance buffer; returns each group's first instance.
+    template <typename Visible>
+    std::array<std::size_t, kGroups> stage(const View& lodView, Visible&& visible);
+    // Each instance drawn `repeat` times over (the layered capture's faces).
+    void drawGroups(const gl::Program& program, const std::array<std::size_t, kGroups>& first, int repeat,
+                    FrameStats& stats);
     int groupOf(std::size_t instance, const View& view) const;
 
     std::array<GpuMesh, kShapes> meshes_;
     std::array<IndexRange, kGroups> groupRanges_{};
     std::array<int, kGroups> groupShape_{};
     gl::Program objectProgram_;
+    std::optional<gl::Program> layeredProgram_; // where the GL can set gl_Layer in a vertex shader
     gl::Program skyProgram_;
     gl::VertexArray emptyVao_;
     gl::Buffer instanceBuffer_;
