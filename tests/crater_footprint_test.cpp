@@ -81,9 +81,21 @@ TEST(CraterFootprint, OnTheEquatorIsOneSmallRectangleAroundTheCentre) {
     EXPECT_LT(r.y, 256);
     EXPECT_GT(r.y + r.height, 256);
     EXPECT_LT(r.texels(), 1024 * 512 / 100);
-    // Padding first, then the same triangles again.
-    EXPECT_EQ(fp.vertices.size() % 6, 0u);
+    EXPECT_EQ(fp.vertices.size() % 3, 0u);
     EXPECT_GT(fp.vertices.size(), 0u);
+}
+
+// Padding is for texels no triangle owns, beyond a UV border: a crater in the
+// middle of the map needs none, and shading its texels twice would double
+// its cost. At a pole and across the seam the footprint meets the map's
+// edges, and the triangles there are padded.
+TEST(CraterFootprint, PadsOnlyTrianglesOnAUvBorder) {
+    const auto padded = [](glm::vec3 d) {
+        return craterFootprint(sphere(), sphereBvh(), craterFacing(d), {1024, 512}).paddedVertices;
+    };
+    EXPECT_EQ(padded({0, 0, 1}), 0u);
+    EXPECT_GT(padded({0, 1, 0}), 0u);
+    EXPECT_GT(padded({0, 0, -1}), 0u);
 }
 
 TEST(CraterFootprint, AcrossTheSeamIsARectangleOnEachSide) {
@@ -128,7 +140,7 @@ TEST(CraterFootprint, GrowsWithTheMapOnlyAsTheCraterDoes) {
     EXPECT_LT(large, 4096.0 * 2048.0 / 100.0);
 }
 
-// What the stamp may write: a texel centre inside a padded triangle whose
+// What the stamp may write: a texel centre inside a drawn triangle whose
 // interpolated point lies within the crater's reach. Every one must be in a
 // rectangle (the scissor and the undo record), on a coarse and a fine map,
 // where a triangle spans many craters' widths and the rectangles are cut to
@@ -141,8 +153,7 @@ TEST(CraterFootprint, RectanglesHoldEveryTexelTheStampCanWrite) {
             const CraterFootprint fp = craterFootprint(sphere(), sphereBvh(), crater, map);
             const glm::vec2 size(map);
             int written = 0;
-            // The padded triangles are the first half of the vertices.
-            for (std::size_t i = 0; i < fp.vertices.size() / 2; i += 3) {
+            for (std::size_t i = 0; i < fp.vertices.size(); i += 3) {
                 const Vertex* v = &fp.vertices[i];
                 const glm::vec2 t[3] = {v[0].uv * size, v[1].uv * size, v[2].uv * size};
                 const float area = cross2(t[1] - t[0], t[2] - t[0]);

@@ -370,6 +370,29 @@ TEST(MeshSphere, EveryTexelBelongsToATriangle) {
     EXPECT_EQ(mesh.vertices.front().position, glm::vec3(0, -1, 0)) << "the pole's copies coincide";
 }
 
+// The UV rectangle's sides are the sphere's only UV borders: a triangle is
+// on the border exactly when one of its edges runs along u = 0, u = 1, v = 0
+// or v = 1, where no other triangle continues it in the map.
+TEST(MeshSphere, UvBorderIsTheMapsEdge) {
+    const Mesh mesh = makeUvSphere(16, 8);
+    const std::vector<bool> border = trianglesOnUvBorder(mesh);
+    ASSERT_EQ(border.size(), triangleCount(mesh));
+    int onBorder = 0;
+    for (std::size_t t = 0; t < triangleCount(mesh); ++t) {
+        bool alongSide = false;
+        for (int i = 0; i < 3; ++i) {
+            const glm::vec2 a = mesh.vertices[mesh.indices[3 * t + i]].uv;
+            const glm::vec2 b = mesh.vertices[mesh.indices[3 * t + (i + 1) % 3]].uv;
+            for (int axis = 0; axis < 2; ++axis)
+                for (float side : {0.0f, 1.0f}) alongSide = alongSide || (a[axis] == side && b[axis] == side);
+        }
+        EXPECT_EQ(border[t], alongSide) << "triangle " << t;
+        onBorder += border[t];
+    }
+    // At least a row at each pole, as many as there are segments.
+    EXPECT_GE(onBorder, 2 * 16);
+}
+
 TEST(MeshBvhSphere, BoundsAreTheUnitCube) {
     const Mesh mesh = makeUvSphere(kSegments, kRings);
     const MeshBvh bvh(mesh);

@@ -2,6 +2,7 @@
 
 #include <glm/gtc/constants.hpp>
 
+#include <algorithm>
 #include <array>
 
 namespace dimple {
@@ -77,6 +78,30 @@ Mesh makePlane() {
     };
     mesh.indices = {0, 1, 2, 0, 2, 3};
     return mesh;
+}
+
+std::vector<bool> trianglesOnUvBorder(const Mesh& mesh) {
+    struct Edge {
+        std::uint32_t lo, hi, triangle;
+    };
+    const std::size_t count = triangleCount(mesh);
+    std::vector<Edge> edges;
+    edges.reserve(3 * count);
+    for (std::size_t t = 0; t < count; ++t)
+        for (int i = 0; i < 3; ++i) {
+            const std::uint32_t a = mesh.indices[3 * t + i], b = mesh.indices[3 * t + (i + 1) % 3];
+            edges.push_back({std::min(a, b), std::max(a, b), std::uint32_t(t)});
+        }
+    std::sort(edges.begin(), edges.end(),
+              [](const Edge& x, const Edge& y) { return x.lo != y.lo ? x.lo < y.lo : x.hi < y.hi; });
+    std::vector<bool> border(count, false);
+    for (std::size_t i = 0; i < edges.size();) {
+        std::size_t j = i + 1;
+        while (j < edges.size() && edges[j].lo == edges[i].lo && edges[j].hi == edges[i].hi) ++j;
+        if (j - i == 1) border[edges[i].triangle] = true;
+        i = j;
+    }
+    return border;
 }
 
 } // namespace dimple

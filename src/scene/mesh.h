@@ -45,4 +45,10 @@ inline Triangle triangle(const Mesh& mesh, std::size_t i) {
 }
 inline std::size_t triangleCount(const Mesh& mesh) { return mesh.indices.size() / 3; }
 
+// Per triangle, whether one of its edges belongs to no other triangle: an
+// edge of a UV chart (or of the mesh), beyond which the texels belong to no
+// triangle. Edges are told apart by vertex index, as a mesh that splits its
+// vertices where the UVs jump (a seam) shares them everywhere else.
+std::vector<bool> trianglesOnUvBorder(const Mesh& mesh);
+
 } // namespace dimple

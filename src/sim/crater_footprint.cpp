@@ -127,8 +127,10 @@ CraterFootprint craterFootprint(const Mesh& mesh, const MeshBvh& bvh, const Crat
             padded.max = glm::min(padded.max, within->max + 1.0f);
             if (padded.empty()) continue;
         }
+        // Inside a chart every texel is some triangle's, and the exact pass
+        // writes it: padding there would only double the texels shaded.
         for (int i = 0; i < 3; ++i) {
-            out.vertices.push_back(blend(v, weights[i], size, q[i]));
+            if (bvh.onUvBorder(t)) out.vertices.push_back(blend(v, weights[i], size, q[i]));
             exact.push_back(v[i]);
         }
         Bounds& half = (texel[0].x + texel[1].x + texel[2].x) < 1.5f * size.x ? west : east;
@@ -136,6 +138,7 @@ CraterFootprint craterFootprint(const Mesh& mesh, const MeshBvh& bvh, const Crat
         half.grow(padded.min), half.grow(padded.max);
     }
     if (all.empty()) return out;
+    out.paddedVertices = out.vertices.size();
     out.vertices.insert(out.vertices.end(), exact.begin(), exact.end());
     if (all.max.x - all.min.x <= 0.5f * size.x) {
         out.rects.push_back(all.rect(mapSize));

@@ -23,11 +23,13 @@ struct TexelRect {
 };
 
 struct CraterFootprint {
-    // Triangle list: first every near triangle grown by one texel on all
-    // sides (padding), then the same triangles as they are. Drawn in this
-    // order the exact triangles overwrite the padding wherever the mesh
-    // covers a texel, so only texels no triangle covers keep padded values.
+    // Triangle list: first the near triangles on a UV border (an edge no
+    // other triangle shares) grown by one texel on all sides (padding), then
+    // every near triangle as it is. Drawn in this order the exact triangles
+    // overwrite the padding wherever the mesh covers a texel, so only texels
+    // no triangle covers keep padded values.
     std::vector<Vertex> vertices;
+    std::size_t paddedVertices = 0; // the padding's share, at the front
     // Bounds, in texels and clipped to the map, of what the stamp may write:
     // the texels of those triangles whose points lie within the crater's
     // reach. One rectangle, or two when the footprint straddles the u wrap

@@ -137,7 +137,7 @@ struct MeshBvh::Box {
     }
 };
 
-MeshBvh::MeshBvh(const Mesh& mesh) : mesh_(&mesh) {
+MeshBvh::MeshBvh(const Mesh& mesh) : mesh_(&mesh), uvBorder_(trianglesOnUvBorder(mesh)) {
     const std::size_t count = triangleCount(mesh);
     std::vector<Box> boxes(count); // per mesh triangle, so the build never walks the index buffer
     order_.reserve(count);

@@ -51,6 +51,8 @@ public:
     void trianglesNear(glm::vec3 center, float radius, std::vector<std::uint32_t>& out) const;
 
     const Mesh& mesh() const { return *mesh_; }
+    // trianglesOnUvBorder, worked out once with the tree.
+    bool onUvBorder(std::uint32_t triangle) const { return uvBorder_[triangle]; }
 
     // Bounds of the triangles kept; both zero for a mesh with none.
     glm::vec3 boundsMin() const;
@@ -71,6 +73,7 @@ private:
     std::vector<Node> nodes_;          // nodes_[0] is the root; empty when no triangle was kept
     std::vector<std::uint32_t> order_; // mesh triangle index per slot; a leaf owns contiguous slots
     std::vector<Triangle> triangles_;  // positions per slot, copied so traversal reads one array
+    std::vector<bool> uvBorder_;       // per mesh triangle
 };
 
 } // namespace dimple
