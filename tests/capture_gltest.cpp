@@ -18,12 +18,6 @@ RgbImage freshFrame(const Scene& scene, const FrameRequest& request) {
     return renderFrame(fresh, scene, request);
 }
 
-std::size_t differingBytes(const RgbImage& a, const RgbImage& b) {
-    std::size_t n = 0;
-    for (std::size_t i = 0; i < a.rgb.size(); ++i) n += a.rgb[i] != b.rgb[i];
-    return n;
-}
-
 TEST_F(IncrementalCapture, MovingSceneMatchesAFreshCaptureEveryFrame) {
     const Scene scene = demoScene();
     render::Renderer tracking({256}, flatNormalMap(64, 32));
@@ -67,31 +61,52 @@ TEST_F(IncrementalCapture, MovingTheMirrorRecapturesEveryFace) {
     EXPECT_EQ(differingBytes(moved, freshFrame(scene, request)), 0u);
 }
 
-// One layered pass per capture must give the texels one pass per face does:
-// the same vertices through the same matrices, only routed by gl_Layer.
-// Compared through the frames, with the camera close enough that the mirror
-// fills most of them and reads all around the cube, and on moving frames, so
-// that some captures draw only some faces.
-TEST_F(IncrementalCapture, LayeredCaptureGivesTheFramesOnePassPerFaceDoes) {
+// Every texel of a cube, as stored: half floats, bit for bit.
+std::vector<std::uint16_t> cubeTexels(GLuint texture, GLenum format, int channels, int size) {
+    std::vector<std::uint16_t> texels(std::size_t(size) * std::size_t(size) * 6 * std::size_t(channels));
+    glGetTextureImage(texture, 0, format, GL_HALF_FLOAT, GLsizei(texels.size() * sizeof(std::uint16_t)),
+                      texels.data());
+    return texels;
+}
+
+// One layered pass per capture must write the texels one pass per face does,
+// colour and distance: the same vertices through the same matrices, only
+// routed by gl_Layer. On moving frames, so that some captures draw only some
+// faces, which is what the per-face clears and the face list are for.
+TEST_F(IncrementalCapture, LayeredCaptureWritesTheTexelsOnePassPerFaceDoes) {
     if (!render::layeredDrawSupported()) GTEST_SKIP() << "no GL_ARB_shader_viewport_layer_array";
-    Scene scene = demoScene();
-    scene.camera.position = scene.ball.center + glm::vec3(0.3f, 0.4f, 2.2f);
-    scene.camera.target = scene.ball.center;
-    render::Renderer faces({256, CaptureMethod::Faces}, flatNormalMap(64, 32));
-    render::Renderer layered({256, CaptureMethod::Layered}, flatNormalMap(64, 32));
-    FrameRequest request{{240, 240}};
-    request.cubeSize = 256;
+    const Scene scene = demoScene();
+    constexpr int kCube = 128;
+    render::Renderer faces({kCube, CaptureMethod::Faces}, flatNormalMap(64, 32));
+    render::Renderer layered({kCube, CaptureMethod::Layered}, flatNormalMap(64, 32));
+    FrameRequest request{{160, 90}};
+    request.cubeSize = kCube;
+    bool sawSome = false;
     for (int frame = 0; frame <= 6; ++frame) {
         request.timeS = frame * 0.4;
         const RgbImage a = renderFrame(faces, scene, request);
         const RgbImage b = renderFrame(layered, scene, request);
-        EXPECT_EQ(layered.lastStats().captureMethod, CaptureMethod::Layered);
-        EXPECT_EQ(layered.lastStats().captureFaces, faces.lastStats().captureFaces);
+        const render::FrameStats& fs = faces.lastStats();
+        const render::FrameStats& ls = layered.lastStats();
+        ASSERT_EQ(ls.captureFaces, fs.captureFaces) << "frame " << frame;
+        sawSome = sawSome || (fs.captureFaces > 0 && fs.captureFaces < 6);
+        if (fs.captureFaces > 0) {
+            EXPECT_EQ(ls.captureMethod, CaptureMethod::Layered);
+        }
+        // One draw per group for all the faces, where one pass per face
+        // repeats them for each.
+        if (fs.captureFaces > 1) {
+            EXPECT_LT(ls.drawCalls, fs.drawCalls) << "frame " << frame;
+        }
+        EXPECT_TRUE(cubeTexels(faces.capture().texture(), GL_RGBA, 4, kCube) ==
+                    cubeTexels(layered.capture().texture(), GL_RGBA, 4, kCube))
+            << "colour, frame " << frame;
+        EXPECT_TRUE(cubeTexels(faces.capture().distanceTexture(), GL_RED, 1, kCube) ==
+                    cubeTexels(layered.capture().distanceTexture(), GL_RED, 1, kCube))
+            << "distance, frame " << frame;
         EXPECT_EQ(differingBytes(a, b), 0u) << "frame " << frame;
     }
-    // Fewer draws: one per group for all the faces, where one pass per face
-    // repeats them for each.
-    EXPECT_LT(layered.lastStats().drawCalls, faces.lastStats().drawCalls);
+    EXPECT_TRUE(sawSome) << "no frame captured only some faces";
 }
 
 } // namespace

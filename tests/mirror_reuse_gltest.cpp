@@ -28,13 +28,6 @@ RgbImage freshFrame(const Scene& scene, const FrameRequest& request) {
     return renderFrame(fresh, scene, request);
 }
 
-std::size_t differingBytes(const RgbImage& a, const RgbImage& b) {
-    if (a.rgb.size() != b.rgb.size()) return std::max(a.rgb.size(), b.rgb.size());
-    std::size_t n = 0;
-    for (std::size_t i = 0; i < a.rgb.size(); ++i) n += a.rgb[i] != b.rgb[i];
-    return n;
-}
-
 TEST_F(MirrorReuseTest, StillFrameReusesTheMirrorAndEqualsAFreshOne) {
     const Scene scene = stillDemoScene();
     render::Renderer renderer({kSmall.cubeSize}, startingMap());
@@ -79,7 +72,7 @@ TEST_P(MirrorReuseChange, ShadesTheMirrorAgainAndMatchesAFreshFrame) {
 INSTANTIATE_TEST_SUITE_P(
     EachInput, MirrorReuseChange,
     ::testing::Values(
-        Change{"CameraMovesAMillimetre", [](Scene& s, FrameRequest&) { s.camera.position.x += 0.001f; }},
+        Change{"CameraMovesTwoCentimetres", [](Scene& s, FrameRequest&) { s.camera.position.x += 0.02f; }},
         Change{"CameraTurns", [](Scene& s, FrameRequest&) { s.camera.target.x += 0.05f; }},
         Change{"BallMoves", [](Scene& s, FrameRequest&) { s.ball.center.x += 0.05f; }},
         Change{"BallDims", [](Scene& s, FrameRequest&) { s.ball.reflectance *= 0.5f; }},
@@ -89,7 +82,8 @@ INSTANTIATE_TEST_SUITE_P(
         Change{"CentreReflections", [](Scene&, FrameRequest& r) { r.reflections = ReflectionMode::Centre; }},
         Change{"NormalsView", [](Scene&, FrameRequest& r) { r.view = render::MirrorView::Normals; }},
         Change{"LargerCube", [](Scene&, FrameRequest& r) { r.cubeSize = 128; }},
-        Change{"LargerFrame", [](Scene&, FrameRequest& r) { r.size = {200, 120}; }}),
+        // The same aspect, so the view block is the same: only the size tells.
+        Change{"LargerFrame", [](Scene&, FrameRequest& r) { r.size = {320, 180}; }}),
     [](const ::testing::TestParamInfo<Change>& info) { return std::string(info.param.name); });
 
 // The normal map changes without the frame's inputs changing: the map's

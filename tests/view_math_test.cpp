@@ -35,6 +35,7 @@ TEST(PixelBounds, HoldEveryPixelOfTheSphereAndLittleMore) {
     std::uniform_real_distribution<float> unit(-1.0f, 1.0f);
     std::normal_distribution<float> normal;
     const glm::mat4 viewProj = camera({0, 1.6f, 6}, {0, -0.1f, -1});
+    int wholeInView = 0;
     for (int trial = 0; trial < 200; ++trial) {
         // At least three radii from the eye, as a mirror in a scene is.
         const Sphere s{{4.0f * unit(rng), 1.0f + 2.0f * unit(rng), -2.5f + 2.5f * unit(rng)},
@@ -51,19 +52,29 @@ TEST(PixelBounds, HoldEveryPixelOfTheSphereAndLittleMore) {
             lo = glm::min(lo, *px);
             hi = glm::max(hi, *px);
         }
-        if (lo.x > hi.x) continue;
-        // A box's corners project outside its sphere's outline, the more the
-        // nearer the sphere: at three radii, within half as much again, plus
-        // the pixel of margin each way. Clipping to the viewport only shrinks both.
+        // Tightness, for spheres wholly in view (clipped, the sampled extent
+        // can be a sliver while the box's corners still reach in). A box's
+        // corners project outside its sphere's outline, the more the nearer
+        // the sphere: at three radii, within half as much again, plus the
+        // pixel of margin each way.
+        const bool inView = lo.x >= 1.0f && lo.y >= 1.0f && hi.x <= float(kViewport.x) - 1.0f &&
+                            hi.y <= float(kViewport.y) - 1.0f;
+        if (!inView) continue;
+        ++wholeInView;
         const glm::vec2 extent = hi - lo;
         EXPECT_LE(r.width, 1.5f * extent.x + 4.0f) << "trial " << trial;
         EXPECT_LE(r.height, 1.5f * extent.y + 4.0f) << "trial " << trial;
     }
+    EXPECT_GT(wholeInView, 20) << "too few trials checked the bounds' tightness";
 }
 
+// Beside the eye, in view, and reaching behind the eye's plane: projecting
+// the corners behind it would flip them across the view, so the bounds give up.
 TEST(PixelBounds, SphereReachingBehindTheEyeGetsTheWholeViewport) {
     const glm::mat4 viewProj = camera({0, 0, 0}, {0, 0, -1});
-    EXPECT_EQ(pixelBounds(viewProj, {{0, 0, -0.5f}, 1.0f}, kViewport), (PixelRect{0, 0, kViewport.x, kViewport.y}));
+    const Sphere beside{{1.5f, 0, -0.4f}, 1.0f};
+    ASSERT_GT(glm::length(beside.center), beside.radius) << "the eye is outside";
+    EXPECT_EQ(pixelBounds(viewProj, beside, kViewport), (PixelRect{0, 0, kViewport.x, kViewport.y}));
 }
 
 TEST(PixelBounds, SphereOutsideTheViewGetsNothing) {

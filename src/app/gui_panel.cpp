@@ -86,7 +86,11 @@ void GuiPanel::drawStats(const PanelReadout& r) {
     const render::PassTimes& t = r.stats.ms;
     ImGui::Text("capture %.2f  main %.2f  mirror %.2f", t.capture, t.main, t.mirror);
     ImGui::Text("crater %.2f  present %.2f ms", t.crater, t.present);
-    ImGui::Text("%d draw calls, %d cube faces captured", r.stats.drawCalls, r.stats.captureFaces);
+    const char* how = r.stats.captureFaces == 0                          ? ""
+                      : r.stats.captureMethod == CaptureMethod::Layered ? " in one layered pass"
+                                                                          : ", a pass each";
+    ImGui::Text("%d draw calls, %d cube faces captured%s", r.stats.drawCalls, r.stats.captureFaces, how);
+    ImGui::TextUnformatted(r.stats.mirrorReused ? "mirror: last frame's (nothing it shows changed)" : "mirror: shaded");
 }
 
 void GuiPanel::drawView(PanelValues& v, const render::FrameStats& stats) {

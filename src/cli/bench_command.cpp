@@ -31,6 +31,9 @@ constexpr double kFrameStepS = 1.0 / 60.0;
 // the clock (core/pass_timer.h).
 constexpr int kWarmupFrames = 5;
 constexpr int kFirstQueryFrame = -2;
+// Before those, while `--capture auto` is still timing its two methods (with
+// fences, and alternating), frames are not the run's; at most this many.
+constexpr int kMaxChoosingFrames = 60;
 
 double percentile(std::vector<double> values, double p) {
     if (values.empty()) return 0.0;
@@ -127,6 +130,22 @@ int runBench(const BenchCommand& command) {
     const render::CameraPose startCamera = initialCamera(session.scene);
     CraterRain rain(renderer, session.scene, command.craters, command.craterRadius, command.frames);
 
+    const auto frameAt = [&](double t) {
+        return render::FrameContext{session.scene,
+                                    t,
+                                    orbited(startCamera, session.scene.camera.target, float(t) * command.orbitDegPerS),
+                                    command.scene.size,
+                                    render::MirrorView::Shaded,
+                                    session.scene.ball.reflections,
+                                    !command.noBall};
+    };
+    // A frame that captures nothing (a static scene) ends it: no capture
+    // would come to decide by.
+    for (int i = 0; i < kMaxChoosingFrames && renderer.captureMethod().measuring(); ++i) {
+        renderer.render(frameAt(i * kFrameStepS), target.target());
+        if (renderer.lastStats().captureFaces == 0) break;
+    }
+
     renderer.setTiming(render::Timing::Finish);
     std::array<double, 4> fencedMs{}, queriedMs{};
     bool queries = false;
@@ -139,11 +158,7 @@ int runBench(const BenchCommand& command) {
             queries = timerQueriesBelievable(queriedMs, fencedMs);
             renderer.setTiming(queries ? render::Timing::Queries : render::Timing::Finish);
         }
-        const double t = std::max(i, 0) * kFrameStepS;
-        const render::CameraPose camera =
-            orbited(startCamera, session.scene.camera.target, float(t) * command.orbitDegPerS);
-        const render::FrameContext frame{session.scene, t, camera, command.scene.size,
-                                         render::MirrorView::Shaded, session.scene.ball.reflections, !command.noBall};
+        const render::FrameContext frame = frameAt(std::max(i, 0) * kFrameStepS);
         // One render per frame, so the capture's change tracking sees each
         // frame once. Timed by glFinish, passes are fenced apart and the
         // frame time includes those fences, which on llvmpipe cost little

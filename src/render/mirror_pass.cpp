@@ -21,12 +21,12 @@ MirrorPass::MirrorPass()
     glNamedBufferStorage(uniforms_.id(), sizeof(MirrorBlock), nullptr, GL_DYNAMIC_STORAGE_BIT);
 }
 
-void MirrorPass::draw(const View& view, const gl::UniformSlots<ViewBlock>& views, const MirrorParams& mirror,
+bool MirrorPass::draw(const View& view, const gl::UniformSlots<ViewBlock>& views, const MirrorParams& mirror,
                       ReflectionMode mode, MirrorView mirrorView, GLuint environment, GLuint distances,
                       GLuint normalMap, FrameStats& stats) {
     // From inside, no ray meets the sphere's outside, and its outline quad
     // does not exist.
-    if (glm::distance(view.eye, mirror.captureCenter) <= mirror.radius * (1.0f + 1e-4f)) return;
+    if (glm::distance(view.eye, mirror.captureCenter) <= mirror.radius * (1.0f + 1e-4f)) return false;
     const MirrorBlock block = mirrorBlock(mirror, mode, mirrorView);
     glNamedBufferSubData(uniforms_.id(), 0, sizeof(block), &block);
     views.bind(UBO_VIEW, view.uniformSlot);
@@ -44,6 +44,7 @@ void MirrorPass::draw(const View& view, const gl::UniformSlots<ViewBlock>& views
     glBindVertexArray(emptyVao_.id());
     glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
     ++stats.drawCalls;
+    return true;
 }
 
 } // namespace dimple::render

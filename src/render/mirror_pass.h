@@ -21,7 +21,8 @@ class MirrorPass {
 public:
     MirrorPass();
 
-    void draw(const View& view, const gl::UniformSlots<ViewBlock>& views, const MirrorParams& mirror,
+    // False, drawing nothing, with the eye inside the sphere.
+    bool draw(const View& view, const gl::UniformSlots<ViewBlock>& views, const MirrorParams& mirror,
               ReflectionMode mode, MirrorView mirrorView, GLuint environment, GLuint distances, GLuint normalMap,
               FrameStats& stats);
 

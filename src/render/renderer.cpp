@@ -47,8 +47,9 @@ View cameraView(const CameraPose& camera, glm::ivec2 size) {
 Renderer::Renderer(const RendererOptions& options, const NormalMapImage& normalMap)
     : mirrorMesh_(makeUvSphere(kMirrorSegments, kMirrorRings)), mirrorBvh_(mirrorMesh_),
       views_("view uniforms", ScenePass::kMaxViews), sceneUniforms_(gl::Buffer::create("scene uniforms")),
+      scene_(options.capture != CaptureMethod::Faces && layeredDrawSupported()),
       capture_(std::make_unique<CubeCapture>(options.cubeSize > 0 ? options.cubeSize : kMinAutoCubeSize)),
-      captureMethod_(chooserFor(options.capture, scene_.canDrawLayered())), autoCubeSize_(options.cubeSize <= 0),
+      captureMethod_(chooserFor(options.capture, layeredDrawSupported())), autoCubeSize_(options.cubeSize <= 0),
       normalMap_(normalMap),
       queries_{gl::Query::create(GL_TIME_ELAPSED, "capture time"), gl::Query::create(GL_TIME_ELAPSED, "main time"),
                gl::Query::create(GL_TIME_ELAPSED, "mirror time"), gl::Query::create(GL_TIME_ELAPSED, "present time")} {
@@ -190,10 +191,12 @@ void Renderer::render(const FrameContext& frame, const RenderTarget& target) {
                                       frame.size, environmentRevision_, normalMap_.revision()};
             stats_.mirrorReused = mirrorReuse_.restore(inputs, mainColor_.id(), mainDepth_.id());
             if (stats_.mirrorReused) return;
-            mirror_.draw(camera, views_, mirror, frame.reflections, frame.mirrorView, capture_->texture(),
-                         capture_->distanceTexture(), normalMap_.texture(), stats_);
-            mirrorReuse_.keep(inputs, pixelBounds(camera.viewProj, {mirror.captureCenter, mirror.radius}, frame.size),
-                              mainColor_.id(), mainDepth_.id());
+            const bool drawn =
+                mirror_.draw(camera, views_, mirror, frame.reflections, frame.mirrorView, capture_->texture(),
+                             capture_->distanceTexture(), normalMap_.texture(), stats_);
+            const PixelRect rect =
+                drawn ? pixelBounds(camera.viewProj, {mirror.captureCenter, mirror.radius}, frame.size) : PixelRect{};
+            mirrorReuse_.keep(inputs, rect, mainColor_.id(), mainDepth_.id());
         });
     // The normals view shows the mirror alone, on black.
     if (shaded) timed(kMain, [&] { scene_.draw(camera, views_, stats_); });

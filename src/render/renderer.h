@@ -53,6 +53,8 @@ public:
     // 0: auto. A fixed size otherwise.
     void setCubeSize(int size);
     int cubeSize() const { return capture_->size(); }
+    // What the mirror reflects, as last captured.
+    const CubeCapture& capture() const { return *capture_; }
     // Every face is captured again next frame (after edits the tracker cannot see).
     void invalidateCapture() { tracker_.invalidate(); }
 

@@ -35,7 +35,7 @@ constexpr float kSphereLod2BelowPx = 12.0f;
 
 bool layeredDrawSupported() { return epoxy_has_gl_extension("GL_ARB_shader_viewport_layer_array"); }
 
-ScenePass::ScenePass()
+ScenePass::ScenePass(bool layered)
     : objectProgram_(gl::linkProgram("object program", {"object.vert", "object.frag"})),
       skyProgram_(gl::linkProgram("sky program", {"fullscreen.vert", "sky.frag"})),
       emptyVao_(gl::VertexArray::create("fullscreen vao")) {
@@ -46,7 +46,7 @@ ScenePass::ScenePass()
     groupRanges_ = {all(plane), all(box), sphere.lods[0], sphere.lods[1], sphere.lods[2]};
     groupShape_ = {int(Shape::Plane), int(Shape::Box), int(Shape::Sphere), int(Shape::Sphere), int(Shape::Sphere)};
     reserve(64);
-    if (layeredDrawSupported())
+    if (layered)
         layeredProgram_ = gl::linkProgram("layered object program", {"object_layered.vert", "object.frag"});
 }
 

@@ -37,7 +37,9 @@ public:
     // Views drawn per frame at most: the main camera and six cube faces.
     static constexpr int kMaxViews = 7;
 
-    ScenePass();
+    // layered: build what drawLayered needs (a program llvmpipe takes a
+    // while to compile), for a capture that may draw that way.
+    explicit ScenePass(bool layered = false);
 
     // Places every object at the frame's time; call once per frame.
     void update(const Scene& scene, double timeS, std::span<const Object> transient = {});
@@ -49,8 +51,8 @@ public:
     void draw(const View& view, const gl::UniformSlots<ViewBlock>& views, FrameStats& stats);
     // The objects of several cube faces in one draw per group, into the
     // bound layered framebuffer; UBO_CUBE_FACES must say which faces, in
-    // this order. The sky is then drawn per face (drawSky).
-    bool canDrawLayered() const { return layeredProgram_.has_value(); }
+    // this order. The sky is then drawn per face (drawSky). Only for a
+    // pass built `layered`.
     void drawLayered(std::span<const View> faces, const gl::UniformSlots<ViewBlock>& views, FrameStats& stats);
     void drawSky(const View& view, const gl::UniformSlots<ViewBlock>& views, FrameStats& stats);
 
@@ -69,7 +71,7 @@ private:
     std::array<IndexRange, kGroups> groupRanges_{};
     std::array<int, kGroups> groupShape_{};
     gl::Program objectProgram_;
-    std::optional<gl::Program> layeredProgram_; // where the GL can set gl_Layer in a vertex shader
+    std::optional<gl::Program> layeredProgram_;
     gl::Program skyProgram_;
     gl::VertexArray emptyVao_;
     gl::Buffer instanceBuffer_;

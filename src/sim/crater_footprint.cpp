@@ -113,29 +113,30 @@ CraterFootprint craterFootprint(const Mesh& mesh, const MeshBvh& bvh, const Crat
         }
         glm::vec3 weights[3];
         if (!padTriangle(texel, weights)) continue;
+        // Inside a chart every texel is some triangle's, and the exact pass
+        // writes it: padding there would only double the texels shaded.
+        const bool padded = bvh.onUvBorder(t);
         glm::vec2 q[3];
-        Bounds padded;
+        Bounds drawn;
         for (int i = 0; i < 3; ++i) {
             q[i] = weights[i].x * texel[0] + weights[i].y * texel[1] + weights[i].z * texel[2];
-            padded.grow(q[i]);
+            drawn.grow(padded ? q[i] : texel[i]);
         }
         // On a fine map a triangle spans many crater widths, and the stamp
         // writes only the texels within reach: only those need bounding.
         // The margin covers rounding in the rasteriser's interpolation.
         if (const auto within = reachInTexels(v, texel, crater.center, craterReach(crater))) {
-            padded.min = glm::max(padded.min, within->min - 1.0f);
-            padded.max = glm::min(padded.max, within->max + 1.0f);
-            if (padded.empty()) continue;
+            drawn.min = glm::max(drawn.min, within->min - 1.0f);
+            drawn.max = glm::min(drawn.max, within->max + 1.0f);
+            if (drawn.empty()) continue;
         }
-        // Inside a chart every texel is some triangle's, and the exact pass
-        // writes it: padding there would only double the texels shaded.
         for (int i = 0; i < 3; ++i) {
-            if (bvh.onUvBorder(t)) out.vertices.push_back(blend(v, weights[i], size, q[i]));
+            if (padded) out.vertices.push_back(blend(v, weights[i], size, q[i]));
             exact.push_back(v[i]);
         }
         Bounds& half = (texel[0].x + texel[1].x + texel[2].x) < 1.5f * size.x ? west : east;
-        all.grow(padded.min), all.grow(padded.max);
-        half.grow(padded.min), half.grow(padded.max);
+        all.grow(drawn.min), all.grow(drawn.max);
+        half.grow(drawn.min), half.grow(drawn.max);
     }
     if (all.empty()) return out;
     out.paddedVertices = out.vertices.size();

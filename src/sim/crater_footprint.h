@@ -29,7 +29,7 @@ struct CraterFootprint {
     // overwrite the padding wherever the mesh covers a texel, so only texels
     // no triangle covers keep padded values.
     std::vector<Vertex> vertices;
-    std::size_t paddedVertices = 0; // the padding's share, at the front
+    std::size_t paddedVertices = 0; // the padding's share, at the front (drawn with the rest; the tests look)
     // Bounds, in texels and clipped to the map, of what the stamp may write:
     // the texels of those triangles whose points lie within the crater's
     // reach. One rectangle, or two when the footprint straddles the u wrap

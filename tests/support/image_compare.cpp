@@ -141,4 +141,11 @@ bool writeDebugImage(const std::string& path, const RgbImage& image) {
     return png ? writePng(path, image) : writePpm(path, image);
 }
 
+std::size_t differingBytes(const RgbImage& a, const RgbImage& b) {
+    if (a.rgb.size() != b.rgb.size()) return std::max(a.rgb.size(), b.rgb.size());
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < a.rgb.size(); ++i) n += a.rgb[i] != b.rgb[i];
+    return n;
+}
+
 } // namespace dimple::test

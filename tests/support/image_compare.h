@@ -55,6 +55,10 @@ std::vector<std::uint8_t> invert(const std::vector<std::uint8_t>& mask);
 
 // Writes a PNG when the path ends in ".png", a binary PPM otherwise, for
 // looking at a failed test. Returns false (and says why on stderr) on failure.
+// Bytes that differ between two frames that should be the same: every byte,
+// when their sizes differ.
+std::size_t differingBytes(const RgbImage& a, const RgbImage& b);
+
 bool writeDebugImage(const std::string& path, const RgbImage& image);
 
 } // namespace dimple::test
