@@ -87,9 +87,10 @@ void GuiPanel::drawStats(const PanelReadout& r) {
     ImGui::Text("capture %.2f  main %.2f  mirror %.2f", t.capture, t.main, t.mirror);
     ImGui::Text("crater %.2f  present %.2f ms", t.crater, t.present);
     const char* how = r.stats.captureFaces == 0                          ? ""
-                      : r.stats.captureMethod == CaptureMethod::Layered ? " in one layered pass"
-                                                                          : ", a pass each";
-    ImGui::Text("%d draw calls, %d cube faces captured%s", r.stats.drawCalls, r.stats.captureFaces, how);
+                      : r.stats.captureMethod == CaptureMethod::Layered ? " (layered)"
+                                                                          : " (a pass each)";
+    ImGui::Text("%d draw calls", r.stats.drawCalls);
+    ImGui::Text("%d cube faces captured%s", r.stats.captureFaces, how);
     ImGui::TextUnformatted(r.stats.mirrorReused ? "mirror: last frame's (nothing it shows changed)" : "mirror: shaded");
 }
 
