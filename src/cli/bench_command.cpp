@@ -140,9 +140,11 @@ int runBench(const BenchCommand& command) {
                                     !command.noBall};
     };
     // A frame that captures nothing (a static scene) ends it: no capture
-    // would come to decide by.
+    // would come to decide by. Unmeasured frames run before time 0, so that
+    // the warm-up's passes do the work the run's do, moving objects moving.
+    const int firstFrame = -kWarmupFrames - kMaxChoosingFrames;
     for (int i = 0; i < kMaxChoosingFrames && renderer.captureMethod().measuring(); ++i) {
-        renderer.render(frameAt(i * kFrameStepS), target.target());
+        renderer.render(frameAt((firstFrame + i) * kFrameStepS), target.target());
         if (renderer.lastStats().captureFaces == 0) break;
     }
 
@@ -158,7 +160,7 @@ int runBench(const BenchCommand& command) {
             queries = timerQueriesBelievable(queriedMs, fencedMs);
             renderer.setTiming(queries ? render::Timing::Queries : render::Timing::Finish);
         }
-        const render::FrameContext frame = frameAt(std::max(i, 0) * kFrameStepS);
+        const render::FrameContext frame = frameAt(i * kFrameStepS);
         // One render per frame, so the capture's change tracking sees each
         // frame once. Timed by glFinish, passes are fenced apart and the
         // frame time includes those fences, which on llvmpipe cost little
