@@ -46,6 +46,7 @@ const BadInputCase kBadInputCases[] = {
     {"ReflectionsUnknownWindow", {"--reflections", "foo", "--screenshot", "{OUT}"}, "foo"},
     {"FpsCapNegative", {"--fps-cap", "-1", "--screenshot", "{OUT}"}, "--fps-cap"},
     {"FramesZero", {"--frames", "0", "--screenshot", "{OUT}"}, "--frames"},
+    {"ShootAtTheCameraWindow", {"--shoot-at", "0,1.6,6", "--screenshot", "{OUT}"}, "camera's position"},
     {"BenchFramesZero", {"bench", "--frames", "0"}, "--frames"},
     {"CubeSizeTooSmall", {"render", "--out", "{OUT}", "--cube-size", "3"}, "--cube-size"},
     {"TimeNegative", {"render", "--out", "{OUT}", "--time", "-1"}, "--time"},

@@ -5,10 +5,7 @@ namespace dimple::app {
 namespace {
 
 void pressShotCrater(SurfaceEditor& editor, CraterSize size, const Impact& impact) {
-    CraterLaw law;
-    law.radius = size.radiusM;
-    law.depth = size.depthM;
-    editor.press(craterFromImpact(impact, law));
+    editor.press(craterFromImpact(impact, {.radius = size.radiusM, .depth = size.depthM}));
 }
 
 } // namespace
@@ -16,8 +13,7 @@ void pressShotCrater(SurfaceEditor& editor, CraterSize size, const Impact& impac
 Gun::Gun(const ProjectileSettings& settings, const std::vector<glm::vec3>& shootAt, const MeshBvh& mirror,
          const render::CameraPose& start)
     : projectiles_(settings), bvh_(mirror) {
-    for (glm::vec3 at : shootAt)
-        projectiles_.fire({start.position, at - start.position}, 0.0);
+    fireVolley(projectiles_, start.position, shootAt, 0.0);
 }
 
 std::span<const Object> Gun::update(bool held, const render::CameraPose& camera, const Scene& scene, double timeS,

@@ -1,5 +1,7 @@
 #include "cli/command_line.h"
 
+#include "sim/projectiles.h"
+
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
@@ -128,6 +130,13 @@ void addCubeSizeOption(CLI::App& app, int& cubeSize) {
 }
 
 } // namespace
+
+Status checkShootAt(glm::vec3 camera, const std::vector<glm::vec3>& shootAt) {
+    if (const auto at = targetAtMuzzle(camera, shootAt))
+        return Error{fmt::format("--shoot-at {},{},{} is the camera's position: there is no direction to fire in",
+                                 at->x, at->y, at->z)};
+    return Ok{};
+}
 
 Result<glm::ivec2> parseSize(const std::string& text) {
     const auto x = text.find('x');

@@ -22,26 +22,15 @@ namespace {
 
 // --shoot-at: fired together at time 0 from the camera. What has landed on
 // the mirror by --time dents it; what is still flying or resting is drawn.
-Result<std::vector<Object>> shoot(render::Renderer& renderer, const Scene& scene, const RenderCommand& command) {
+std::vector<Object> shoot(render::Renderer& renderer, const Scene& scene, const RenderCommand& command) {
     std::vector<Object> drawn;
     if (command.craters.shootAt.empty()) return drawn;
-    ProjectileSettings settings;
-    settings.speed = command.craters.projectileSpeed;
-    settings.gravity = command.craters.gravity;
-    Projectiles projectiles(settings);
-    const glm::vec3 muzzle = scene.camera.position;
-    for (glm::vec3 at : command.craters.shootAt) {
-        if (at == muzzle)
-            return Error{fmt::format("--shoot-at {},{},{} is the camera's position: there is no direction to fire in",
-                                     at.x, at.y, at.z)};
-        projectiles.fire({muzzle, at - muzzle}, 0.0);
-    }
+    Projectiles projectiles({.speed = command.craters.projectileSpeed, .gravity = command.craters.gravity});
+    fireVolley(projectiles, scene.camera.position, command.craters.shootAt, 0.0);
     std::vector<Impact> impacts;
     projectiles.advanceTo(command.timeS, scene, {renderer.mirrorBvh(), render::Renderer::mirrorParams(scene).model},
                           impacts);
-    CraterLaw law;
-    law.radius = command.craters.radius;
-    law.depth = command.craters.depth;
+    const CraterLaw law{.radius = command.craters.radius, .depth = command.craters.depth};
     render::CraterStamp stamp(renderer.mirrorBvh());
     for (const Impact& impact : impacts) stamp.press(renderer.normalMap(), craterFromImpact(impact, law));
     projectiles.appendObjects(scene, command.timeS, drawn);
@@ -76,13 +65,14 @@ int runRender(const RenderCommand& command) {
     auto headless = startHeadless(command.scene, command.cubeSize);
     if (!headless) return fail(headless.error());
     app::Session& session = headless->session;
+    if (auto aimed = checkShootAt(session.scene.camera.position, command.craters.shootAt); !aimed)
+        return fail(aimed.error());
 
     render::Renderer renderer({command.cubeSize}, session.normalMap);
     const app::CraterSize craterSize{command.craters.radius, command.craters.depth};
     if (auto pressed = app::pressCraters(renderer, session.scene, command.craters.directions, craterSize); !pressed)
         return fail(pressed.error());
-    const auto projectiles = shoot(renderer, session.scene, command);
-    if (!projectiles) return fail(projectiles.error());
+    const std::vector<Object> projectiles = shoot(renderer, session.scene, command);
     if (!mapOut.empty())
         if (auto saved = saveNormalMap(mapOut, renderer.normalMap().download()); !saved) return fail(saved.error());
     render::OffscreenTarget target(command.scene.size.x, command.scene.size.y);
@@ -93,7 +83,7 @@ int runRender(const RenderCommand& command) {
                                      command.view,
                                      session.scene.ball.reflections,
                                      true,
-                                     *projectiles};
+                                     projectiles};
     renderer.render(frame, target.target());
     if (auto saved = app::saveScreenshot(command.outPath, target.target()); !saved) return fail(saved.error());
     return 0;

@@ -57,6 +57,16 @@ void Projectiles::fire(const Shot& shot, double timeS) {
     pending_.insert(after, {shot, at});
 }
 
+void fireVolley(Projectiles& projectiles, glm::vec3 muzzle, std::span<const glm::vec3> targets, double timeS) {
+    for (glm::vec3 at : targets) projectiles.fire({muzzle, at - muzzle}, timeS);
+}
+
+std::optional<glm::vec3> targetAtMuzzle(glm::vec3 muzzle, std::span<const glm::vec3> targets) {
+    for (glm::vec3 at : targets)
+        if (at == muzzle) return at;
+    return std::nullopt;
+}
+
 void Projectiles::spawnDue() {
     auto due = pending_.begin();
     for (; due != pending_.end() && due->step <= step_; ++due) {

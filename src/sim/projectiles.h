@@ -12,6 +12,8 @@
 #include "sim/mesh_bvh.h"
 
 #include <cstdint>
+#include <optional>
+#include <span>
 #include <vector>
 
 namespace dimple {
@@ -105,6 +107,13 @@ class Projectiles {
 // `referenceSpeed` makes, clamped to [kMinScale, kMaxScale]; a grazing hit
 // at incidence angle theta (from the normal) stretches it by 1 / cos(theta)
 // along its track (at most kMaxStretch) and is shallower by sqrt(cos(theta)).
+// A volley: one shot from `muzzle` toward each of `targets` (world points),
+// all fired at timeS, as --shoot-at fires them in the window and in
+// `dimple render`. A target at the muzzle gives no direction; check first.
+void fireVolley(Projectiles& projectiles, glm::vec3 muzzle, std::span<const glm::vec3> targets, double timeS);
+// The first of `targets` that lies at the muzzle, if any.
+std::optional<glm::vec3> targetAtMuzzle(glm::vec3 muzzle, std::span<const glm::vec3> targets);
+
 struct CraterLaw {
     float referenceSpeed = 20.0f; // m/s
     float radius = 0.15f;         // metres
