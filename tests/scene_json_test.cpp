@@ -357,7 +357,7 @@ TEST(SceneFile, DirectoryIsNotAScene) {
     const ScratchDir dir;
     const Result<Scene> scene = loadSceneFile(dir.path.string());
     ASSERT_FALSE(scene.ok());
-    EXPECT_EQ(scene.error().message, dir.path.string() + ": cannot read: Is a directory");
+    EXPECT_EQ(scene.error().message, dir.path.string() + ": cannot read: it is a directory");
 }
 
 } // namespace

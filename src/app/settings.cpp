@@ -1,5 +1,7 @@
 #include "app/settings.h"
 
+#include "core/read_file.h"
+
 #include "core/atomic_file.h"
 
 #include <fmt/format.h>
@@ -7,8 +9,6 @@
 
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 namespace dimple::app {
 
@@ -58,13 +58,10 @@ std::string settingsFilePath() {
 Result<StoredSettings> readSettings(const std::string& path) {
     std::error_code ec;
     if (!std::filesystem::exists(path, ec)) return StoredSettings{};
-    if (std::filesystem::file_size(path, ec) > kMaxSettingsBytes || ec)
-        return Error{fmt::format("{}: not a settings file (too large or unreadable)", path)};
-    std::ifstream in(path, std::ios::binary);
-    std::stringstream text;
-    text << in.rdbuf();
+    const auto bytes = readWholeFile(path, kMaxSettingsBytes);
+    if (!bytes) return bytes.error();
     try {
-        return fromJson(json::parse(text.str()));
+        return fromJson(json::parse(bytes->begin(), bytes->end()));
     } catch (const std::exception& e) {
         return Error{fmt::format("{}: {}", path, e.what())};
     }

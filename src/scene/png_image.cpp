@@ -1,21 +1,16 @@
 #include "scene/png_image.h"
 
 #include "core/atomic_file.h"
+#include "core/read_file.h"
 
 #include <png.h>
 #include <zlib.h>
 
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <bit>
 #include <cassert>
-#include <cerrno>
 #include <cstdio>
 #include <cstring>
-#include <system_error>
 
 // Why the classic libpng API and not the simplified png_image one: the
 // simplified API's 16-bit (PNG_FORMAT_FLAG_LINEAR) output converts sRGB and
@@ -203,35 +198,6 @@ Result<Image16> decodePng(std::span<const std::uint8_t> bytes, const std::string
     }
     return image;
 }
-
-namespace {
-
-Result<std::vector<std::uint8_t>> readWholeFile(const std::string& path, std::uint64_t maxBytes) {
-    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-    if (fd < 0) return problem(path, "cannot read: " + std::generic_category().message(errno));
-    struct FdGuard {
-        int fd;
-        ~FdGuard() { ::close(fd); }
-    } guard{fd};
-    struct stat st {};
-    if (::fstat(fd, &st) == 0 && S_ISDIR(st.st_mode)) return problem(path, "cannot read: it is a directory");
-
-    std::vector<std::uint8_t> bytes;
-    if (S_ISREG(st.st_mode) && static_cast<std::uint64_t>(st.st_size) <= maxBytes)
-        bytes.reserve(static_cast<std::size_t>(st.st_size));
-    std::uint8_t chunk[1 << 16];
-    for (;;) {
-        const ssize_t n = ::read(fd, chunk, sizeof chunk);
-        if (n < 0 && errno == EINTR) continue;
-        if (n < 0) return problem(path, "cannot read: " + std::generic_category().message(errno));
-        if (n == 0) return bytes;
-        if (bytes.size() + static_cast<std::size_t>(n) > maxBytes)
-            return problem(path, "file is larger than the " + std::to_string(maxBytes) + " bytes allowed");
-        bytes.insert(bytes.end(), chunk, chunk + n);
-    }
-}
-
-} // namespace
 
 Result<Image16> readPng(const std::string& path, const PngLimits& limits) {
     Result<std::vector<std::uint8_t>> bytes = readWholeFile(path, limits.maxFileBytes);

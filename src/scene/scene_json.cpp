@@ -1,17 +1,15 @@
 #include "scene/scene_json.h"
 
+#include "core/read_file.h"
+
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
-#include <cstdio>
-#include <cstring>
 #include <filesystem>
 #include <initializer_list>
 #include <limits>
-#include <memory>
 #include <optional>
 #include <vector>
 
@@ -408,10 +406,6 @@ Scene readScene(const json& root) {
     return scene;
 }
 
-struct CloseFile {
-    void operator()(std::FILE* file) const { std::fclose(file); }
-};
-
 } // namespace
 
 Result<Scene> parseScene(std::string_view text, const std::string& source) {
@@ -439,19 +433,9 @@ Result<Scene> parseScene(std::string_view text, const std::string& source) {
 }
 
 Result<Scene> loadSceneFile(const std::string& path) {
-    const std::unique_ptr<std::FILE, CloseFile> file(std::fopen(path.c_str(), "rb"));
-    if (!file) return Error{fmt::format("{}: cannot read: {}", path, std::strerror(errno))};
-    std::string text;
-    char buffer[1 << 16];
-    // Stop just past the limit: /dev/zero is a file too. parseScene reports the size.
-    while (text.size() <= kMaxSceneBytes) {
-        const std::size_t n = std::fread(buffer, 1, sizeof buffer, file.get());
-        if (n == 0) break;
-        text.append(buffer, n);
-    }
-    // A directory opens fine and fails here, with EISDIR.
-    if (std::ferror(file.get())) return Error{fmt::format("{}: cannot read: {}", path, std::strerror(errno))};
-    return parseScene(text, path);
+    const auto bytes = readWholeFile(path, kMaxSceneBytes);
+    if (!bytes) return bytes.error();
+    return parseScene(std::string_view(reinterpret_cast<const char*>(bytes->data()), bytes->size()), path);
 }
 
 } // namespace dimple
