@@ -32,7 +32,7 @@ NormalMapImage randomMap(int width, int height, unsigned seed) {
     std::mt19937 random(seed);
     std::normal_distribution<float> gauss;
     std::uniform_real_distribution<float> heights(-0.5f, 0.5f);
-    NormalMapImage map{width, height, {}};
+    NormalMapImage map{.width = width, .height = height};
     for (int i = 0; i < width * height; ++i) {
         glm::vec3 n(gauss(random), gauss(random), gauss(random));
         map.texels.emplace_back(glm::normalize(n), heights(random));
@@ -54,7 +54,7 @@ std::string loadError(const std::string& path, int maxTextureSize = kMaxTexture)
 
 void savePng(const std::string& path, int width, int height, int channels, std::vector<std::uint16_t> pixels,
              int bitDepth = 16) {
-    ASSERT_TRUE(writePngAtomic(path, Image16{width, height, channels, std::move(pixels), 16}, bitDepth).ok());
+    ASSERT_TRUE(writePngAtomic(path, Image16{.width = width, .height = height, .channels = channels, .pixels = std::move(pixels), .sourceBitDepth = 16}, bitDepth).ok());
 }
 
 void expectNear(glm::vec4 actual, glm::vec4 expected, float tolerance) {

@@ -101,7 +101,7 @@ std::string decodeError(const Bytes& bytes, const PngLimits& limits = {}) {
 
 // Every sample different, in no pattern a PNG filter can predict: compresses badly.
 Image16 noise(int width, int height, int channels) {
-    Image16 image{width, height, channels, {}, 16};
+    Image16 image{.width = width, .height = height, .channels = channels, .sourceBitDepth = 16};
     std::mt19937 random(42);
     for (int i = 0; i < width * height * channels; ++i)
         image.pixels.push_back(std::uint16_t(random()));
@@ -246,7 +246,8 @@ TEST(Png, TextChunksThatAreOddAreSkipped) {
 }
 
 TEST(Png, EightBitEncodeRoundsToTheNearestLevel) {
-    Image16 image{3, 1, 1, {200 * 257 + 128, 200 * 257 + 129, 65535 - 100}, 16};
+    Image16 image{.width = 3, .height = 1, .channels = 1, .pixels = {200 * 257 + 128, 200 * 257 + 129, 65535 - 100},
+                  .sourceBitDepth = 16};
     EXPECT_EQ(decode(encodePng(image, 8)).pixels, (std::vector<std::uint16_t>{200 * 257, 201 * 257, 65535}));
 }
 

@@ -23,11 +23,11 @@ namespace dimple::app {
 
 struct ScriptedEvent {
     enum class Kind { Key, Drop, Minimise, Unfocus, Resize };
-    int frame;
+    int frame = 0;
     Kind kind = Kind::Key;
     int key = 0; // a GLFW key
     int mods = 0;
-    std::string droppedPath;
+    std::string droppedPath{};
     glm::ivec2 size{0};
 };
 

@@ -17,8 +17,8 @@ namespace dimple {
 // bottom, the south pole). rgb is a unit normal; a is height in ball radii.
 struct NormalMapImage {
     int width = 0, height = 0;
-    std::vector<glm::vec4> texels;
-    std::vector<PngText> text; // the file's tEXt chunks, read and written as they are
+    std::vector<glm::vec4> texels{};
+    std::vector<PngText> text{}; // the file's tEXt chunks, read and written as they are
 };
 
 // Refuses (with the path) anything but RGB or RGBA, anything larger than

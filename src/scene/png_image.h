@@ -21,11 +21,11 @@ struct PngText {
 
 struct Image16 {
     int width = 0, height = 0, channels = 0; // channels 1..4: grey, grey+alpha, RGB, RGBA
-    std::vector<std::uint16_t> pixels;       // rows top-to-bottom as in the file; 8-bit samples scaled by 257
+    std::vector<std::uint16_t> pixels{};     // rows top-to-bottom as in the file; 8-bit samples scaled by 257
     int sourceBitDepth = 16;                 // 8 or 16: what the file had (1, 2 and 4 count as 8)
     // Before the image data: read up to kMaxPngTexts of at most
     // kMaxPngTextBytes each, longer ones skipped; all of them written.
-    std::vector<PngText> text;
+    std::vector<PngText> text{};
 };
 
 inline constexpr int kMaxPngTexts = 16;
