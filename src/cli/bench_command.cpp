@@ -2,6 +2,7 @@
 #include "app/session.h"
 #include "app/surface_editor.h"
 #include "core/pass_timer.h"
+#include "core/stats.h"
 #include "gl/debug.h"
 #include "render/crater_stamp.h"
 #include "render/renderer.h"
@@ -34,21 +35,6 @@ constexpr int kFirstQueryFrame = -2;
 // Before those, while `--capture auto` is still timing its two methods (with
 // fences, and alternating), frames are not the run's; at most this many.
 constexpr int kMaxChoosingFrames = 60;
-
-double percentile(std::vector<double> values, double p) {
-    if (values.empty()) return 0.0;
-    std::sort(values.begin(), values.end());
-    const double index = p * double(values.size() - 1);
-    const auto lo = std::size_t(index);
-    const auto hi = std::min(lo + 1, values.size() - 1);
-    return values[lo] + (values[hi] - values[lo]) * (index - double(lo));
-}
-
-double mean(const std::vector<double>& values) {
-    double sum = 0.0;
-    for (double v : values) sum += v;
-    return values.empty() ? 0.0 : sum / double(values.size());
-}
 
 // The window's default crater's proportions.
 constexpr float kDepthPerRadius = app::CraterSize{}.depthM / app::CraterSize{}.radiusM;

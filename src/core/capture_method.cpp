@@ -1,16 +1,11 @@
 #include "core/capture_method.h"
 
-#include <algorithm>
+#include "core/stats.h"
+
 
 namespace dimple {
 
 namespace {
-
-double median(std::vector<double> v) {
-    std::sort(v.begin(), v.end());
-    const std::size_t n = v.size();
-    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 std::size_t index(CaptureMethod m) { return m == CaptureMethod::Faces ? 0 : 1; }
 
@@ -34,12 +29,12 @@ void CaptureMethodChooser::record(CaptureMethod method, double msPerFace) {
     if (seen_[i]++ >= kUncounted) samples_[i].push_back(msPerFace);
     if (samples_[0].size() < kSamples || samples_[1].size() < kSamples) return;
     // A tie keeps one pass per face, the path every GL has.
-    chosen_ = median(samples_[1]) < median(samples_[0]) ? CaptureMethod::Layered : CaptureMethod::Faces;
+    chosen_ = percentile(samples_[1], 0.5) < percentile(samples_[0], 0.5) ? CaptureMethod::Layered : CaptureMethod::Faces;
 }
 
 std::optional<std::array<double, 2>> CaptureMethodChooser::measuredMsPerFace() const {
     if (samples_[0].size() < kSamples || samples_[1].size() < kSamples) return std::nullopt;
-    return std::array<double, 2>{median(samples_[0]), median(samples_[1])};
+    return std::array<double, 2>{percentile(samples_[0], 0.5), percentile(samples_[1], 0.5)};
 }
 
 } // namespace dimple

@@ -78,13 +78,10 @@ void CubeCapture::draw(glm::vec3 center, float mirrorRadius, int faceMask, Captu
     std::array<View, 6> drawn;
     std::array<int, 6> drawnFace{};
     std::size_t count = 0;
-    CubeFacesBlock block{};
     for (int face = 0; face < 6; ++face) {
-        const View view = faceView(center, mirrorRadius, face, size_);
-        block.viewProj[face] = view.viewProj;
         if (!(faceMask & (1 << face))) continue;
+        const View view = faceView(center, mirrorRadius, face, size_);
         views.write(view.uniformSlot, viewBlock(view));
-        block.faces[count / 4][int(count % 4)] = face;
         drawnFace[count] = face;
         drawn[count++] = view;
         // Faces are cleared one by one either way: a layered clear would
@@ -98,6 +95,12 @@ void CubeCapture::draw(glm::vec3 center, float mirrorRadius, int faceMask, Captu
     stats.captureFaces += int(count);
     const std::span<const View> faces(drawn.data(), count);
     if (method == CaptureMethod::Layered) {
+        // The shader reads only the drawn faces' matrices.
+        CubeFacesBlock block{};
+        for (std::size_t i = 0; i < count; ++i) {
+            block.viewProj[drawnFace[i]] = drawn[i].viewProj;
+            block.faces[i / 4][int(i % 4)] = drawnFace[i];
+        }
         block.count.x = int(count);
         glNamedBufferSubData(faceBlock_.id(), 0, sizeof(block), &block);
         glBindBufferBase(GL_UNIFORM_BUFFER, UBO_CUBE_FACES, faceBlock_.id());

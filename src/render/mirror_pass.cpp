@@ -21,13 +21,11 @@ MirrorPass::MirrorPass()
     glNamedBufferStorage(uniforms_.id(), sizeof(MirrorBlock), nullptr, GL_DYNAMIC_STORAGE_BIT);
 }
 
-bool MirrorPass::draw(const View& view, const gl::UniformSlots<ViewBlock>& views, const MirrorParams& mirror,
-                      ReflectionMode mode, MirrorView mirrorView, GLuint environment, GLuint distances,
-                      GLuint normalMap, FrameStats& stats) {
+bool MirrorPass::draw(const View& view, const gl::UniformSlots<ViewBlock>& views, const MirrorBlock& block,
+                      GLuint environment, GLuint distances, GLuint normalMap, FrameStats& stats) {
     // From inside, no ray meets the sphere's outside, and its outline quad
     // does not exist.
-    if (glm::distance(view.eye, mirror.captureCenter) <= mirror.radius * (1.0f + 1e-4f)) return false;
-    const MirrorBlock block = mirrorBlock(mirror, mode, mirrorView);
+    if (glm::distance(view.eye, glm::vec3(block.centerRadius)) <= block.centerRadius.w * (1.0f + 1e-4f)) return false;
     glNamedBufferSubData(uniforms_.id(), 0, sizeof(block), &block);
     views.bind(UBO_VIEW, view.uniformSlot);
     glBindBufferBase(GL_UNIFORM_BUFFER, UBO_MIRROR, uniforms_.id());

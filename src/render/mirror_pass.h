@@ -22,11 +22,8 @@ public:
     MirrorPass();
 
     // False, drawing nothing, with the eye inside the sphere.
-    bool draw(const View& view, const gl::UniformSlots<ViewBlock>& views, const MirrorParams& mirror,
-              ReflectionMode mode, MirrorView mirrorView, GLuint environment, GLuint distances, GLuint normalMap,
-              FrameStats& stats);
-
-    GLuint mirrorUniforms() const { return uniforms_.id(); }
+    bool draw(const View& view, const gl::UniformSlots<ViewBlock>& views, const MirrorBlock& block,
+              GLuint environment, GLuint distances, GLuint normalMap, FrameStats& stats);
 
 private:
     gl::VertexArray emptyVao_;

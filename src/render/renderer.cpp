@@ -111,8 +111,8 @@ double& passTime(PassTimes& times, int pass) {
 } // namespace
 
 template <typename F>
-void Renderer::timed(Pass pass, F&& draw) {
-    const bool fence = timing_ == Timing::Finish;
+double Renderer::timed(Pass pass, F&& draw, bool alwaysFence) {
+    const bool fence = timing_ == Timing::Finish || alwaysFence;
     const bool query = timing_ == Timing::Queries;
     if (fence) glFinish();
     const auto start = std::chrono::steady_clock::now();
@@ -120,10 +120,11 @@ void Renderer::timed(Pass pass, F&& draw) {
     draw();
     if (query) glEndQuery(GL_TIME_ELAPSED);
     queried_[pass] = query;
-    if (!fence) return;
+    if (!fence) return 0.0;
     glFinish();
-    const auto elapsed = std::chrono::steady_clock::now() - start;
-    passTime(stats_.ms, pass) = std::chrono::duration<double, std::milli>(elapsed).count();
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    if (timing_ == Timing::Finish) passTime(stats_.ms, pass) = ms;
+    return ms;
 }
 
 // After the frame: waits for the GPU, once, rather than after each pass.
@@ -155,18 +156,13 @@ void Renderer::render(const FrameContext& frame, const RenderTarget& target) {
         const int stale = tracker_.staleFaces(setup, scene_.tracked());
         if (stale != 0) {
             const CaptureMethod method = captureMethod_.next();
+            // Fenced while the choice is open, whatever the timing mode: a few frames at the start.
             const bool measure = captureMethod_.measuring();
-            if (measure) glFinish();
-            const auto start = std::chrono::steady_clock::now();
-            timed(kCapture, [&] {
-                capture_->draw(mirror.captureCenter, mirror.radius, stale, method, scene_, views_, stats_);
-            });
-            if (measure) {
-                // Fenced, whatever the timing mode: a few frames at the start.
-                glFinish();
-                const std::chrono::duration<double, std::milli> ms = std::chrono::steady_clock::now() - start;
-                captureMethod_.record(method, ms.count() / stats_.captureFaces);
-            }
+            const double ms = timed(
+                kCapture,
+                [&] { capture_->draw(mirror.captureCenter, mirror.radius, stale, method, scene_, views_, stats_); },
+                measure);
+            if (measure) captureMethod_.record(method, ms / stats_.captureFaces);
             stats_.captureMethod = method;
             ++environmentRevision_;
         }
@@ -191,9 +187,8 @@ void Renderer::render(const FrameContext& frame, const RenderTarget& target) {
                                       frame.size, environmentRevision_, normalMap_.revision()};
             stats_.mirrorReused = mirrorReuse_.restore(inputs, mainColor_.id(), mainDepth_.id());
             if (stats_.mirrorReused) return;
-            const bool drawn =
-                mirror_.draw(camera, views_, mirror, frame.reflections, frame.mirrorView, capture_->texture(),
-                             capture_->distanceTexture(), normalMap_.texture(), stats_);
+            const bool drawn = mirror_.draw(camera, views_, inputs.mirror, capture_->texture(),
+                                            capture_->distanceTexture(), normalMap_.texture(), stats_);
             const PixelRect rect =
                 drawn ? pixelBounds(camera.viewProj, {mirror.captureCenter, mirror.radius}, frame.size) : PixelRect{};
             mirrorReuse_.keep(inputs, rect, mainColor_.id(), mainDepth_.id());

@@ -66,8 +66,9 @@ private:
     void chooseCubeSize(const FrameContext& frame);
     void replaceCapture(int size);
     enum Pass { kCapture, kMain, kMirror, kPresent, kPasses };
+    // Milliseconds between fences, when fenced (Timing::Finish, or alwaysFence).
     template <typename F>
-    void timed(Pass pass, F&& draw);
+    double timed(Pass pass, F&& draw, bool alwaysFence = false);
     void readQueries();
 
     Mesh mirrorMesh_;

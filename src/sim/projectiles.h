@@ -102,11 +102,6 @@ class Projectiles {
     std::vector<glm::vec3> centres_; // scene objects at the end of the current step
 };
 
-// The crater an impact makes. Size follows the cube root of the impact
-// speed, relative to the crater `radius`/`depth` a head-on hit at
-// `referenceSpeed` makes, clamped to [kMinScale, kMaxScale]; a grazing hit
-// at incidence angle theta (from the normal) stretches it by 1 / cos(theta)
-// along its track (at most kMaxStretch) and is shallower by sqrt(cos(theta)).
 // A volley: one shot from `muzzle` toward each of `targets` (world points),
 // all fired at timeS, as --shoot-at fires them in the window and in
 // `dimple render`. A target at the muzzle gives no direction; check first.
@@ -114,6 +109,11 @@ void fireVolley(Projectiles& projectiles, glm::vec3 muzzle, std::span<const glm:
 // The first of `targets` that lies at the muzzle, if any.
 std::optional<glm::vec3> targetAtMuzzle(glm::vec3 muzzle, std::span<const glm::vec3> targets);
 
+// The crater an impact makes. Size follows the cube root of the impact
+// speed, relative to the crater `radius`/`depth` a head-on hit at
+// `referenceSpeed` makes, clamped to [kMinScale, kMaxScale]; a grazing hit
+// at incidence angle theta (from the normal) stretches it by 1 / cos(theta)
+// along its track (at most kMaxStretch) and is shallower by sqrt(cos(theta)).
 struct CraterLaw {
     float referenceSpeed = 20.0f; // m/s
     float radius = 0.15f;         // metres
