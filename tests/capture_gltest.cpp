@@ -13,11 +13,6 @@ namespace {
 
 class IncrementalCapture : public GlTest {};
 
-RgbImage freshFrame(const Scene& scene, const FrameRequest& request) {
-    render::Renderer fresh({request.cubeSize}, flatNormalMap(64, 32));
-    return renderFrame(fresh, scene, request);
-}
-
 TEST_F(IncrementalCapture, MovingSceneMatchesAFreshCaptureEveryFrame) {
     const Scene scene = demoScene();
     render::Renderer tracking({256}, flatNormalMap(64, 32));
@@ -31,7 +26,7 @@ TEST_F(IncrementalCapture, MovingSceneMatchesAFreshCaptureEveryFrame) {
         }
         // Both renderers run the same passes on the same data: any byte
         // that differs is a face that was not re-rendered but should have been.
-        EXPECT_EQ(differingBytes(incremental, freshFrame(scene, request)), 0u) << "frame " << frame;
+        EXPECT_EQ(differingBytes(incremental, renderFrame(scene, request)), 0u) << "frame " << frame;
     }
 }
 
@@ -58,7 +53,7 @@ TEST_F(IncrementalCapture, MovingTheMirrorRecapturesEveryFace) {
     scene.ball.center.x += 0.2f;
     const RgbImage moved = renderFrame(tracking, scene, request);
     EXPECT_EQ(tracking.lastStats().captureFaces, 6);
-    EXPECT_EQ(differingBytes(moved, freshFrame(scene, request)), 0u);
+    EXPECT_EQ(differingBytes(moved, renderFrame(scene, request)), 0u);
 }
 
 // Every texel of a cube, as stored: half floats, bit for bit.

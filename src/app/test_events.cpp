@@ -32,7 +32,7 @@ bool parseInt(std::string_view text, int& out) {
 
 // What happens, without the frame.
 Result<ScriptedEvent> parseWhat(std::string_view what, const auto& bad) {
-    ScriptedEvent event{.frame = 0};
+    ScriptedEvent event;
     if (what.starts_with("drop=")) {
         event.kind = ScriptedEvent::Kind::Drop;
         event.droppedPath = std::string(what.substr(5));
@@ -48,8 +48,8 @@ Result<ScriptedEvent> parseWhat(std::string_view what, const auto& bad) {
             return bad("resize= needs WxH, both from 1");
         return event;
     }
-    if (what == "minimise") return ScriptedEvent{.frame = 0, .kind = ScriptedEvent::Kind::Minimise};
-    if (what == "unfocus") return ScriptedEvent{.frame = 0, .kind = ScriptedEvent::Kind::Unfocus};
+    if (what == "minimise") return ScriptedEvent{.kind = ScriptedEvent::Kind::Minimise};
+    if (what == "unfocus") return ScriptedEvent{.kind = ScriptedEvent::Kind::Unfocus};
     for (;;) {
         if (what.starts_with("Ctrl+") && what.size() > 5) {
             event.mods |= GLFW_MOD_CONTROL, what.remove_prefix(5);

@@ -207,10 +207,16 @@ Result<Command> parseCommandLine(const std::vector<std::string>& args) {
     benchCmd->add_option_function<std::string>(
         "--capture",
         [&bench](const std::string& s) {
-            if (s == "auto") bench.capture.reset();
-            else if (s == "faces") bench.capture = CaptureMethod::Faces;
-            else if (s == "layered") bench.capture = CaptureMethod::Layered;
-            else throw CLI::ValidationError("--capture", fmt::format("'{}' is not faces, layered or auto", s));
+            if (s == "auto") {
+                bench.capture.reset();
+                return;
+            }
+            for (CaptureMethod m : {CaptureMethod::Faces, CaptureMethod::Layered})
+                if (s == captureMethodName(m)) {
+                    bench.capture = m;
+                    return;
+                }
+            throw CLI::ValidationError("--capture", fmt::format("'{}' is not faces, layered or auto", s));
         },
         "faces (a pass per cube face), layered (one pass, gl_Layer) or auto (default: the faster, timed)");
     addBoundedFloat(*benchCmd, "--orbit", bench.orbitDegPerS, {-36000.0f, 36000.0f, true},

@@ -53,12 +53,12 @@ std::vector<std::uint8_t> erode(const std::vector<std::uint8_t>& mask, int width
 // 1 where mask == 0, 0 elsewhere.
 std::vector<std::uint8_t> invert(const std::vector<std::uint8_t>& mask);
 
-// Writes a PNG when the path ends in ".png", a binary PPM otherwise, for
-// looking at a failed test. Returns false (and says why on stderr) on failure.
 // Bytes that differ between two frames that should be the same: every byte,
 // when their sizes differ.
 std::size_t differingBytes(const RgbImage& a, const RgbImage& b);
 
+// Writes a PNG when the path ends in ".png", a binary PPM otherwise, for
+// looking at a failed test. Returns false (and says why on stderr) on failure.
 bool writeDebugImage(const std::string& path, const RgbImage& image);
 
 } // namespace dimple::test
