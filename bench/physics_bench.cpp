@@ -71,11 +71,9 @@ void runSecond(benchmark::State& state, const std::vector<Shot>& shots, float gr
     std::size_t hits = 0;
     for (auto _ : state) {
         Projectiles sim(settings);
-        for (const Shot& shot : shots)
-            sim.fire(shot, 0.0);
+        for (const Shot& shot : shots) sim.fire(shot, 0.0);
         impacts.clear();
-        for (int step = 1; step <= 240; ++step)
-            sim.advanceTo(step * kProjectileStepS, scene, mirror, impacts);
+        for (int step = 1; step <= 240; ++step) sim.advanceTo(step * kProjectileStepS, scene, mirror, impacts);
         hits += impacts.size();
         benchmark::DoNotOptimize(impacts.data());
     }
@@ -86,14 +84,10 @@ void runSecond(benchmark::State& state, const std::vector<Shot>& shots, float gr
                                                       benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
-void BM_StepThousandMostlyMissing(benchmark::State& state) {
-    runSecond(state, missingShots(demoScene()), 0.0f);
-}
+void BM_StepThousandMostlyMissing(benchmark::State& state) { runSecond(state, missingShots(demoScene()), 0.0f); }
 BENCHMARK(BM_StepThousandMostlyMissing)->Unit(benchmark::kMillisecond);
 
-void BM_StepThousandConverging(benchmark::State& state) {
-    runSecond(state, convergingShots(demoScene()), 0.0f);
-}
+void BM_StepThousandConverging(benchmark::State& state) { runSecond(state, convergingShots(demoScene()), 0.0f); }
 BENCHMARK(BM_StepThousandConverging)->Unit(benchmark::kMillisecond);
 
 } // namespace

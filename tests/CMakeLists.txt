@@ -29,3 +29,14 @@ if(CLI_TESTS)
   add_dependencies(dimple_clitests dimple)
   gtest_discover_tests(dimple_clitests DISCOVERY_TIMEOUT 60)
 endif()
+
+# The committed .clang-format is applied: a source that drifts from it fails
+# here, at the line that drifted, not in a later reformatting commit.
+find_program(CLANG_FORMAT NAMES clang-format-14 clang-format REQUIRED)
+file(GLOB_RECURSE FORMATTED_SOURCES CONFIGURE_DEPENDS
+  ${PROJECT_SOURCE_DIR}/src/*.cpp ${PROJECT_SOURCE_DIR}/src/*.h
+  ${PROJECT_SOURCE_DIR}/tests/*.cpp ${PROJECT_SOURCE_DIR}/tests/*.h
+  ${PROJECT_SOURCE_DIR}/bench/*.cpp ${PROJECT_SOURCE_DIR}/bench/*.h
+  ${PROJECT_SOURCE_DIR}/fuzz/*.cpp ${PROJECT_SOURCE_DIR}/fuzz/*.h ${PROJECT_SOURCE_DIR}/shaders/*.h)
+add_test(NAME Format.SourcesFollowClangFormat
+  COMMAND ${CLANG_FORMAT} --dry-run --Werror ${FORMATTED_SOURCES})

@@ -22,8 +22,7 @@ const std::vector<std::uint8_t> kOld = {'o', 'l', 'd', '\n'};
 
 std::vector<std::uint8_t> manyBytes(std::size_t n) {
     std::vector<std::uint8_t> bytes(n);
-    for (std::size_t i = 0; i < n; ++i)
-        bytes[i] = static_cast<std::uint8_t>(i * 7);
+    for (std::size_t i = 0; i < n; ++i) bytes[i] = static_cast<std::uint8_t>(i * 7);
     return bytes;
 }
 

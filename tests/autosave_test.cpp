@@ -17,7 +17,7 @@ using app::Autosave;
 using namespace std::chrono_literals;
 
 class AutosaveTest : public ::testing::Test {
-  protected:
+protected:
     Autosave::Download download() {
         return [this] {
             ++downloads;

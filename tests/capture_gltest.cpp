@@ -59,8 +59,7 @@ TEST_F(IncrementalCapture, MovingTheMirrorRecapturesEveryFace) {
 // Every texel of a cube, as stored: half floats, bit for bit.
 std::vector<std::uint16_t> cubeTexels(GLuint texture, GLenum format, int channels, int size) {
     std::vector<std::uint16_t> texels(std::size_t(size) * std::size_t(size) * 6 * std::size_t(channels));
-    glGetTextureImage(texture, 0, format, GL_HALF_FLOAT, GLsizei(texels.size() * sizeof(std::uint16_t)),
-                      texels.data());
+    glGetTextureImage(texture, 0, format, GL_HALF_FLOAT, GLsizei(texels.size() * sizeof(std::uint16_t)), texels.data());
     return texels;
 }
 

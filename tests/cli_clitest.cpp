@@ -14,9 +14,7 @@
 namespace dimple::test {
 namespace {
 
-void writeText(const std::string& path, const std::string& text) {
-    std::ofstream(path, std::ios::binary) << text;
-}
+void writeText(const std::string& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
 
 // Placeholders in a case's arguments: {OUT} is a file in an empty output
 // directory, {OUTDIR} that directory, {SCENE} a scene file holding the case's
@@ -67,9 +65,7 @@ const BadInputCase kBadInputCases[] = {
 };
 
 // Names the case in test listings instead of dumping its bytes.
-void PrintTo(const BadInputCase& c, std::ostream* os) {
-    *os << c.name;
-}
+void PrintTo(const BadInputCase& c, std::ostream* os) { *os << c.name; }
 
 std::string expand(std::string arg, const TempDir& in, const TempDir& out) {
     const std::pair<const char*, std::string> names[] = {{"{OUTDIR}", out.path()},
@@ -89,8 +85,7 @@ TEST_P(BadInput, FailsWithOneLineAndStatusTwoWritingNothing) {
     const TempDir in, out;
     writeText(in.file("scene.json"), c.sceneText);
     std::vector<std::string> args;
-    for (const std::string& a : c.args)
-        args.push_back(expand(a, in, out));
+    for (const std::string& a : c.args) args.push_back(expand(a, in, out));
 
     // Run inside the output directory too, so a stray default-named file would show.
     const ProcessResult r = runDimple(args, out.path());
@@ -155,9 +150,7 @@ struct SizeCase {
     int width, height;
 };
 
-void PrintTo(const SizeCase& c, std::ostream* os) {
-    *os << c.name;
-}
+void PrintTo(const SizeCase& c, std::ostream* os) { *os << c.name; }
 
 class RenderSize : public ::testing::TestWithParam<SizeCase> {};
 
@@ -196,8 +189,7 @@ TEST_P(StraightDown, CameraSeesTheBallFromAbove) {
     // garbage. 6 levels: the gradient changes a little across the pixel's cone.
     const glm::u8vec3 centre = image.at(32, 32);
     const glm::ivec3 skyTop(89, 140, 230);
-    for (int c = 0; c < 3; ++c)
-        EXPECT_NEAR(int(centre[c]), skyTop[c], 6) << "channel " << c;
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(int(centre[c]), skyTop[c], 6) << "channel " << c;
     // Below the ball in the picture lies the checkered floor, grey under a
     // white light (its two colours differ by at most 0.03 between channels).
     const glm::u8vec3 floor = image.at(32, 60);

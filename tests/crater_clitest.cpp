@@ -11,15 +11,14 @@ namespace dimple::test {
 namespace {
 
 class CraterCommand : public ::testing::Test {
-  protected:
+protected:
     TempDir dir;
 };
 
 // How many bytes of two same-sized pictures differ by more than `slack`.
 int differing(const RgbImage& a, const RgbImage& b, int slack) {
     int n = 0;
-    for (std::size_t i = 0; i < a.rgb.size(); ++i)
-        n += std::abs(int(a.rgb[i]) - int(b.rgb[i])) > slack;
+    for (std::size_t i = 0; i < a.rgb.size(); ++i) n += std::abs(int(a.rgb[i]) - int(b.rgb[i])) > slack;
     return n;
 }
 
@@ -75,9 +74,12 @@ TEST_F(CraterCommand, WindowPressesTheSameCratersBeforeItsFirstFrame) {
     const std::string shot = dir.file("shot.png"), still = dir.file("still.png");
     const std::vector<std::string> crater = {"--crater", "0,0,1", "--crater-radius", "0.4", "--size", "320x200"};
     // Settings from the developer's own ~/.config would change what shows.
-    std::vector<std::string> argv = {"env",     "XDG_CONFIG_HOME=" + dir.file("config"),
-                                     "xvfb-run", "-a", "-s", "-screen 0 1280x800x24", DIMPLE_BIN, "--frames", "2",
-                                     "--screenshot", shot};
+    std::vector<std::string> argv = {"env",      "XDG_CONFIG_HOME=" + dir.file("config"),
+                                     "xvfb-run", "-a",
+                                     "-s",       "-screen 0 1280x800x24",
+                                     DIMPLE_BIN, "--frames",
+                                     "2",        "--screenshot",
+                                     shot};
     argv.insert(argv.end(), crater.begin(), crater.end());
     const ProcessResult window = runProcess(argv, {dir.path(), kDisplayVariables});
     ASSERT_EQ(window.status, 0) << window.err;
@@ -97,16 +99,13 @@ struct BadCraterCase {
     std::vector<std::string> args;
     const char* errorMentions;
 };
-void PrintTo(const BadCraterCase& c, std::ostream* os) {
-    *os << c.name;
-}
+void PrintTo(const BadCraterCase& c, std::ostream* os) { *os << c.name; }
 
 class BadCrater : public CraterCommand, public ::testing::WithParamInterface<BadCraterCase> {};
 
 TEST_P(BadCrater, IsOneLineAndWritesNothing) {
     std::vector<std::string> args = {"render", "--out", dir.file("out.png")};
-    for (const std::string& a : GetParam().args)
-        args.push_back(a == "{OUTDIR}" ? dir.path() : a);
+    for (const std::string& a : GetParam().args) args.push_back(a == "{OUTDIR}" ? dir.path() : a);
     for (std::string& a : args)
         if (a.starts_with("{OUTDIR}")) a = dir.path() + a.substr(8);
     const ProcessResult r = runDimple(args);

@@ -133,14 +133,12 @@ TEST_F(SurfaceEditsTest, BandedDownloadReadsTheWholeMap) {
 TEST_F(SurfaceEditsTest, HistoryIsBoundedInStepsAndBytes) {
     Bench bench;
     render::SurfaceEdits bySteps(bench.renderer.normalMap(), bench.renderer.mirrorBvh(), {3, std::size_t(1) << 30});
-    for (int i = 0; i < 6; ++i)
-        bySteps.press(bench.toward(kPlaces[i % 4]));
+    for (int i = 0; i < 6; ++i) bySteps.press(bench.toward(kPlaces[i % 4]));
     EXPECT_EQ(bySteps.undoSteps(), 3u);
 
     // A whole-map reset of 256x128 half-float RGBA is 256 KiB: over this budget.
     render::SurfaceEdits byBytes(bench.renderer.normalMap(), bench.renderer.mirrorBvh(), {100, 200 << 10});
-    for (int i = 0; i < 40; ++i)
-        byBytes.press(bench.toward(kPlaces[i % 4]));
+    for (int i = 0; i < 40; ++i) byBytes.press(bench.toward(kPlaces[i % 4]));
     EXPECT_LT(byBytes.undoSteps(), 40u);
     EXPECT_GT(byBytes.undoSteps(), 0u);
     byBytes.reset();
@@ -151,8 +149,7 @@ TEST_F(SurfaceEditsTest, SavedMapLoadsAndRendersTheSameBall) {
     TempDir dir;
     Bench bench;
     render::SurfaceEdits edits(bench.renderer.normalMap(), bench.renderer.mirrorBvh());
-    for (glm::vec3 place : kPlaces)
-        edits.press(bench.toward(place));
+    for (glm::vec3 place : kPlaces) edits.press(bench.toward(place));
     const std::string path = dir.file("dented.png");
     ASSERT_TRUE(edits.save(path));
 

@@ -23,9 +23,7 @@ Crater craterFacing(glm::vec3 direction, float radius = 0.15f) {
     return {n, n, radius, 0.04f, glm::normalize(glm::cross(n, glm::vec3(0.3f, 0.5f, 0.7f))), 1.0f};
 }
 
-float cross2(glm::vec2 a, glm::vec2 b) {
-    return a.x * b.y - a.y * b.x;
-}
+float cross2(glm::vec2 a, glm::vec2 b) { return a.x * b.y - a.y * b.x; }
 
 bool inside(glm::vec2 q, const glm::vec2 (&t)[3]) {
     const float s = cross2(t[1] - t[0], t[2] - t[0]) > 0.0f ? 1.0f : -1.0f;
@@ -127,8 +125,7 @@ TEST(CraterFootprint, GrowsWithTheMapOnlyAsTheCraterDoes) {
     const Crater crater = craterFacing({0.5f, 0.3f, 0.8f});
     const auto texels = [&](glm::ivec2 size) {
         long long total = 0;
-        for (const TexelRect& r : craterFootprint(sphere(), sphereBvh(), crater, size).rects)
-            total += r.texels();
+        for (const TexelRect& r : craterFootprint(sphere(), sphereBvh(), crater, size).rects) total += r.texels();
         return double(total);
     };
     // Sixteen times the texels: the rectangles grow sixteen-fold too (the

@@ -17,9 +17,7 @@ namespace {
 constexpr float kRadius = 0.3f;
 constexpr float kDepth = 0.05f;
 
-double height(double d) {
-    return craterHeight(float(d), kRadius, kDepth);
-}
+double height(double d) { return craterHeight(float(d), kRadius, kDepth); }
 
 TEST(CraterProfile, IsAsDeepAsAskedAtTheCentreAndFlatBeyondTheRadius) {
     EXPECT_FLOAT_EQ(craterHeight(0.0f, kRadius, kDepth), -kDepth);

@@ -7,8 +7,8 @@
 #include "render/crater_stamp.h"
 #include "sim/crater_profile.h"
 #include "sim/picking.h"
-#include "support/sphere_map.h"
 #include "support/named_direction.h"
+#include "support/sphere_map.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -32,8 +32,7 @@ NormalMapImage press(const NormalMapImage& start, const std::vector<glm::vec3>& 
                      float depth = 0.05f) {
     render::Renderer renderer({64}, start);
     render::CraterStamp stamp(renderer.mirrorBvh());
-    for (glm::vec3 d : directions)
-        stamp.press(renderer.normalMap(), craterToward(renderer, d, radius, depth));
+    for (glm::vec3 d : directions) stamp.press(renderer.normalMap(), craterToward(renderer, d, radius, depth));
     return renderer.normalMap().download();
 }
 

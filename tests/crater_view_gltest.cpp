@@ -73,8 +73,7 @@ std::vector<float> radialProfile(const RgbImage& image) {
             sum[ring] += l.radial, count[ring] += 1.0f;
         }
     }
-    for (std::size_t i = 0; i < sum.size(); ++i)
-        sum[i] /= std::max(count[i], 1.0f);
+    for (std::size_t i = 0; i < sum.size(); ++i) sum[i] /= std::max(count[i], 1.0f);
     return sum;
 }
 
@@ -90,8 +89,7 @@ TEST_P(CraterHeadOn, LooksLikeTheSameCraterOnTheEquator) {
     // The crater shows: its lean differs from the plain ball's by far more
     // than the tolerances below.
     float visible = 0.0f;
-    for (std::size_t i = 0; i < profile.size(); ++i)
-        visible = std::max(visible, std::abs(reference[i] - plain[i]));
+    for (std::size_t i = 0; i < profile.size(); ++i) visible = std::max(visible, std::abs(reference[i] - plain[i]));
     EXPECT_GT(visible, 0.25f);
 
     // Ring by ring the same bowl and rim. Ring means average away the 8-bit
@@ -114,7 +112,8 @@ TEST_P(CraterHeadOn, LooksLikeTheSameCraterOnTheEquator) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Places, CraterHeadOn,
-                         ::testing::Values(NamedDirection{"equator_front", {0, 0, 1}}, NamedDirection{"north_pole", {0, 1, 0}},
+                         ::testing::Values(NamedDirection{"equator_front", {0, 0, 1}},
+                                           NamedDirection{"north_pole", {0, 1, 0}},
                                            NamedDirection{"south_pole", {0, -1, 0}}, NamedDirection{"seam", {0, 0, -1}},
                                            NamedDirection{"seam_near_the_north_pole", {0, 0.8f, -0.6f}},
                                            NamedDirection{"beside_the_south_pole", {0.15f, -1, 0.1f}}),
@@ -167,22 +166,15 @@ int nonRedPixels(float tint, bool crater) {
     const RgbImage image = renderFrame(renderer, scene, request);
     int count = 0;
     for (int y = 0; y < kSize; ++y)
-        for (int x = 0; x < kSize; ++x)
-            count += image.at(x, y) != glm::u8vec3(255, 0, 0);
+        for (int x = 0; x < kSize; ++x) count += image.at(x, y) != glm::u8vec3(255, 0, 0);
     return count;
 }
 
-TEST_F(MirrorShading, FlatMapIsNeverGreyed) {
-    EXPECT_EQ(nonRedPixels(1.0f, false), 0);
-}
+TEST_F(MirrorShading, FlatMapIsNeverGreyed) { EXPECT_EQ(nonRedPixels(1.0f, false), 0); }
 
-TEST_F(MirrorShading, CraterIsGreyedByDefault) {
-    EXPECT_GT(nonRedPixels(1.0f, true), 500);
-}
+TEST_F(MirrorShading, CraterIsGreyedByDefault) { EXPECT_GT(nonRedPixels(1.0f, true), 500); }
 
-TEST_F(MirrorShading, TintZeroTurnsTheGreyOff) {
-    EXPECT_EQ(nonRedPixels(0.0f, true), 0);
-}
+TEST_F(MirrorShading, TintZeroTurnsTheGreyOff) { EXPECT_EQ(nonRedPixels(0.0f, true), 0); }
 
 } // namespace
 } // namespace dimple::test

@@ -17,7 +17,7 @@ namespace dimple::test {
 namespace {
 
 class Gui : public ::testing::Test {
-  protected:
+protected:
     void SetUp() override {
         if (!onPath("xvfb-run")) GTEST_SKIP() << "xvfb-run is not installed (scripts/deps.txt lists xvfb)";
     }
@@ -57,19 +57,14 @@ class Gui : public ::testing::Test {
 double darkShare(const RgbImage& image, int x0, int y0, int x1, int y1) {
     int dark = 0;
     for (int y = y0; y < y1; ++y)
-        for (int x = x0; x < x1; ++x)
-            dark += glm::all(glm::lessThan(glm::ivec3(image.at(x, y)), glm::ivec3(70)));
+        for (int x = x0; x < x1; ++x) dark += glm::all(glm::lessThan(glm::ivec3(image.at(x, y)), glm::ivec3(70)));
     return double(dark) / double((x1 - x0) * (y1 - y0));
 }
 
 // The panel opens at the top left; the help is centred. Both boxes are sky
 // in the default view.
-double panelShare(const RgbImage& image) {
-    return darkShare(image, 20, 30, 300, 100);
-}
-double helpShare(const RgbImage& image) {
-    return darkShare(image, 360, 30, 560, 100);
-}
+double panelShare(const RgbImage& image) { return darkShare(image, 20, 30, 300, 100); }
+double helpShare(const RgbImage& image) { return darkShare(image, 360, 30, 560, 100); }
 
 TEST_F(Gui, TabShowsThePanelAndF1TheHelp) {
     const std::vector<std::string> size = {"--size", "640x360"};
@@ -229,9 +224,8 @@ TEST_F(Gui, AnAutosaveThatCannotBeReadIsLeftAloneAndTheQuitSaysTheDentsAreLost) 
 
 TEST_F(Gui, DroppingAMapKeepsTheDentsOfTheOneItReplaces) {
     const std::string other = dir.file("other.png");
-    ASSERT_EQ(runDimple({"render", "--out", dir.file("still.png"), "--size", "64x64", "--save-normal-map", other})
-                  .status,
-              0);
+    ASSERT_EQ(
+        runDimple({"render", "--out", dir.file("still.png"), "--size", "64x64", "--save-normal-map", other}).status, 0);
     const ProcessResult r = run({"--size", "320x200"}, "Space@2,drop=" + other + "@3");
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_NE(r.out.find("unsaved edits kept in normal_map.autosave.png"), std::string::npos) << r.out;

@@ -102,8 +102,7 @@ glm::vec3 perpendicular(glm::vec3 d) {
     return glm::normalize(glm::cross(d, helper));
 }
 
-template <int N>
-bool isFinite(glm::vec<N, float> v) {
+template <int N> bool isFinite(glm::vec<N, float> v) {
     return glm::all(glm::lessThan(glm::abs(v), glm::vec<N, float>(INFINITY))); // false for NaN too
 }
 bool isFinite(const MeshHit& h) {
@@ -202,7 +201,8 @@ TEST(MeshBvhSphere, ObjectSpaceRayGivesWorldT) {
     const glm::mat4 model = glm::scale(glm::translate(glm::mat4(1.0f), {1, 2, 3}), glm::vec3(2.0f));
     const glm::mat4 toObject = glm::inverse(model);
     const Ray world{{1, 2, 10}, {0, 0, -1}};
-    const Ray object{glm::vec3(toObject * glm::vec4(world.origin, 1)), glm::vec3(toObject * glm::vec4(world.direction, 0))};
+    const Ray object{glm::vec3(toObject * glm::vec4(world.origin, 1)),
+                     glm::vec3(toObject * glm::vec4(world.direction, 0))};
     const auto hit = bvh.firstHit(object);
     ASSERT_TRUE(hit);
     EXPECT_NEAR(hit->t, 7.0f - 2.0f * glm::length(hit->position), 1e-5f) << "t is the world distance";

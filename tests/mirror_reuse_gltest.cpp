@@ -78,12 +78,17 @@ INSTANTIATE_TEST_SUITE_P(
         Change{"BallDims", [](Scene& s, FrameRequest&) { s.ball.reflectance *= 0.5f; }},
         // Above and behind the camera: only the mirror sees it.
         Change{"ObjectOnlyTheMirrorSeesAppears",
-               [](Scene& s, FrameRequest&) { s.objects.push_back(unlitBox({0, 4.5f, 8}, glm::vec3(1.5f), {1, 0, 0})); }},
+               [](Scene& s, FrameRequest&) {
+                   s.objects.push_back(unlitBox({0, 4.5f, 8}, glm::vec3(1.5f), {1, 0, 0}));
+               }},
         Change{"CentreReflections", [](Scene&, FrameRequest& r) { r.reflections = ReflectionMode::Centre; }},
         Change{"NormalsView", [](Scene&, FrameRequest& r) { r.view = render::MirrorView::Normals; }},
         Change{"LargerCube", [](Scene&, FrameRequest& r) { r.cubeSize = 128; }},
         // The same aspect, so the view block is the same: only the size tells.
-        Change{"LargerFrame", [](Scene&, FrameRequest& r) { r.size = {320, 180}; }}),
+        Change{"LargerFrame",
+               [](Scene&, FrameRequest& r) {
+                   r.size = {320, 180};
+               }}),
     [](const ::testing::TestParamInfo<Change>& info) { return std::string(info.param.name); });
 
 // The normal map changes without the frame's inputs changing: the map's

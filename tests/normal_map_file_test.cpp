@@ -54,12 +54,18 @@ std::string loadError(const std::string& path, int maxTextureSize = kMaxTexture)
 
 void savePng(const std::string& path, int width, int height, int channels, std::vector<std::uint16_t> pixels,
              int bitDepth = 16) {
-    ASSERT_TRUE(writePngAtomic(path, Image16{.width = width, .height = height, .channels = channels, .pixels = std::move(pixels), .sourceBitDepth = 16}, bitDepth).ok());
+    ASSERT_TRUE(writePngAtomic(path,
+                               Image16{.width = width,
+                                       .height = height,
+                                       .channels = channels,
+                                       .pixels = std::move(pixels),
+                                       .sourceBitDepth = 16},
+                               bitDepth)
+                    .ok());
 }
 
 void expectNear(glm::vec4 actual, glm::vec4 expected, float tolerance) {
-    for (int c = 0; c < 4; ++c)
-        EXPECT_NEAR(actual[c], expected[c], tolerance) << "component " << c;
+    for (int c = 0; c < 4; ++c) EXPECT_NEAR(actual[c], expected[c], tolerance) << "component " << c;
 }
 
 TEST(NormalMap, FlatMapPointsUpWithZeroHeight) {
@@ -67,8 +73,7 @@ TEST(NormalMap, FlatMapPointsUpWithZeroHeight) {
     EXPECT_EQ(map.width, 8);
     EXPECT_EQ(map.height, 4);
     ASSERT_EQ(map.texels.size(), 32u);
-    for (const glm::vec4& t : map.texels)
-        EXPECT_EQ(t, glm::vec4(0, 0, 1, 0));
+    for (const glm::vec4& t : map.texels) EXPECT_EQ(t, glm::vec4(0, 0, 1, 0));
 }
 
 TEST(NormalMap, FlatMapSavesAsTheExpectedSamples) {
@@ -85,8 +90,7 @@ TEST(NormalMap, FlatMapSavesAsTheExpectedSamples) {
         EXPECT_EQ(png->pixels[4 * i + 2], 65535);
         EXPECT_EQ(png->pixels[4 * i + 3], 32768);
     }
-    for (const glm::vec4& t : load(dir.file("flat.png")).texels)
-        expectNear(t, {0, 0, 1, 0}, kNormalTolerance);
+    for (const glm::vec4& t : load(dir.file("flat.png")).texels) expectNear(t, {0, 0, 1, 0}, kNormalTolerance);
 }
 
 TEST(NormalMap, RoundTripIsWithinQuantisation) {
@@ -118,8 +122,7 @@ TEST(NormalMap, SaveLoadSaveIsByteIdentical) {
 TEST(NormalMap, FileTopRowIsTheLastTexelRow) {
     TempDir dir;
     NormalMapImage map = flatNormalMap(4, 2);
-    for (int x = 0; x < 4; ++x)
-        map.texels[4 + x] = glm::vec4(1, 0, 0, 0.25f); // row 1: the top
+    for (int x = 0; x < 4; ++x) map.texels[4 + x] = glm::vec4(1, 0, 0, 0.25f); // row 1: the top
     ASSERT_TRUE(saveNormalMap(dir.file("a.png"), map).ok());
 
     const Result<Image16> png = readPng(dir.file("a.png"));
@@ -137,10 +140,8 @@ TEST(NormalMap, LoadsAHandWrittenFileBottomRowFirst) {
     TempDir dir;
     // 4x2 RGBA: file row 0 (top) all +X with alpha 1, row 1 all -Y with alpha 0.
     std::vector<std::uint16_t> pixels;
-    for (int x = 0; x < 4; ++x)
-        pixels.insert(pixels.end(), {65535, 32768, 32768, 65535});
-    for (int x = 0; x < 4; ++x)
-        pixels.insert(pixels.end(), {32768, 0, 32768, 0});
+    for (int x = 0; x < 4; ++x) pixels.insert(pixels.end(), {65535, 32768, 32768, 65535});
+    for (int x = 0; x < 4; ++x) pixels.insert(pixels.end(), {32768, 0, 32768, 0});
     savePng(dir.file("a.png"), 4, 2, 4, pixels);
     const NormalMapImage map = load(dir.file("a.png"));
     for (int x = 0; x < 4; ++x) {
@@ -152,26 +153,21 @@ TEST(NormalMap, LoadsAHandWrittenFileBottomRowFirst) {
 TEST(NormalMap, EightBitRgbDecodesWithZeroHeight) {
     TempDir dir;
     std::vector<std::uint16_t> pixels;
-    for (int i = 0; i < 8; ++i)
-        pixels.insert(pixels.end(), {255 * 257, 128 * 257, 128 * 257});
+    for (int i = 0; i < 8; ++i) pixels.insert(pixels.end(), {255 * 257, 128 * 257, 128 * 257});
     savePng(dir.file("a.png"), 4, 2, 3, pixels, 8);
     const float c = 2.0f * 128.0f / 255.0f - 1.0f; // 2c - 1 for c = 128/255
     const glm::vec3 expected = glm::normalize(glm::vec3(1.0f, c, c));
-    for (const glm::vec4& t : load(dir.file("a.png")).texels)
-        expectNear(t, glm::vec4(expected, 0.0f), 1e-6f);
+    for (const glm::vec4& t : load(dir.file("a.png")).texels) expectNear(t, glm::vec4(expected, 0.0f), 1e-6f);
 }
 
 TEST(NormalMap, ZeroVectorBecomesUp) {
     TempDir dir;
     // The nearest an 8-bit file gets to (0,0,0), and the 16-bit midpoint.
     std::vector<std::uint16_t> pixels;
-    for (int i = 0; i < 4; ++i)
-        pixels.insert(pixels.end(), {128 * 257, 127 * 257, 128 * 257, 65535});
-    for (int i = 0; i < 4; ++i)
-        pixels.insert(pixels.end(), {32767, 32768, 32767, 0});
+    for (int i = 0; i < 4; ++i) pixels.insert(pixels.end(), {128 * 257, 127 * 257, 128 * 257, 65535});
+    for (int i = 0; i < 4; ++i) pixels.insert(pixels.end(), {32767, 32768, 32767, 0});
     savePng(dir.file("a.png"), 4, 2, 4, pixels);
-    for (const glm::vec4& t : load(dir.file("a.png")).texels)
-        EXPECT_EQ(glm::vec3(t), glm::vec3(0, 0, 1));
+    for (const glm::vec4& t : load(dir.file("a.png")).texels) EXPECT_EQ(glm::vec3(t), glm::vec3(0, 0, 1));
 }
 
 TEST(NormalMap, SaveNormalisesAndClamps) {

@@ -108,9 +108,7 @@ INSTANTIATE_TEST_SUITE_P(Directions, PickFromCentre,
                                            CentreCase{"oblique", {0.3f, -0.5f, 0.2f}}),
                          [](const auto& info) { return std::string(info.param.name); });
 
-TEST(PickFromCentre, ZeroDirectionFindsNothing) {
-    EXPECT_FALSE(pickFromCentre(bvh(), {0, 0, 0}, kIdentity));
-}
+TEST(PickFromCentre, ZeroDirectionFindsNothing) { EXPECT_FALSE(pickFromCentre(bvh(), {0, 0, 0}, kIdentity)); }
 
 TEST(CraterAt, ConvertsMetresToBallRadii) {
     const MirrorHit hit{1.0f, {0, 1, 0}, {0, 1, 0}};

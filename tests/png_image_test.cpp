@@ -28,8 +28,7 @@ using Bytes = std::vector<std::uint8_t>;
 enum ColorType : std::uint8_t { Grey = 0, Rgb = 2, Palette = 3, GreyAlpha = 4, Rgba = 6 };
 
 void put32(Bytes& out, std::uint32_t v) {
-    for (int shift = 24; shift >= 0; shift -= 8)
-        out.push_back(static_cast<std::uint8_t>(v >> shift));
+    for (int shift = 24; shift >= 0; shift -= 8) out.push_back(static_cast<std::uint8_t>(v >> shift));
 }
 
 void putChunk(Bytes& out, const char* type, const Bytes& data) {
@@ -54,8 +53,7 @@ Bytes handMadePng(std::uint32_t width, std::uint32_t height, std::uint8_t bitDep
     put32(ihdr, height);
     ihdr.insert(ihdr.end(), {bitDepth, colorType, 0, 0, interlace});
     putChunk(png, "IHDR", ihdr);
-    for (const Chunk& chunk : beforeIdat)
-        putChunk(png, chunk.type, chunk.data);
+    for (const Chunk& chunk : beforeIdat) putChunk(png, chunk.type, chunk.data);
     uLongf size = compressBound(static_cast<uLong>(scanlines.size()));
     Bytes idat(size);
     EXPECT_EQ(compress(idat.data(), &size, scanlines.data(), static_cast<uLong>(scanlines.size())), Z_OK);
@@ -67,8 +65,7 @@ Bytes handMadePng(std::uint32_t width, std::uint32_t height, std::uint8_t bitDep
 
 Bytes be16(std::initializer_list<std::uint16_t> values) {
     Bytes out;
-    for (std::uint16_t v : values)
-        out.insert(out.end(), {std::uint8_t(v >> 8), std::uint8_t(v)});
+    for (std::uint16_t v : values) out.insert(out.end(), {std::uint8_t(v >> 8), std::uint8_t(v)});
     return out;
 }
 
@@ -103,8 +100,7 @@ std::string decodeError(const Bytes& bytes, const PngLimits& limits = {}) {
 Image16 noise(int width, int height, int channels) {
     Image16 image{.width = width, .height = height, .channels = channels, .sourceBitDepth = 16};
     std::mt19937 random(42);
-    for (int i = 0; i < width * height * channels; ++i)
-        image.pixels.push_back(std::uint16_t(random()));
+    for (int i = 0; i < width * height * channels; ++i) image.pixels.push_back(std::uint16_t(random()));
     return image;
 }
 
@@ -202,8 +198,7 @@ TEST_P(PngRoundTrip, EncodeThenDecodeGivesTheSamples) {
     const auto [channels, bitDepth] = GetParam();
     Image16 image = noise(7, 5, channels);
     if (bitDepth == 8)
-        for (std::uint16_t& v : image.pixels)
-            v = std::uint16_t(v / 257 * 257);
+        for (std::uint16_t& v : image.pixels) v = std::uint16_t(v / 257 * 257);
     const Image16 back = decode(encodePng(image, bitDepth));
     EXPECT_EQ(back.width, 7);
     EXPECT_EQ(back.height, 5);
@@ -230,9 +225,8 @@ TEST(Png, TextChunksThatAreOddAreSkipped) {
     const Bytes scanlines = {0, 1, 2};
     const Bytes good = handMadePng(2, 1, 8, Grey, scanlines, {{"tEXt", text(std::string("key") + '\0' + "value")}});
     EXPECT_EQ(decode(good).text, (std::vector<PngText>{{"key", "value"}}));
-    const Bytes tooLong =
-        handMadePng(2, 1, 8, Grey, scanlines,
-                    {{"tEXt", text(std::string("key") + '\0' + std::string(kMaxPngTextBytes + 1, 'x'))}});
+    const Bytes tooLong = handMadePng(
+        2, 1, 8, Grey, scanlines, {{"tEXt", text(std::string("key") + '\0' + std::string(kMaxPngTextBytes + 1, 'x'))}});
     EXPECT_TRUE(decode(tooLong).text.empty());
     const Bytes noKey = handMadePng(2, 1, 8, Grey, scanlines, {{"tEXt", text(std::string(1, '\0') + "value")}});
     EXPECT_TRUE(decode(noKey).text.empty());
@@ -246,14 +240,15 @@ TEST(Png, TextChunksThatAreOddAreSkipped) {
 }
 
 TEST(Png, EightBitEncodeRoundsToTheNearestLevel) {
-    Image16 image{.width = 3, .height = 1, .channels = 1, .pixels = {200 * 257 + 128, 200 * 257 + 129, 65535 - 100},
+    Image16 image{.width = 3,
+                  .height = 1,
+                  .channels = 1,
+                  .pixels = {200 * 257 + 128, 200 * 257 + 129, 65535 - 100},
                   .sourceBitDepth = 16};
     EXPECT_EQ(decode(encodePng(image, 8)).pixels, (std::vector<std::uint16_t>{200 * 257, 201 * 257, 65535}));
 }
 
-TEST(Png, EmptyInput) {
-    EXPECT_EQ(decodeError({}), "test.png: empty file");
-}
+TEST(Png, EmptyInput) { EXPECT_EQ(decodeError({}), "test.png: empty file"); }
 
 TEST(Png, NotAPng) {
     EXPECT_EQ(decodeError({'G', 'I', 'F', '8', '9', 'a', 0, 0, 0, 0}), "test.png: not a PNG file");
@@ -325,8 +320,7 @@ TEST(Png, RandomDamageIsAnErrorOrAnImageNeverACrash) {
     for (int trial = 0; trial < 3000; ++trial) {
         Bytes bad = good;
         const int flips = 1 + trial % 4;
-        for (int i = 0; i < flips; ++i)
-            bad[random() % bad.size()] ^= std::uint8_t(1u << (random() % 8));
+        for (int i = 0; i < flips; ++i) bad[random() % bad.size()] ^= std::uint8_t(1u << (random() % 8));
         const Result<Image16> image = decodePng(bad, "test.png");
         if (image.ok()) {
             EXPECT_EQ(image->pixels.size(), std::size_t(image->width) * image->height * image->channels);

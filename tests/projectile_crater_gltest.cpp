@@ -156,8 +156,7 @@ TEST_F(ProjectileCrater, AThousandInFlightDrawWithoutMoreDrawCalls) {
         drawCalls[withShots] = renderer.lastStats().drawCalls;
         pixels[withShots] = render::readPixels(target.target());
     }
-    for (std::size_t i = 0; i < pixels[0].size(); ++i)
-        changed += pixels[0][i] != pixels[1][i];
+    for (std::size_t i = 0; i < pixels[0].size(); ++i) changed += pixels[0][i] != pixels[1][i];
     EXPECT_GT(changed, 500u) << "the projectiles are visible";
     // Instanced: at most one more draw (their shape's batch) per view, main and six faces.
     EXPECT_LE(drawCalls[1], drawCalls[0] + 7);

@@ -46,8 +46,7 @@ ProjectileSettings settings(float speed, float gravity) {
 std::vector<Impact> run(Projectiles& sim, const Scene& scene, double untilS, double frameS) {
     std::vector<Impact> impacts;
     const MirrorBody mirror{mirrorBvh(), ballModel(scene.ball)};
-    for (double t = 0.0; t < untilS + 0.5 * frameS; t += frameS)
-        sim.advanceTo(t, scene, mirror, impacts);
+    for (double t = 0.0; t < untilS + 0.5 * frameS; t += frameS) sim.advanceTo(t, scene, mirror, impacts);
     return impacts;
 }
 
@@ -99,10 +98,8 @@ double analyticArrival(glm::dvec3 o, glm::dvec3 v, double g, glm::dvec3 c, doubl
         return glm::length(p - c) > r;
     };
     double lo = 0.0, hi = 0.0;
-    while (outside(hi))
-        lo = hi, hi += 1e-3; // the first millisecond inside
-    for (int i = 0; i < 60; ++i)
-        (outside(0.5 * (lo + hi)) ? lo : hi) = 0.5 * (lo + hi);
+    while (outside(hi)) lo = hi, hi += 1e-3; // the first millisecond inside
+    for (int i = 0; i < 60; ++i) (outside(0.5 * (lo + hi)) ? lo : hi) = 0.5 * (lo + hi);
     return lo;
 }
 
@@ -191,15 +188,13 @@ TEST(Crowd, AThousandProjectilesFlyAndLandOrExpire) {
         std::vector<Object> drawn;
         sim.appendObjects(scene, t, drawn);
         ASSERT_EQ(drawn.size(), sim.liveCount());
-        for (const Object& o : drawn)
-            ASSERT_TRUE(std::isfinite(glm::dot(o.center, o.center)));
+        for (const Object& o : drawn) ASSERT_TRUE(std::isfinite(glm::dot(o.center, o.center)));
         if (t < s.lifetimeS - kProjectileStepS) {
             ASSERT_EQ(sim.liveCount() + impacts.size(), 1000u) << "only the mirror removes before the lifetime";
         }
     }
     EXPECT_GT(impacts.size(), 0u);
-    for (const Impact& i : impacts)
-        EXPECT_LT(std::abs(glm::length(i.objectPoint) - 1.0f), kChordalError);
+    for (const Impact& i : impacts) EXPECT_LT(std::abs(glm::length(i.objectPoint) - 1.0f), kChordalError);
     EXPECT_EQ(sim.liveCount(), 0u) << "all expired";
 }
 
@@ -208,10 +203,8 @@ TEST(Crowd, TheOldestGoesWhenTooManyLive) {
     ProjectileSettings s = settings(20.0f, 0.0f);
     s.maxLive = 100;
     Projectiles sim(s);
-    for (int i = 0; i < 20; ++i)
-        sim.fire({{0, 1, 6}, {0, 0, -1}}, 0.0); // would hit the ball
-    for (int i = 0; i < 100; ++i)
-        sim.fire({{0, 1, 6}, {0, 0, 1}}, 0.0); // away from it
+    for (int i = 0; i < 20; ++i) sim.fire({{0, 1, 6}, {0, 0, -1}}, 0.0); // would hit the ball
+    for (int i = 0; i < 100; ++i) sim.fire({{0, 1, 6}, {0, 0, 1}}, 0.0); // away from it
     EXPECT_TRUE(run(sim, scene, 1.0, 1.0 / 60.0).empty());
     EXPECT_EQ(sim.liveCount(), 100u);
 }
@@ -336,8 +329,7 @@ TEST(CraterLaw, GrowsWithSpeedAndStretchesForGrazingHits) {
 TEST(Trigger, FiresWhenPulledThenEightTimesASecond) {
     Trigger trigger(8.0);
     int shots = 0;
-    for (int frame = 0; frame < 100; ++frame)
-        shots += trigger.fires(true, frame * 0.01);
+    for (int frame = 0; frame < 100; ++frame) shots += trigger.fires(true, frame * 0.01);
     EXPECT_EQ(shots, 8);
     EXPECT_FALSE(trigger.fires(false, 1.0));
     EXPECT_TRUE(trigger.fires(true, 1.01)) << "a new pull fires at once";

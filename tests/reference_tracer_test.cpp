@@ -2,8 +2,8 @@
 // here against glm's own camera matrices and hand-worked expectations.
 
 #include "support/image_compare.h"
-#include "support/scene_builders.h"
 #include "support/reference_tracer.h"
+#include "support/scene_builders.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
@@ -20,9 +20,7 @@ namespace {
 
 const glm::vec3 kSkyColor{0.3f, 0.6f, 0.9f};
 
-glm::u8vec3 bytes(glm::vec3 srgb) {
-    return glm::u8vec3(glm::round(255.0f * glm::clamp(srgb, 0.0f, 1.0f)));
-}
+glm::u8vec3 bytes(glm::vec3 srgb) { return glm::u8vec3(glm::round(255.0f * glm::clamp(srgb, 0.0f, 1.0f))); }
 
 // Nothing but a constant sky, the ball out of the way.
 Scene emptyScene(glm::vec3 cameraPos, glm::vec3 target) {
@@ -48,19 +46,11 @@ glm::ivec2 projectToPixel(const Camera& camera, glm::vec3 world, int width, int 
 
 // Name a data-table row in failure messages rather than dumping its bytes.
 template <typename Case>
-requires requires(const Case& c) {
-    std::string(c.name);
-}
-void PrintTo(const Case& c, std::ostream* os) {
-    *os << c.name;
-}
+requires requires(const Case& c) { std::string(c.name); }
+void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
 
-int idAt(const ReferenceFrame& frame, glm::ivec2 p) {
-    return frame.objectId[p.y * frame.image.width + p.x];
-}
-bool ballAt(const ReferenceFrame& frame, glm::ivec2 p) {
-    return frame.ballMask[p.y * frame.image.width + p.x];
-}
+int idAt(const ReferenceFrame& frame, glm::ivec2 p) { return frame.objectId[p.y * frame.image.width + p.x]; }
+bool ballAt(const ReferenceFrame& frame, glm::ivec2 p) { return frame.ballMask[p.y * frame.image.width + p.x]; }
 
 TEST(ReferenceTracerSrgb, MatchesTheStandardCurve) {
     EXPECT_EQ(srgbToLinear(glm::vec3(0.0f)), glm::vec3(0.0f));
@@ -142,8 +132,7 @@ TEST_P(ReferenceTracerLit, FollowsTheLightingFormula) {
     const glm::ivec3 expected(bytes(linearToSrgb(glm::clamp(lin, 0.0f, 1.0f))));
     const glm::ivec3 got(frame.image.at(32, 24));
     // One unit: the test's float sRGB may round to the other side of the tracer's double.
-    for (int i = 0; i < 3; ++i)
-        EXPECT_NEAR(got[i], expected[i], 1) << "channel " << i;
+    for (int i = 0; i < 3; ++i) EXPECT_NEAR(got[i], expected[i], 1) << "channel " << i;
     EXPECT_EQ(frame.objectId[24 * 64 + 32], 0);
 }
 
@@ -231,8 +220,7 @@ TEST_P(ReferenceTracerBall, CentreShowsWhatIsBehindTheCamera) {
     if (!c.lit && c.reflectance == 1.0f) {
         EXPECT_EQ(got, want); // a full mirror shows an unlit colour exactly
     } else {
-        for (int i = 0; i < 3; ++i)
-            EXPECT_NEAR(got[i], want[i], 1) << "float vs double rounding";
+        for (int i = 0; i < 3; ++i) EXPECT_NEAR(got[i], want[i], 1) << "float vs double rounding";
     }
 }
 
@@ -252,8 +240,7 @@ TEST(ReferenceTracerBall, NearestHitWins) {
     EXPECT_FALSE(ballAt(frame, front));
     EXPECT_EQ(idAt(frame, projectToPixel(scene.camera, {2.5f, 1, -3}, 160, 120)), 1);
     EXPECT_TRUE(ballAt(frame, projectToPixel(scene.camera, {0, 1.6f, -3}, 160, 120)));
-    for (int id : frame.objectId)
-        EXPECT_NE(id, 2);
+    for (int id : frame.objectId) EXPECT_NE(id, 2);
 }
 
 TEST(ReferenceTracerChecker, CellsAlternateFromThePlaneCentre) {
@@ -371,8 +358,7 @@ TEST(ReferenceTracerDemo, BallShowsTheBoxBehindTheViewer) {
 TEST(ReferenceImageCompare, ErodeRemovesABandAndKeepsTheFrameEdge) {
     std::vector<std::uint8_t> square(20 * 20, 0);
     for (int y = 5; y < 15; ++y)
-        for (int x = 5; x < 15; ++x)
-            square[y * 20 + x] = 1;
+        for (int x = 5; x < 15; ++x) square[y * 20 + x] = 1;
     const std::vector<std::uint8_t> eroded = erode(square, 20, 20, 2);
     for (int y = 0; y < 20; ++y)
         for (int x = 0; x < 20; ++x)
@@ -410,16 +396,14 @@ TEST(ReferenceImageCompare, SnappedMatchCountsInsideTheErodedMask) {
     RgbImage a{10, 10, std::vector<std::uint8_t>(300, 0)};
     RgbImage b = a;
     auto set = [](RgbImage& image, int x, int y, glm::u8vec3 c) {
-        for (int i = 0; i < 3; ++i)
-            image.rgb[3 * (y * 10 + x) + i] = c[i];
+        for (int i = 0; i < 3; ++i) image.rgb[3 * (y * 10 + x) + i] = c[i];
     };
     set(b, 5, 5, {240, 10, 10}); // inside the eroded mask: a real mismatch
     set(b, 1, 1, {240, 10, 10}); // in the band by the mask's edge: ignored
     set(b, 6, 6, {20, 5, 5});    // a different byte, but it snaps to the same colour
     std::vector<std::uint8_t> mask(100, 0);
     for (int y = 1; y < 9; ++y)
-        for (int x = 1; x < 9; ++x)
-            mask[y * 10 + x] = 1;
+        for (int x = 1; x < 9; ++x) mask[y * 10 + x] = 1;
     const std::vector<glm::u8vec3> palette{{0, 0, 0}, {255, 0, 0}};
 
     const MatchStats stats = snappedMatch(a, b, mask, palette, 1);

@@ -68,8 +68,7 @@ RgbImage misses(const RgbImage& image, const RgbImage& reference, const std::vec
         const int x = int(i) % image.width, y = int(i) / image.width;
         const bool miss =
             nearestPaletteIndex(image.at(x, y), palette) != nearestPaletteIndex(reference.at(x, y), palette);
-        for (std::size_t c = 0; c < 3; ++c)
-            out.rgb[3 * i + c] = miss ? 255 : std::uint8_t(out.rgb[3 * i + c] / 3);
+        for (std::size_t c = 0; c < 3; ++c) out.rgb[3 * i + c] = miss ? 255 : std::uint8_t(out.rgb[3 * i + c] / 3);
     }
     return out;
 }

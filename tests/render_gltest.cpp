@@ -3,9 +3,9 @@
 // faces the right way round, and motion.
 
 #include "core/view_math.h"
-#include "support/scene_builders.h"
 #include "gl/gl_fixture.h"
 #include "support/reference_tracer.h"
+#include "support/scene_builders.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -23,7 +23,8 @@ Scene emptyScene(glm::vec3 skyColor = {0.5f, 0.5f, 0.5f}) {
 
 glm::ivec2 project(const Scene& scene, glm::vec3 p, glm::ivec2 size) {
     const glm::mat4 view = glm::lookAt(scene.camera.position, scene.camera.target, glm::vec3(0, 1, 0));
-    const glm::mat4 proj = glm::perspective(glm::radians(scene.camera.fovYDeg), float(size.x) / float(size.y), 0.1f, 100.0f);
+    const glm::mat4 proj =
+        glm::perspective(glm::radians(scene.camera.fovYDeg), float(size.x) / float(size.y), 0.1f, 100.0f);
     const glm::vec4 clip = proj * view * glm::vec4(p, 1.0f);
     const glm::vec2 ndc = glm::vec2(clip) / clip.w;
     // Row 0 is the top of the image.

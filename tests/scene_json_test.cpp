@@ -23,9 +23,7 @@ struct BadScene {
 };
 
 // An object with one field, as a scene file would hold it.
-std::string oneObject(const std::string& fields) {
-    return R"({"objects": [{)" + fields + "}]}";
-}
+std::string oneObject(const std::string& fields) { return R"({"objects": [{)" + fields + "}]}"; }
 
 std::vector<BadScene> badScenes() {
     return {

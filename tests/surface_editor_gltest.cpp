@@ -22,12 +22,10 @@ int changedTexels(const NormalMapImage& a, const NormalMapImage& b) {
     return n;
 }
 
-app::KeyEvent press(int key, int mods = 0) {
-    return {key, mods, true};
-}
+app::KeyEvent press(int key, int mods = 0) { return {key, mods, true}; }
 
 class SurfaceEditorTest : public GlTest {
-  protected:
+protected:
     TempDir dir;
     Scene scene = demoScene();
     render::Renderer renderer{{16}, flatNormalMap(512, 256)};
@@ -84,8 +82,7 @@ TEST_F(SurfaceEditorTest, CtrlSSavesTheEditedMap) {
     const Result<NormalMapImage> saved = loadNormalMap(dir.file("saved.png"), 16384);
     ASSERT_TRUE(saved) << saved.error().message;
     float deepest = 0.0f;
-    for (const glm::vec4& t : saved->texels)
-        deepest = std::min(deepest, t.w);
+    for (const glm::vec4& t : saved->texels) deepest = std::min(deepest, t.w);
     EXPECT_NEAR(deepest, -0.04f, 2e-3f);
 }
 

@@ -57,8 +57,8 @@ TEST(PixelBounds, HoldEveryPixelOfTheSphereAndLittleMore) {
         // corners project outside its sphere's outline, the more the nearer
         // the sphere: at three radii, within half as much again, plus the
         // pixel of margin each way.
-        const bool inView = lo.x >= 1.0f && lo.y >= 1.0f && hi.x <= float(kViewport.x) - 1.0f &&
-                            hi.y <= float(kViewport.y) - 1.0f;
+        const bool inView =
+            lo.x >= 1.0f && lo.y >= 1.0f && hi.x <= float(kViewport.x) - 1.0f && hi.y <= float(kViewport.y) - 1.0f;
         if (!inView) continue;
         ++wholeInView;
         const glm::vec2 extent = hi - lo;

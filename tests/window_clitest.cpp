@@ -33,15 +33,14 @@ double shareWithin(const RgbImage& a, const RgbImage& b, int levels) {
     int close = 0;
     for (std::size_t i = 0; i < a.rgb.size(); i += 3) {
         bool near = true;
-        for (std::size_t c = 0; c < 3; ++c)
-            near = near && std::abs(int(a.rgb[i + c]) - int(b.rgb[i + c])) <= levels;
+        for (std::size_t c = 0; c < 3; ++c) near = near && std::abs(int(a.rgb[i + c]) - int(b.rgb[i + c])) <= levels;
         close += near;
     }
     return double(close) / double(a.width * a.height);
 }
 
 class Window : public ::testing::Test {
-  protected:
+protected:
     void SetUp() override {
         if (!onPath("xvfb-run")) GTEST_SKIP() << "xvfb-run is not installed (scripts/deps.txt lists xvfb)";
     }
@@ -66,8 +65,7 @@ TEST_F(Window, ScreenshotShowsTheSameSceneAsTheHeadlessRender) {
     EXPECT_GT(sky.b, 100) << "top-left is not sky";
     // The sky does not move; 2 levels of rounding between the window's default
     // framebuffer and the offscreen target.
-    for (int c = 0; c < 3; ++c)
-        EXPECT_NEAR(sky[c], skyStill[c], 2) << "channel " << c;
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(sky[c], skyStill[c], 2) << "channel " << c;
     // The ball (radius 52 pixels around the centre, where the camera looks)
     // mirrors the floor in its lower half: something other than the sky.
     const glm::ivec3 mirror(a.at(320, 215));

@@ -24,7 +24,7 @@ using AutosaveClock = std::chrono::steady_clock;
 std::string autosavePath(const std::string& savePath);
 
 class Autosave {
-  public:
+public:
     // Writes wait for a quiet spell after the last change, so a burst of
     // shots costs one write, but never longer than kMaxDelay behind the
     // first unwritten change; a failed write is retried after kMaxDelay.
@@ -64,7 +64,7 @@ class Autosave {
     // settle() reports unsaved edits as not kept, giving `why`.
     void block(std::string why) { blocked_ = std::move(why); }
 
-  private:
+private:
     void collect();
     void finish();
     void remove();

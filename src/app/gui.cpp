@@ -42,8 +42,6 @@ void Gui::endFrame() {
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 }
 
-bool Gui::typing() const {
-    return ImGui::GetIO().WantTextInput;
-}
+bool Gui::typing() const { return ImGui::GetIO().WantTextInput; }
 
 } // namespace dimple::app

@@ -8,7 +8,7 @@ struct GLFWwindow;
 namespace dimple::app {
 
 class Gui {
-  public:
+public:
     // The window must outlive this. Installs ImGui's GLFW callbacks, which
     // pass every event on to the window's own.
     explicit Gui(GLFWwindow* window);

@@ -86,9 +86,9 @@ void GuiPanel::drawStats(const PanelReadout& r) {
     const render::PassTimes& t = r.stats.ms;
     ImGui::Text("capture %.2f  main %.2f  mirror %.2f", t.capture, t.main, t.mirror);
     ImGui::Text("crater %.2f  present %.2f ms", t.crater, t.present);
-    const char* how = r.stats.captureFaces == 0                          ? ""
+    const char* how = r.stats.captureFaces == 0                         ? ""
                       : r.stats.captureMethod == CaptureMethod::Layered ? " (layered)"
-                                                                          : " (a pass each)";
+                                                                        : " (a pass each)";
     ImGui::Text("%d draw calls", r.stats.drawCalls);
     ImGui::Text("%d cube faces captured%s", r.stats.captureFaces, how);
     ImGui::TextUnformatted(r.stats.mirrorReused ? "mirror: last frame's (nothing it shows changed)" : "mirror: shaded");

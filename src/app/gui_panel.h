@@ -36,7 +36,7 @@ struct PanelReadout {
 };
 
 class GuiPanel {
-  public:
+public:
     bool panelOpen = false;
     bool helpOpen = false;
 
@@ -50,7 +50,7 @@ class GuiPanel {
     // Between Gui::beginFrame and endFrame.
     std::vector<Command> draw(PanelValues& values, const PanelReadout& readout, double nowS);
 
-  private:
+private:
     void drawStats(const PanelReadout& readout);
     void drawView(PanelValues& values, const render::FrameStats& stats);
     void drawEdits(PanelValues& values, const PanelReadout& readout, std::vector<Command>& out);

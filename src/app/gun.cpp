@@ -21,8 +21,7 @@ std::span<const Object> Gun::update(bool held, const render::CameraPose& camera,
     if (trigger_.fires(held, timeS)) projectiles_.fire({camera.position, camera.forward}, timeS);
     impacts_.clear();
     projectiles_.advanceTo(timeS, scene, {bvh_, render::Renderer::mirrorParams(scene).model}, impacts_);
-    for (const Impact& impact : impacts_)
-        pressShotCrater(editor, editor.craterSize(), impact);
+    for (const Impact& impact : impacts_) pressShotCrater(editor, editor.craterSize(), impact);
     drawn_.clear();
     projectiles_.appendObjects(scene, timeS, drawn_);
     return drawn_;

@@ -13,7 +13,7 @@
 namespace dimple::app {
 
 class Gun {
-  public:
+public:
     // Fires one shot at time 0 toward each of `shootAt` (world points).
     Gun(const ProjectileSettings& settings, const std::vector<glm::vec3>& shootAt, const MeshBvh& mirror,
         const render::CameraPose& start);
@@ -27,7 +27,7 @@ class Gun {
     // muzzle, so shots in flight cannot take new settings: they are dropped.
     void setSettings(const ProjectileSettings& settings) { projectiles_ = Projectiles(settings); }
 
-  private:
+private:
     Projectiles projectiles_;
     Trigger trigger_;
     const MeshBvh& bvh_;

@@ -19,9 +19,7 @@ using nlohmann::json;
 // A settings file is a few hundred bytes; a large one is not ours.
 constexpr std::uintmax_t kMaxSettingsBytes = 1 << 16;
 
-json pair(glm::ivec2 v) {
-    return json::array({v.x, v.y});
-}
+json pair(glm::ivec2 v) { return json::array({v.x, v.y}); }
 
 std::optional<glm::ivec2> pairOf(const json& j, const char* key) {
     if (!j.contains(key)) return std::nullopt;

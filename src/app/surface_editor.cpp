@@ -51,8 +51,8 @@ std::string editSavePath(const std::string& saveOption, const std::string& loade
 }
 
 SurfaceEditor::SurfaceEditor(render::Renderer& renderer, std::string savePath, CraterSize size)
-    : bvh_(renderer.mirrorBvh()), edits_(renderer.normalMap(), bvh_), savePath_(std::move(savePath)),
-      size_(size), savedState_(edits_.state()), base_(edits_.map().uploadedName()), autosave_(app::autosavePath(savePath_)) {}
+    : bvh_(renderer.mirrorBvh()), edits_(renderer.normalMap(), bvh_), savePath_(std::move(savePath)), size_(size),
+      savedState_(edits_.state()), base_(edits_.map().uploadedName()), autosave_(app::autosavePath(savePath_)) {}
 
 Status SurfaceEditor::pressFromCentre(const Scene& scene, glm::vec3 direction) {
     auto crater = craterFromCentre(bvh_, scene, direction, size_);
@@ -127,34 +127,32 @@ std::optional<SurfaceEditor::Note> SurfaceEditor::restoreAutosave(int maxTexture
     if (std::error_code ec; !std::filesystem::exists(path, ec)) return std::nullopt;
     const auto declined = [&](const std::string& why) {
         autosave_.block(path + " was not restored (" + why + "); move it away to autosave again");
-        return Note{fmt::format("{}: {}; left as it is, and unsaved edits are not autosaved until it is moved away",
-                                path, why),
-                    true};
+        return Note{
+            fmt::format("{}: {}; left as it is, and unsaved edits are not autosaved until it is moved away", path, why),
+            true};
     };
     auto image = loadNormalMap(path, maxTextureSize);
     if (!image) return declined(image.error().message);
-    const auto base = std::find_if(image->text.begin(), image->text.end(),
-                                   [](const PngText& t) { return t.key == kBaseKey; });
+    const auto base =
+        std::find_if(image->text.begin(), image->text.end(), [](const PngText& t) { return t.key == kBaseKey; });
     if (base == image->text.end()) return declined("it does not name the map it was made from");
     if (base->text != base_) return declined("it holds edits of another map");
     const render::NormalMap& map = edits_.map();
     if (image->width != map.width() || image->height != map.height())
-        return declined(fmt::format("it is {}x{}, the map {}x{}", image->width, image->height, map.width(),
-                                    map.height()));
+        return declined(
+            fmt::format("it is {}x{}, the map {}x{}", image->width, image->height, map.width(), map.height()));
     edits_.replace(*image);
     autosave_.holds(edits_.state());
-    return Note{fmt::format("restored unsaved edits from {} (Ctrl+Z takes them off, Ctrl+S saves them to {})", path,
-                            savePath_),
-                false};
+    return Note{
+        fmt::format("restored unsaved edits from {} (Ctrl+Z takes them off, Ctrl+S saves them to {})", path, savePath_),
+        false};
 }
 
 void SurfaceEditor::tickAutosave(AutosaveClock::time_point now) {
     autosave_.tick(now, edits_.state(), unsaved(), download());
 }
 
-Result<bool> SurfaceEditor::keepUnsaved() {
-    return autosave_.settle(edits_.state(), unsaved(), download());
-}
+Result<bool> SurfaceEditor::keepUnsaved() { return autosave_.settle(edits_.state(), unsaved(), download()); }
 
 void SurfaceEditor::resize(float factor) {
     // Depth follows the radius so the crater keeps its shape and its slopes.

@@ -32,7 +32,7 @@ Status pressCraters(render::Renderer& renderer, const Scene& scene, const std::v
 std::string editSavePath(const std::string& saveOption, const std::string& loadedPath);
 
 class SurfaceEditor {
-  public:
+public:
     // The renderer must outlive the editor.
     SurfaceEditor(render::Renderer& renderer, std::string savePath, CraterSize size);
 
@@ -83,7 +83,7 @@ class SurfaceEditor {
     // edit (true when it had to write), or says why it cannot.
     Result<bool> keepUnsaved();
 
-  private:
+private:
     void resize(float factor);
     Autosave::Download download() const;
 

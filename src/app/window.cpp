@@ -2,7 +2,9 @@
 
 #include "gl/keep_loaded.h"
 
+// Before GLFW, which would otherwise pull in the system GL header.
 #include <epoxy/gl.h>
+
 #include <GLFW/glfw3.h>
 #include <fmt/format.h>
 

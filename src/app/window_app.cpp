@@ -61,7 +61,7 @@ Clock::duration frameBudget(int fpsCap) {
 
 // Frames per second over half-second windows, for the window's title.
 class FpsCounter {
-  public:
+public:
     std::optional<double> tick(Clock::time_point now) {
         ++frames_;
         const double since = std::chrono::duration<double>(now - since_).count();
@@ -72,13 +72,13 @@ class FpsCounter {
         return rate;
     }
 
-  private:
+private:
     Clock::time_point since_ = Clock::now();
     int frames_ = 0;
 };
 
 class App {
-  public:
+public:
     App(Window& window, Session session, const WindowSettings& settings, const StoredSettings& stored);
 
     // Presses the command line's craters; fails naming the one that misses.
@@ -87,7 +87,7 @@ class App {
     int run();
     StoredSettings remembered() const;
 
-  private:
+private:
     void handleInput(const InputState& input, float dtS);
     void apply(const Command& command);
     void loadNormalMap(const std::string& path);
@@ -216,8 +216,7 @@ void App::handleInput(const InputState& input, float dtS) {
     }
     values_.craterSize = editor_->craterSize(); // +/- change it too
     if (input.rightButtonPressed) apply({Action::ToggleCursor});
-    for (const std::string& path : input.droppedPaths)
-        apply({Action::LoadDropped, path});
+    for (const std::string& path : input.droppedPaths) apply({Action::LoadDropped, path});
     if (window_.cursorCaptured()) camera_.turn(input.mouseDelta.x, input.mouseDelta.y);
     if (!typing) camera_.move(moveInput(window_), dtS);
 }
@@ -374,8 +373,7 @@ void App::drawGui(const render::FrameStats& stats) {
                     simTimeS_);
     gui_.endFrame();
     applyPanelValues();
-    for (const Command& command : commands)
-        apply(command);
+    for (const Command& command : commands) apply(command);
 }
 
 // Returns false when a screenshot failed.

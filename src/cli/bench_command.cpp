@@ -1,6 +1,6 @@
-#include "cli/headless.h"
 #include "app/session.h"
 #include "app/surface_editor.h"
+#include "cli/headless.h"
 #include "core/pass_timer.h"
 #include "core/stats.h"
 #include "gl/debug.h"
@@ -9,8 +9,8 @@
 #include "sim/picking.h"
 
 #include <epoxy/gl.h>
-#include <glm/gtc/matrix_transform.hpp>
 #include <fmt/format.h>
+#include <glm/gtc/matrix_transform.hpp>
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -41,8 +41,7 @@ constexpr float kDepthPerRadius = app::CraterSize{}.depthM / app::CraterSize{}.r
 
 std::size_t patchTexels(const render::TexelPatch& patch) {
     std::size_t n = 0;
-    for (const TexelRect& r : patch.rects())
-        n += std::size_t(r.texels());
+    for (const TexelRect& r : patch.rects()) n += std::size_t(r.texels());
     return n;
 }
 
@@ -51,9 +50,8 @@ std::size_t patchTexels(const render::TexelPatch& patch) {
 class CraterRain {
 public:
     CraterRain(render::Renderer& renderer, const Scene& scene, int craters, float radiusM, int frames)
-        : renderer_(renderer), stamp_(renderer.mirrorBvh()),
-          model_(render::Renderer::mirrorParams(scene).model), metresPerUnit_(scene.ball.radius),
-          radiusM_(radiusM), total_(craters), frames_(frames) {}
+        : renderer_(renderer), stamp_(renderer.mirrorBvh()), model_(render::Renderer::mirrorParams(scene).model),
+          metresPerUnit_(scene.ball.radius), radiusM_(radiusM), total_(craters), frames_(frames) {}
 
     // Milliseconds spent stamping this frame's share (0 when it has none).
     double stampForFrame(int frame, bool measured) {

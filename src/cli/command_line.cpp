@@ -17,8 +17,7 @@ namespace {
 // checked again once a context exists.
 constexpr int kMaxDimension = 16384;
 
-template <typename T = float>
-Result<T> parseFloat(std::string_view s, const std::string& whole) {
+template <typename T = float> Result<T> parseFloat(std::string_view s, const std::string& whole) {
     T value = 0;
     const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
     if (ec != std::errc() || end != s.data() + s.size() || !std::isfinite(value))
@@ -35,8 +34,7 @@ Result<int> parseInt(std::string_view s, const std::string& whole) {
 }
 
 // CLI11 reports option values through exceptions; this turns a Result into one.
-template <typename T>
-T orThrow(Result<T> r, const std::string& option) {
+template <typename T> T orThrow(Result<T> r, const std::string& option) {
     if (!r) throw CLI::ValidationError(option, r.error().message);
     return std::move(r).value();
 }
@@ -45,18 +43,23 @@ void addSceneOptions(CLI::App& app, SceneOptions& o, bool camera) {
     app.add_option("--scene", o.scenePath, "Scene file (JSON); the demo scene when left out");
     app.add_option("--normal-map", o.normalMapPath, "Normal map PNG (8 or 16 bit, RGB or RGBA)");
     app.add_option_function<std::string>(
-        "--size", [&o](const std::string& s) { o.size = orThrow(parseSize(s), "--size"); }, "Frame size WxH (1280x720)");
+        "--size", [&o](const std::string& s) { o.size = orThrow(parseSize(s), "--size"); },
+        "Frame size WxH (1280x720)");
     app.add_option_function<std::string>(
         "--reflections",
         [&o](const std::string& s) {
-            if (s == "centre") o.reflections = ReflectionMode::Centre;
-            else if (s == "corrected") o.reflections = ReflectionMode::Corrected;
-            else throw CLI::ValidationError("--reflections", fmt::format("'{}' is neither 'centre' nor 'corrected'", s));
+            if (s == "centre")
+                o.reflections = ReflectionMode::Centre;
+            else if (s == "corrected")
+                o.reflections = ReflectionMode::Corrected;
+            else
+                throw CLI::ValidationError("--reflections", fmt::format("'{}' is neither 'centre' nor 'corrected'", s));
         },
         "centre | corrected (default)");
     if (!camera) return;
     app.add_option_function<std::string>(
-        "--camera-position", [&o](const std::string& s) { o.cameraPosition = orThrow(parseVec3(s), "--camera-position"); },
+        "--camera-position",
+        [&o](const std::string& s) { o.cameraPosition = orThrow(parseVec3(s), "--camera-position"); },
         "Camera position X,Y,Z (overrides the scene's)");
     app.add_option_function<std::string>(
         "--camera-target", [&o](const std::string& s) { o.cameraTarget = orThrow(parseVec3(s), "--camera-target"); },
@@ -175,7 +178,8 @@ Result<Command> parseCommandLine(const std::vector<std::string>& args) {
     addSceneOptions(app, window.scene, false);
     addCraterOptions(app, window.craters);
     app.add_option("--fps-cap", window.fpsCap, "Frame rate cap (0: uncapped)")->check(CLI::Range(0, 10000));
-    app.add_option("--frames", window.frames, "Quit after N frames")->check(CLI::Range(1, std::numeric_limits<int>::max()));
+    app.add_option("--frames", window.frames, "Quit after N frames")
+        ->check(CLI::Range(1, std::numeric_limits<int>::max()));
     app.add_option("--screenshot", window.screenshotPath, "Write the last frame to this PNG on exit");
     addCubeSizeOption(app, window.cubeSize);
 
@@ -188,9 +192,12 @@ Result<Command> parseCommandLine(const std::vector<std::string>& args) {
     renderCmd->add_option_function<std::string>(
         "--view",
         [&render](const std::string& s) {
-            if (s == "shaded") render.view = render::MirrorView::Shaded;
-            else if (s == "normals") render.view = render::MirrorView::Normals;
-            else throw CLI::ValidationError("--view", fmt::format("'{}' is neither 'shaded' nor 'normals'", s));
+            if (s == "shaded")
+                render.view = render::MirrorView::Shaded;
+            else if (s == "normals")
+                render.view = render::MirrorView::Normals;
+            else
+                throw CLI::ValidationError("--view", fmt::format("'{}' is neither 'shaded' nor 'normals'", s));
         },
         "shaded | normals");
 

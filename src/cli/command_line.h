@@ -3,9 +3,9 @@
 // comes back as an Error, --help as its text, so the fuzzer and the tests
 // drive exactly what `dimple` runs.
 
+#include "app/session.h"
 #include "core/capture_method.h"
 #include "core/result.h"
-#include "app/session.h"
 
 #include <glm/glm.hpp>
 
@@ -55,9 +55,9 @@ struct BenchCommand {
     int cubeSize = 0; // 0: auto
     bool noBall = false;
     int craters = 0;
-    float craterRadius = 0.15f; // metres
-    int normalMapWidth = 0;     // 0: the scene's map
-    float orbitDegPerS = 0.0f;  // the camera circles its target: every frame a new view
+    float craterRadius = 0.15f;           // metres
+    int normalMapWidth = 0;               // 0: the scene's map
+    float orbitDegPerS = 0.0f;            // the camera circles its target: every frame a new view
     std::optional<CaptureMethod> capture; // nullopt: auto
 };
 

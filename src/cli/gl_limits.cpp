@@ -23,7 +23,8 @@ GlLimits queryGlLimits() {
 Status checkFrameSize(glm::ivec2 size, const GlLimits& l) {
     const int limit = std::min({l.maxTextureSize, l.maxRenderbufferSize, l.maxViewport[0], l.maxViewport[1]});
     if (size.x > limit || size.y > limit)
-        return Error{fmt::format("--size {}x{} is larger than this OpenGL allows ({} on a side)", size.x, size.y, limit)};
+        return Error{
+            fmt::format("--size {}x{} is larger than this OpenGL allows ({} on a side)", size.x, size.y, limit)};
     return Ok{};
 }
 
@@ -40,7 +41,8 @@ Status checkOutputPath(const std::string& path) {
     const fs::path dir = p.has_parent_path() ? p.parent_path() : fs::path(".");
     std::error_code ec;
     if (!fs::is_directory(dir, ec)) return Error{fmt::format("{}: directory {} does not exist", path, dir.string())};
-    if (fs::exists(p, ec) && !fs::is_regular_file(p, ec)) return Error{fmt::format("{}: exists and is not a file", path)};
+    if (fs::exists(p, ec) && !fs::is_regular_file(p, ec))
+        return Error{fmt::format("{}: exists and is not a file", path)};
     if (::access(dir.c_str(), W_OK) != 0)
         return Error{fmt::format("{}: cannot write into {}: {}", path, dir.string(), std::strerror(errno))};
     return Ok{};

@@ -1,12 +1,12 @@
+#include "app/screenshot.h"
+#include "app/session.h"
+#include "app/surface_editor.h"
 #include "cli/gl_limits.h"
 #include "cli/headless.h"
-#include "app/session.h"
 #include "gl/debug.h"
 #include "gl/egl_context.h"
-#include "render/renderer.h"
-#include "app/screenshot.h"
-#include "app/surface_editor.h"
 #include "render/crater_stamp.h"
+#include "render/renderer.h"
 #include "sim/projectiles.h"
 
 #include <fmt/format.h>

@@ -13,9 +13,7 @@
 namespace dimple {
 namespace {
 
-std::string describe(int error) {
-    return std::generic_category().message(error);
-}
+std::string describe(int error) { return std::generic_category().message(error); }
 
 Error cannotSave(const std::string& path, const std::string& reason) {
     return Error{path + ": cannot save: " + reason};
@@ -24,7 +22,7 @@ Error cannotSave(const std::string& path, const std::string& reason) {
 // The temporary file is removed unless it has been renamed into place, so
 // every early return below cleans up after itself.
 class PendingFile {
-  public:
+public:
     PendingFile(std::string path, int fd) : path_(std::move(path)), fd_(fd) {}
     PendingFile(PendingFile&& other) noexcept
         : path_(std::move(other.path_)), fd_(std::exchange(other.fd_, -1)),
@@ -45,7 +43,7 @@ class PendingFile {
     }
     void markRenamed() { renamed_ = true; }
 
-  private:
+private:
     std::string path_;
     int fd_;
     bool renamed_ = false;
@@ -56,8 +54,7 @@ std::string randomSuffix() {
     thread_local std::mt19937_64 engine{std::random_device{}()};
     std::uniform_int_distribution<std::size_t> pick(0, sizeof kAlphabet - 2);
     std::string suffix(6, ' ');
-    for (char& c : suffix)
-        c = kAlphabet[pick(engine)];
+    for (char& c : suffix) c = kAlphabet[pick(engine)];
     return suffix;
 }
 

@@ -2,7 +2,6 @@
 
 #include "core/stats.h"
 
-
 namespace dimple {
 
 namespace {
@@ -29,7 +28,8 @@ void CaptureMethodChooser::record(CaptureMethod method, double msPerFace) {
     if (seen_[i]++ >= kUncounted) samples_[i].push_back(msPerFace);
     if (samples_[0].size() < kSamples || samples_[1].size() < kSamples) return;
     // A tie keeps one pass per face, the path every GL has.
-    chosen_ = percentile(samples_[1], 0.5) < percentile(samples_[0], 0.5) ? CaptureMethod::Layered : CaptureMethod::Faces;
+    chosen_ =
+        percentile(samples_[1], 0.5) < percentile(samples_[0], 0.5) ? CaptureMethod::Layered : CaptureMethod::Faces;
 }
 
 std::optional<std::array<double, 2>> CaptureMethodChooser::measuredMsPerFace() const {

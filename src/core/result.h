@@ -12,8 +12,7 @@ struct Error {
     std::string message; // "FILE: what is wrong", without the "dimple: error: " prefix
 };
 
-template <typename T>
-class [[nodiscard]] Result {
+template <typename T> class [[nodiscard]] Result {
 public:
     Result(T value) : state_(std::move(value)) {}
     Result(Error error) : state_(std::move(error)) {}

@@ -96,7 +96,8 @@ PixelRect pixelBounds(const glm::mat4& viewProj, const Sphere& sphere, glm::ivec
     }
     // Clamped before the conversion, which a corner near the eye's plane overflows.
     const glm::vec2 limit = glm::vec2(viewport) + 2.0f;
-    const glm::ivec2 first = glm::max(glm::ivec2(glm::floor(glm::clamp(lo, glm::vec2(-2.0f), limit))) - 1, glm::ivec2(0));
+    const glm::ivec2 first =
+        glm::max(glm::ivec2(glm::floor(glm::clamp(lo, glm::vec2(-2.0f), limit))) - 1, glm::ivec2(0));
     const glm::ivec2 end = glm::min(glm::ivec2(glm::ceil(glm::clamp(hi, glm::vec2(-2.0f), limit))) + 1, viewport);
     if (end.x <= first.x || end.y <= first.y) return {};
     return {first.x, first.y, end.x - first.x, end.y - first.y};

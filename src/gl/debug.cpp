@@ -14,8 +14,8 @@ std::mutex errorsMutex;
 std::vector<std::string> errors;
 DebugOptions active;
 
-void GLAPIENTRY onMessage(GLenum source, GLenum type, GLuint id, GLenum severity, GLsizei length,
-                          const GLchar* message, const void*) {
+void GLAPIENTRY onMessage(GLenum source, GLenum type, GLuint id, GLenum severity, GLsizei length, const GLchar* message,
+                          const void*) {
     (void)source;
     const std::string text(message, length < 0 ? std::char_traits<char>::length(message) : std::size_t(length));
     if (type == GL_DEBUG_TYPE_ERROR) {
@@ -42,7 +42,8 @@ std::vector<std::string> takeDebugErrors() {
     std::vector<std::string> out;
     out.swap(errors);
     // Errors the debug callback missed (no debug context) still show here.
-    for (GLenum e = glGetError(); e != GL_NO_ERROR; e = glGetError()) out.push_back(fmt::format("glGetError 0x{:04x}", e));
+    for (GLenum e = glGetError(); e != GL_NO_ERROR; e = glGetError())
+        out.push_back(fmt::format("glGetError 0x{:04x}", e));
     return out;
 }
 

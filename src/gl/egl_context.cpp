@@ -27,7 +27,8 @@ std::vector<Candidate> candidates() {
         std::array<EGLDeviceEXT, 8> devices{};
         EGLint count = 0;
         if (eglQueryDevicesEXT(static_cast<EGLint>(devices.size()), devices.data(), &count))
-            for (EGLint i = 0; i < count; ++i) out.push_back({EGL_PLATFORM_DEVICE_EXT, devices[std::size_t(i)], "device"});
+            for (EGLint i = 0; i < count; ++i)
+                out.push_back({EGL_PLATFORM_DEVICE_EXT, devices[std::size_t(i)], "device"});
     }
     return out;
 }

@@ -22,8 +22,7 @@ void keepLoadedLibrariesForLeakReports() {
         &names);
     // NOLOAD: only what is loaded already; NODELETE: never unloaded. The
     // handle is deliberately not closed.
-    for (const std::string& name : names)
-        dlopen(name.c_str(), RTLD_NOW | RTLD_NOLOAD | RTLD_NODELETE);
+    for (const std::string& name : names) dlopen(name.c_str(), RTLD_NOW | RTLD_NOLOAD | RTLD_NODELETE);
 #endif
 }
 

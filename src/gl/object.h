@@ -18,8 +18,7 @@ void countCreated();
 void countDeleted();
 } // namespace detail
 
-template <typename Traits>
-class Object {
+template <typename Traits> class Object {
 public:
     Object() = default;
     static Object create(std::string_view label) {
@@ -65,17 +64,29 @@ private:
 
 struct BufferTraits {
     static constexpr GLenum labelKind = GL_BUFFER;
-    static GLuint create() { GLuint id; glCreateBuffers(1, &id); return id; }
+    static GLuint create() {
+        GLuint id;
+        glCreateBuffers(1, &id);
+        return id;
+    }
     static void destroy(GLuint id) { glDeleteBuffers(1, &id); }
 };
 struct VertexArrayTraits {
     static constexpr GLenum labelKind = GL_VERTEX_ARRAY;
-    static GLuint create() { GLuint id; glCreateVertexArrays(1, &id); return id; }
+    static GLuint create() {
+        GLuint id;
+        glCreateVertexArrays(1, &id);
+        return id;
+    }
     static void destroy(GLuint id) { glDeleteVertexArrays(1, &id); }
 };
 struct FramebufferTraits {
     static constexpr GLenum labelKind = GL_FRAMEBUFFER;
-    static GLuint create() { GLuint id; glCreateFramebuffers(1, &id); return id; }
+    static GLuint create() {
+        GLuint id;
+        glCreateFramebuffers(1, &id);
+        return id;
+    }
     static void destroy(GLuint id) { glDeleteFramebuffers(1, &id); }
 };
 struct ProgramTraits {
@@ -85,7 +96,11 @@ struct ProgramTraits {
 };
 struct SamplerTraits {
     static constexpr GLenum labelKind = GL_SAMPLER;
-    static GLuint create() { GLuint id; glCreateSamplers(1, &id); return id; }
+    static GLuint create() {
+        GLuint id;
+        glCreateSamplers(1, &id);
+        return id;
+    }
     static void destroy(GLuint id) { glDeleteSamplers(1, &id); }
 };
 

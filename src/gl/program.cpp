@@ -36,7 +36,8 @@ std::string infoLog(GLuint id, bool isProgram) {
     GLint length = 0;
     isProgram ? glGetProgramiv(id, GL_INFO_LOG_LENGTH, &length) : glGetShaderiv(id, GL_INFO_LOG_LENGTH, &length);
     std::string log(static_cast<std::size_t>(std::max(length, 1)), '\0');
-    isProgram ? glGetProgramInfoLog(id, length, nullptr, log.data()) : glGetShaderInfoLog(id, length, nullptr, log.data());
+    isProgram ? glGetProgramInfoLog(id, length, nullptr, log.data())
+              : glGetShaderInfoLog(id, length, nullptr, log.data());
     return log.c_str();
 }
 
@@ -69,7 +70,8 @@ Program linkProgram(std::string_view label, std::initializer_list<std::string_vi
     cleanup();
     GLint ok = GL_FALSE;
     glGetProgramiv(program.id(), GL_LINK_STATUS, &ok);
-    if (!ok) throw std::runtime_error(fmt::format("{}: program does not link:\n{}", label, infoLog(program.id(), true)));
+    if (!ok)
+        throw std::runtime_error(fmt::format("{}: program does not link:\n{}", label, infoLog(program.id(), true)));
     return program;
 }
 

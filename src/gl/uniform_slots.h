@@ -22,8 +22,7 @@ private:
     GLsizeiptr stride_ = 0;
 };
 
-template <typename Block>
-class UniformSlots : public UniformSlotsBase {
+template <typename Block> class UniformSlots : public UniformSlotsBase {
 public:
     UniformSlots() = default;
     UniformSlots(std::string_view label, int slots) : UniformSlotsBase(label, sizeof(Block), slots) {}

@@ -22,8 +22,7 @@ static_assert(sizeof(StampBlock) == 3 * 16);
 } // namespace
 
 CraterStamp::CraterStamp(const MeshBvh& bvh)
-    : bvh_(&bvh),
-      program_(gl::linkProgram("crater stamp program", {"crater_stamp.vert", "crater_stamp.frag"})),
+    : bvh_(&bvh), program_(gl::linkProgram("crater stamp program", {"crater_stamp.vert", "crater_stamp.frag"})),
       uniforms_(gl::Buffer::create("crater stamp uniforms")), vao_(gl::VertexArray::create("crater stamp vao")),
       framebuffer_(gl::Framebuffer::create("crater stamp")) {
     glNamedBufferStorage(uniforms_.id(), sizeof(StampBlock), nullptr, GL_DYNAMIC_STORAGE_BIT);

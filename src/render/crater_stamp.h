@@ -18,7 +18,7 @@
 namespace dimple::render {
 
 class CraterStamp {
-  public:
+public:
     // The BVH of the mesh the map belongs to (Renderer::mirrorBvh()); it
     // must outlive the stamp.
     explicit CraterStamp(const MeshBvh& bvh);
@@ -27,7 +27,7 @@ class CraterStamp {
     // undo, or drop it. Empty when the crater touches no triangle.
     TexelPatch press(NormalMap& map, const Crater& crater);
 
-  private:
+private:
     void upload(const std::vector<Vertex>& vertices);
 
     const MeshBvh* bvh_;

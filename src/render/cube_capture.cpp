@@ -30,8 +30,7 @@ CubeCapture::CubeCapture(int size)
     : size_(size), color_(gl::Texture::create(GL_TEXTURE_CUBE_MAP, "environment cube")),
       depth_(gl::Texture::create(GL_TEXTURE_CUBE_MAP, "environment depth")),
       distance_(gl::Texture::create(GL_TEXTURE_CUBE_MAP, "environment distance")),
-      layered_(gl::Framebuffer::create("environment, all faces")),
-      faceBlock_(gl::Buffer::create("environment faces")) {
+      layered_(gl::Framebuffer::create("environment, all faces")), faceBlock_(gl::Buffer::create("environment faces")) {
     // One level: a perfect mirror samples level 0 only, and mip generation
     // of a 512 cube costs as much as rendering it on llvmpipe.
     glTextureStorage2D(color_.id(), 1, GL_RGBA16F, size, size);
@@ -109,8 +108,10 @@ void CubeCapture::draw(glm::vec3 center, float mirrorRadius, int faceMask, Captu
     }
     for (std::size_t i = 0; i < count; ++i) {
         glBindFramebuffer(GL_FRAMEBUFFER, faces_[std::size_t(drawnFace[i])].id());
-        if (method == CaptureMethod::Layered) scene.drawSky(drawn[i], views, stats);
-        else scene.draw(drawn[i], views, stats);
+        if (method == CaptureMethod::Layered)
+            scene.drawSky(drawn[i], views, stats);
+        else
+            scene.draw(drawn[i], views, stats);
     }
 }
 

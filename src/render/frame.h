@@ -60,7 +60,7 @@ struct FrameStats {
     int captureFaces = 0;
     int cubeSize = 0;
     CaptureMethod captureMethod = CaptureMethod::Faces; // of the faces captured, if any
-    bool mirrorReused = false; // the mirror's pixels were last frame's (render/mirror_reuse.h)
+    bool mirrorReused = false;                          // the mirror's pixels were last frame's (render/mirror_reuse.h)
 };
 
 } // namespace dimple::render

@@ -9,8 +9,9 @@ MirrorBlock mirrorBlock(const MirrorParams& m, ReflectionMode mode, MirrorView m
     MirrorBlock block;
     block.model = m.model;
     block.centerRadius = glm::vec4(m.captureCenter, m.radius);
-    block.params = glm::vec4(m.reflectance, m.tint, mode == ReflectionMode::Corrected ? REFLECT_CORRECTED : REFLECT_CENTRE,
-                             mirrorView == MirrorView::Normals ? VIEW_NORMALS : VIEW_SHADED);
+    block.params =
+        glm::vec4(m.reflectance, m.tint, mode == ReflectionMode::Corrected ? REFLECT_CORRECTED : REFLECT_CENTRE,
+                  mirrorView == MirrorView::Normals ? VIEW_NORMALS : VIEW_SHADED);
     return block;
 }
 

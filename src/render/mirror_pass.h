@@ -22,8 +22,8 @@ public:
     MirrorPass();
 
     // False, drawing nothing, with the eye inside the sphere.
-    bool draw(const View& view, const gl::UniformSlots<ViewBlock>& views, const MirrorBlock& block,
-              GLuint environment, GLuint distances, GLuint normalMap, FrameStats& stats);
+    bool draw(const View& view, const gl::UniformSlots<ViewBlock>& views, const MirrorBlock& block, GLuint environment,
+              GLuint distances, GLuint normalMap, FrameStats& stats);
 
 private:
     gl::VertexArray emptyVao_;

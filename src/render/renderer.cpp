@@ -1,9 +1,9 @@
 #include "render/renderer.h"
 
 #include "bindings.h"
-#include "core/hash.h"
 #include "core/color.h"
 #include "core/cube_size.h"
+#include "core/hash.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -50,9 +50,10 @@ Renderer::Renderer(const RendererOptions& options, const NormalMapImage& normalM
       scene_(options.capture != CaptureMethod::Faces && layeredDrawSupported()),
       capture_(std::make_unique<CubeCapture>(options.cubeSize > 0 ? options.cubeSize : kMinAutoCubeSize)),
       captureMethod_(chooserFor(options.capture, layeredDrawSupported())), autoCubeSize_(options.cubeSize <= 0),
-      normalMap_(normalMap),
-      queries_{gl::Query::create(GL_TIME_ELAPSED, "capture time"), gl::Query::create(GL_TIME_ELAPSED, "main time"),
-               gl::Query::create(GL_TIME_ELAPSED, "mirror time"), gl::Query::create(GL_TIME_ELAPSED, "present time")} {
+      normalMap_(normalMap), queries_{gl::Query::create(GL_TIME_ELAPSED, "capture time"),
+                                      gl::Query::create(GL_TIME_ELAPSED, "main time"),
+                                      gl::Query::create(GL_TIME_ELAPSED, "mirror time"),
+                                      gl::Query::create(GL_TIME_ELAPSED, "present time")} {
     // Bilinear taps across a face edge must read the neighbouring face, or
     // every cube seam shows in the mirror.
     glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
@@ -110,8 +111,7 @@ double& passTime(PassTimes& times, int pass) {
 }
 } // namespace
 
-template <typename F>
-double Renderer::timed(Pass pass, F&& draw, bool alwaysFence) {
+template <typename F> double Renderer::timed(Pass pass, F&& draw, bool alwaysFence) {
     const bool fence = timing_ == Timing::Finish || alwaysFence;
     const bool query = timing_ == Timing::Queries;
     if (fence) glFinish();
@@ -183,8 +183,8 @@ void Renderer::render(const FrameContext& frame, const RenderTarget& target) {
     // behind it before shading, so the mirror's pixels are shaded once.
     if (frame.drawBall)
         timed(kMirror, [&] {
-            const MirrorInputs inputs{cameraBlock, mirrorBlock(mirror, frame.reflections, frame.mirrorView),
-                                      frame.size, environmentRevision_, normalMap_.revision()};
+            const MirrorInputs inputs{cameraBlock, mirrorBlock(mirror, frame.reflections, frame.mirrorView), frame.size,
+                                      environmentRevision_, normalMap_.revision()};
             stats_.mirrorReused = mirrorReuse_.restore(inputs, mainColor_.id(), mainDepth_.id());
             if (stats_.mirrorReused) return;
             const bool drawn = mirror_.draw(camera, views_, inputs.mirror, capture_->texture(),

@@ -67,8 +67,7 @@ private:
     void replaceCapture(int size);
     enum Pass { kCapture, kMain, kMirror, kPresent, kPasses };
     // Milliseconds between fences, when fenced (Timing::Finish, or alwaysFence).
-    template <typename F>
-    double timed(Pass pass, F&& draw, bool alwaysFence = false);
+    template <typename F> double timed(Pass pass, F&& draw, bool alwaysFence = false);
     void readQueries();
 
     Mesh mirrorMesh_;

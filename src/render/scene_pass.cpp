@@ -1,8 +1,8 @@
 #include "render/scene_pass.h"
 
 #include "bindings.h"
-#include "core/hash.h"
 #include "core/color.h"
+#include "core/hash.h"
 #include "gl/program.h"
 
 #include <algorithm>
@@ -46,8 +46,7 @@ ScenePass::ScenePass(bool layered)
     groupRanges_ = {all(plane), all(box), sphere.lods[0], sphere.lods[1], sphere.lods[2]};
     groupShape_ = {int(Shape::Plane), int(Shape::Box), int(Shape::Sphere), int(Shape::Sphere), int(Shape::Sphere)};
     reserve(64);
-    if (layered)
-        layeredProgram_ = gl::linkProgram("layered object program", {"object_layered.vert", "object.frag"});
+    if (layered) layeredProgram_ = gl::linkProgram("layered object program", {"object_layered.vert", "object.frag"});
 }
 
 int ScenePass::groupOf(std::size_t i, const View& view) const {
@@ -119,8 +118,10 @@ void ScenePass::drawGroups(const gl::Program& program, const std::array<std::siz
         const int shape = groupShape_[std::size_t(g)];
         // Planes are two-sided; boxes and spheres are closed, so culling
         // their back faces is safe and halves their fill.
-        if (shape == int(Shape::Plane)) glDisable(GL_CULL_FACE);
-        else glEnable(GL_CULL_FACE);
+        if (shape == int(Shape::Plane))
+            glDisable(GL_CULL_FACE);
+        else
+            glEnable(GL_CULL_FACE);
         const IndexRange range = groupRanges_[std::size_t(g)];
         const GLuint vao = meshes_[std::size_t(shape)].vao();
         glBindVertexArray(vao);
@@ -140,8 +141,7 @@ void ScenePass::draw(const View& view, const gl::UniformSlots<ViewBlock>& views,
     drawSky(view, views, stats);
 }
 
-void ScenePass::drawLayered(std::span<const View> faces, const gl::UniformSlots<ViewBlock>& views,
-                            FrameStats& stats) {
+void ScenePass::drawLayered(std::span<const View> faces, const gl::UniformSlots<ViewBlock>& views, FrameStats& stats) {
     // Every face's view shares the eye, which the shading reads from the view block.
     views.bind(UBO_VIEW, faces.front().uniformSlot);
     // An object in any of the faces is drawn into all of them; the clipper

@@ -60,8 +60,7 @@ private:
     void reserve(std::size_t objects);
     // Culls into visible_ and uploads the survivors, group after group, to
     // the next region of the instance buffer; returns each group's first instance.
-    template <typename Visible>
-    std::array<std::size_t, kGroups> stage(const View& lodView, Visible&& visible);
+    template <typename Visible> std::array<std::size_t, kGroups> stage(const View& lodView, Visible&& visible);
     // Each instance drawn `repeat` times over (the layered capture's faces).
     void drawGroups(const gl::Program& program, const std::array<std::size_t, kGroups>& first, int repeat,
                     FrameStats& stats);

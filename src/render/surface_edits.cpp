@@ -5,9 +5,7 @@
 namespace dimple::render {
 
 namespace {
-TexelRect wholeMap(const NormalMap& map) {
-    return {0, 0, map.width(), map.height()};
-}
+TexelRect wholeMap(const NormalMap& map) { return {0, 0, map.width(), map.height()}; }
 } // namespace
 
 SurfaceEdits::SurfaceEdits(NormalMap& map, const MeshBvh& mirror, EditLimits limits)
@@ -35,8 +33,7 @@ void SurfaceEdits::replace(const NormalMapImage& image) {
 }
 
 void SurfaceEdits::record(TexelPatch before) {
-    for (const Step& s : redo_)
-        keptBytes_ -= s.patch.bytes();
+    for (const Step& s : redo_) keptBytes_ -= s.patch.bytes();
     redo_.clear();
     keptBytes_ += before.bytes();
     undo_.push_back({std::move(before), state_});
@@ -69,8 +66,6 @@ bool SurfaceEdits::redo() {
     return true;
 }
 
-Status SurfaceEdits::save(const std::string& path) const {
-    return saveNormalMap(path, map_.download());
-}
+Status SurfaceEdits::save(const std::string& path) const { return saveNormalMap(path, map_.download()); }
 
 } // namespace dimple::render

@@ -25,7 +25,7 @@ struct EditLimits {
 };
 
 class SurfaceEdits {
-  public:
+public:
     // Remembers the map's current contents as "as loaded". The map and the
     // mesh's BVH must outlive this, and nothing else may write the map
     // meanwhile.
@@ -57,7 +57,7 @@ class SurfaceEdits {
 
     const NormalMap& map() const { return map_; }
 
-  private:
+private:
     // A patch and the state putting it back returns to.
     struct Step {
         TexelPatch patch;

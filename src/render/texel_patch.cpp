@@ -64,14 +64,12 @@ TexelPatch TexelPatch::restore(NormalMap& map) const {
     const GLuint target = map.writableTexture();
     for (std::size_t i = 0; i < rects_.size(); ++i) {
         const TexelRect& r = rects_[i];
-        glCopyImageSubData(texture_.id(), GL_TEXTURE_2D, 0, offsets_[i].x, offsets_[i].y, 0, target,
-                           GL_TEXTURE_2D, 0, r.x, r.y, 0, r.width, r.height, 1);
+        glCopyImageSubData(texture_.id(), GL_TEXTURE_2D, 0, offsets_[i].x, offsets_[i].y, 0, target, GL_TEXTURE_2D, 0,
+                           r.x, r.y, 0, r.width, r.height, 1);
     }
     return overwritten;
 }
 
-std::size_t TexelPatch::bytes() const {
-    return std::size_t(size_.x) * std::size_t(size_.y) * kTexelBytes;
-}
+std::size_t TexelPatch::bytes() const { return std::size_t(size_.x) * std::size_t(size_.y) * kTexelBytes; }
 
 } // namespace dimple::render

@@ -14,7 +14,7 @@
 namespace dimple::render {
 
 class TexelPatch {
-  public:
+public:
     TexelPatch() = default;
     // Copies `rects` (inside the map) out of it, side by side in one
     // texture, so a patch is one GL object however many rectangles it has.
@@ -30,7 +30,7 @@ class TexelPatch {
     GLuint texture() const { return texture_.id(); }
     std::size_t bytes() const;
 
-  private:
+private:
     std::vector<TexelRect> rects_;
     std::vector<glm::ivec2> offsets_;
     glm::ivec2 size_{0, 0};

@@ -16,8 +16,8 @@ struct IndexRange {
 };
 
 struct LodMesh {
-    Mesh mesh;                     // indices of every level, one after another
-    std::vector<IndexRange> lods;  // lods[0] is the mesh as given
+    Mesh mesh;                    // indices of every level, one after another
+    std::vector<IndexRange> lods; // lods[0] is the mesh as given
 };
 
 // One level per ratio (fraction of the original triangles to aim for).

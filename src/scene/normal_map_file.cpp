@@ -20,9 +20,7 @@ glm::vec3 unitOrUp(glm::vec3 n) {
     return n / length;
 }
 
-glm::vec3 decodeNormal(glm::ivec3 samples) {
-    return unitOrUp(glm::vec3(samples) * (2.0f / kMaxSample) - 1.0f);
-}
+glm::vec3 decodeNormal(glm::ivec3 samples) { return unitOrUp(glm::vec3(samples) * (2.0f / kMaxSample) - 1.0f); }
 
 // [0,1] to the nearest 16-bit level; NaN goes to 0.
 int toSample(float unit) {
@@ -38,9 +36,7 @@ glm::ivec3 nearestSamples(glm::vec3 unit) {
 
 // Exactly what saving a loaded texel computes, so a stable vector is written
 // back bit for bit.
-bool isStable(glm::ivec3 samples) {
-    return nearestSamples(unitOrUp(decodeNormal(samples))) == samples;
-}
+bool isStable(glm::ivec3 samples) { return nearestSamples(unitOrUp(decodeNormal(samples))) == samples; }
 
 // Rounding each component is not enough for a stable file: loading
 // normalises, and for some quantised vectors that moves a component by more

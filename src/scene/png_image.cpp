@@ -140,9 +140,7 @@ std::vector<PngText> textChunks(std::span<const std::uint8_t> bytes) {
     return texts;
 }
 
-Error problem(const std::string& source, const std::string& what) {
-    return Error{source + ": " + what};
-}
+Error problem(const std::string& source, const std::string& what) { return Error{source + ": " + what}; }
 
 } // namespace
 
@@ -187,14 +185,12 @@ Result<Image16> decodePng(std::span<const std::uint8_t> bytes, const std::string
     // into its first half and widened in place afterwards.
     auto* storage = reinterpret_cast<png_bytep>(image.pixels.data());
     std::vector<png_bytep> rows(layout.height);
-    for (std::size_t y = 0; y < rows.size(); ++y)
-        rows[y] = storage + y * packedRow;
+    for (std::size_t y = 0; y < rows.size(); ++y) rows[y] = storage + y * packedRow;
     if (!readRows(structs.png, rows.data())) return problem(source, corrupt + errors.message);
 
     if (layout.bitDepth == 8) {
         // Backwards, so that each byte is read before the widening overwrites it.
-        for (std::size_t i = samples; i-- > 0;)
-            image.pixels[i] = static_cast<std::uint16_t>(storage[i] * 257);
+        for (std::size_t i = samples; i-- > 0;) image.pixels[i] = static_cast<std::uint16_t>(storage[i] * 257);
     }
     return image;
 }
@@ -282,8 +278,7 @@ std::vector<std::uint8_t> encodePng(const Image16& image, int bitDepth) {
     std::vector<std::uint8_t> samples = fileSamples(image, bitDepth);
     const std::size_t rowBytes = std::size_t(image.width) * image.channels * (bitDepth / 8);
     std::vector<png_bytep> rows(static_cast<std::size_t>(image.height));
-    for (std::size_t y = 0; y < rows.size(); ++y)
-        rows[y] = samples.data() + y * rowBytes;
+    for (std::size_t y = 0; y < rows.size(); ++y) rows[y] = samples.data() + y * rowBytes;
 
     std::vector<std::uint8_t> out;
     MemoryWriter writer{&out};

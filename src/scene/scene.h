@@ -34,8 +34,8 @@ struct Ball {
     glm::vec3 center{0.0f, 1.0f, 0.0f};
     float radius = 1.0f;
     float reflectance = 1.0f;
-    float tint = 1.0f;       // strength of the grey that grows as mapped normals depart
-    std::string normalMap;   // empty: the shipped flat map
+    float tint = 1.0f;     // strength of the grey that grows as mapped normals depart
+    std::string normalMap; // empty: the shipped flat map
     ReflectionMode reflections = ReflectionMode::Corrected;
 };
 

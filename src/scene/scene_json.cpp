@@ -22,9 +22,7 @@ std::string child(const std::string& path, std::string_view key) {
     return path.empty() ? std::string(key) : fmt::format("{}.{}", path, key);
 }
 
-std::string element(const std::string& path, std::size_t index) {
-    return fmt::format("{}[{}]", path, index);
-}
+std::string element(const std::string& path, std::size_t index) { return fmt::format("{}[{}]", path, index); }
 
 // ---- Syntax: text to a JSON document ----
 
@@ -85,7 +83,7 @@ std::string reasonOf(std::string_view what) {
 // throws out_of_range without one), and a key written twice (parse keeps the
 // last one silently, so a second "radius" would win unseen).
 class DocumentBuilder final : public json::json_sax_t {
-  public:
+public:
     json document;
     std::string error;                      // empty while the text is fine
     std::optional<std::size_t> errorOffset; // set for syntax errors
@@ -123,7 +121,7 @@ class DocumentBuilder final : public json::json_sax_t {
         return false;
     }
 
-  private:
+private:
     struct Frame {
         json* value; // an open array or object; earlier siblings are closed, so the pointer stays valid
         std::string key;
@@ -187,8 +185,7 @@ std::string describe(const json& v) {
         std::string s = v.get<std::string>();
         if (s.size() > 32) {
             std::size_t cut = 32;
-            while (cut > 0 && (static_cast<unsigned char>(s[cut]) & 0xC0) == 0x80)
-                --cut; // not inside a UTF-8 char
+            while (cut > 0 && (static_cast<unsigned char>(s[cut]) & 0xC0) == 0x80) --cut; // not inside a UTF-8 char
             s = s.substr(0, cut) + "...";
         }
         return json(s).dump();
@@ -202,9 +199,7 @@ std::string describe(const json& v) {
     }
 }
 
-std::string show(glm::vec3 v) {
-    return fmt::format("[{}, {}, {}]", v.x, v.y, v.z);
-}
+std::string show(glm::vec3 v) { return fmt::format("[{}, {}, {}]", v.x, v.y, v.z); }
 
 // A rule says what is wrong with a value, or nullptr when it is fine.
 using NumberRule = const char* (*)(float);
@@ -234,14 +229,13 @@ template <glm::length_t N> glm::vec<N, float> readVector(const json& v, const st
     if (!v.is_array() || v.size() != N)
         fail(path, fmt::format("expected an array of {} numbers, got {}", N, describe(v)));
     glm::vec<N, float> out;
-    for (glm::length_t i = 0; i < N; ++i)
-        out[i] = readNumber(v[i], element(path, i), rule);
+    for (glm::length_t i = 0; i < N; ++i) out[i] = readNumber(v[i], element(path, i), rule);
     return out;
 }
 
 // One JSON object whose keys must all be ones the reader knows.
 class Fields {
-  public:
+public:
     Fields(const json& object, std::string path, std::initializer_list<std::string_view> known,
            std::string_view owner = "")
         : object_(object), path_(std::move(path)) {
@@ -271,7 +265,7 @@ class Fields {
         }
     }
 
-  private:
+private:
     const json& object_;
     std::string path_;
 };
@@ -400,8 +394,7 @@ Scene readScene(const json& root) {
     if (const json* v = f.find("ball")) scene.ball = readBall(*v);
     if (const json* v = f.find("objects")) {
         if (!v->is_array()) fail("objects", "expected an array, got " + describe(*v));
-        for (std::size_t i = 0; i < v->size(); ++i)
-            scene.objects.push_back(readObject((*v)[i], element("objects", i)));
+        for (std::size_t i = 0; i < v->size(); ++i) scene.objects.push_back(readObject((*v)[i], element("objects", i)));
     }
     return scene;
 }

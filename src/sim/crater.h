@@ -8,10 +8,10 @@
 namespace dimple {
 
 struct Crater {
-    glm::vec3 center;   // impact point on the surface, object space
-    glm::vec3 normal;   // outward surface normal there, object space, unit
-    float radius;       // object-space units (the unit-sphere mirror: metres / ball radius)
-    float depth;        // object-space units, > 0 presses inwards
+    glm::vec3 center; // impact point on the surface, object space
+    glm::vec3 normal; // outward surface normal there, object space, unit
+    float radius;     // object-space units (the unit-sphere mirror: metres / ball radius)
+    float depth;      // object-space units, > 0 presses inwards
     // Elongation for grazing hits: the crater is stretched by `stretch` (>= 1)
     // along `along` (unit, perpendicular to normal). stretch 1: circular.
     glm::vec3 along{1.0f, 0.0f, 0.0f};

@@ -9,9 +9,7 @@
 namespace dimple {
 namespace {
 
-float cross2(glm::vec2 a, glm::vec2 b) {
-    return a.x * b.y - a.y * b.x;
-}
+float cross2(glm::vec2 a, glm::vec2 b) { return a.x * b.y - a.y * b.x; }
 
 // UV triangles smaller than this (in texels squared) cover no texel centre a
 // lookup could land on; padding them would divide by almost nothing.

@@ -43,8 +43,6 @@ inline glm::vec3 craterOffset(const Crater& crater, glm::vec3 p) {
 }
 
 // The farthest (chord) distance from the centre at which the crater changes anything.
-inline float craterReach(const Crater& crater) {
-    return crater.radius * crater.stretch;
-}
+inline float craterReach(const Crater& crater) { return crater.radius * crater.stretch; }
 
 } // namespace dimple

@@ -16,9 +16,7 @@ double stepsIn(double timeS) {
     return std::abs(s - whole) < 1e-6 ? whole : s;
 }
 
-bool isFinite(glm::vec3 v) {
-    return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
-}
+bool isFinite(glm::vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
 glm::vec3 anyPerpendicular(glm::vec3 n) {
     const glm::vec3 axis = std::abs(n.x) < 0.9f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0);
@@ -96,8 +94,7 @@ void Projectiles::advanceTo(double timeS, const Scene& scene, const MirrorBody& 
 void Projectiles::step(const Scene& scene, const Obstacles& obstacles, std::vector<Impact>& impacts) {
     const double endS = double(step_ + 1) * kProjectileStepS;
     centres_.resize(scene.objects.size());
-    for (std::size_t i = 0; i < scene.objects.size(); ++i)
-        centres_[i] = objectCenterAt(scene.objects[i], endS);
+    for (std::size_t i = 0; i < scene.objects.size(); ++i) centres_[i] = objectCenterAt(scene.objects[i], endS);
     std::erase_if(live_, [&](Projectile& p) { return !moveOne(p, scene, obstacles, impacts); });
     ++step_;
 }

@@ -54,7 +54,7 @@ struct MirrorBody {
 };
 
 class Projectiles {
-  public:
+public:
     explicit Projectiles(const ProjectileSettings& settings = {});
 
     // Fires at the first step at or after timeS, or the next one when that
@@ -74,7 +74,7 @@ class Projectiles {
     std::size_t flyingCount() const;
     const ProjectileSettings& settings() const { return settings_; }
 
-  private:
+private:
     struct Projectile {
         glm::vec3 origin;
         glm::vec3 velocity; // at the muzzle
@@ -124,11 +124,11 @@ Crater craterFromImpact(const Impact& impact, const CraterLaw& law);
 
 // A held trigger: fires when pulled, then at a fixed rate while held.
 class Trigger {
-  public:
+public:
     explicit Trigger(double shotsPerSecond = 8.0) : intervalS_(1.0 / shotsPerSecond) {}
     bool fires(bool held, double timeS);
 
-  private:
+private:
     double intervalS_;
     double nextS_ = 0.0;
     bool held_ = false;

@@ -39,8 +39,7 @@ inline RgbImage readRgbPng(const std::string& path) {
     }
     RgbImage image{png->width, png->height, {}};
     image.rgb.reserve(png->pixels.size());
-    for (std::uint16_t v : png->pixels)
-        image.rgb.push_back(std::uint8_t(v / 257));
+    for (std::uint16_t v : png->pixels) image.rgb.push_back(std::uint8_t(v / 257));
     return image;
 }
 

@@ -24,8 +24,6 @@ struct AccuracyScene {
 std::vector<AccuracyScene> accuracyScenes();
 
 // Names a data-table row in GoogleTest's messages rather than dumping its bytes.
-inline void PrintTo(const AccuracyScene& s, std::ostream* os) {
-    *os << s.name;
-}
+inline void PrintTo(const AccuracyScene& s, std::ostream* os) { *os << s.name; }
 
 } // namespace dimple::test

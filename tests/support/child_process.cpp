@@ -33,8 +33,7 @@ std::vector<std::string> childEnvironment(const std::vector<std::string>& unset)
 
 std::vector<char*> pointers(std::vector<std::string>& strings) {
     std::vector<char*> out;
-    for (std::string& s : strings)
-        out.push_back(s.data());
+    for (std::string& s : strings) out.push_back(s.data());
     out.push_back(nullptr);
     return out;
 }
@@ -49,8 +48,7 @@ std::string readText(const std::string& path) {
 std::vector<std::string> ProcessResult::errLines() const {
     std::vector<std::string> lines;
     std::istringstream in(err);
-    for (std::string line; std::getline(in, line);)
-        lines.push_back(line);
+    for (std::string line; std::getline(in, line);) lines.push_back(line);
     return lines;
 }
 

@@ -12,9 +12,7 @@ namespace dimple::test {
 
 namespace {
 
-glm::u8vec3 toBytes(glm::vec3 srgb) {
-    return glm::u8vec3(glm::round(255.0f * glm::clamp(srgb, 0.0f, 1.0f)));
-}
+glm::u8vec3 toBytes(glm::vec3 srgb) { return glm::u8vec3(glm::round(255.0f * glm::clamp(srgb, 0.0f, 1.0f))); }
 
 // One pass of a square erosion along rows or columns: a pixel survives if all pixels within `pixels` of it on that line
 // are set.
@@ -98,9 +96,7 @@ int nearestPaletteIndex(glm::u8vec3 c, const std::vector<glm::u8vec3>& palette) 
     return best;
 }
 
-double MatchStats::share() const {
-    return pixels > 0 ? static_cast<double>(matching) / pixels : 0.0;
-}
+double MatchStats::share() const { return pixels > 0 ? static_cast<double>(matching) / pixels : 0.0; }
 
 MatchStats snappedMatch(const RgbImage& a, const RgbImage& b, const std::vector<std::uint8_t>& mask,
                         const std::vector<glm::u8vec3>& palette, int erodePixels) {

@@ -14,8 +14,6 @@ struct NamedDirection {
     glm::vec3 direction;
 };
 
-inline void PrintTo(const NamedDirection& d, std::ostream* os) {
-    *os << d.name;
-}
+inline void PrintTo(const NamedDirection& d, std::ostream* os) { *os << d.name; }
 
 } // namespace dimple::test

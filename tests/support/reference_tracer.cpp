@@ -15,24 +15,14 @@ using glm::dvec3;
 // missed by a hair; the ball itself is never in a reflected ray's scene.
 constexpr double kSurfaceOffset = 1e-6;
 
-double srgbToLinear(double c) {
-    return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
-}
-double linearToSrgb(double c) {
-    return c <= 0.0031308 ? c * 12.92 : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055;
-}
-dvec3 srgbToLinear(dvec3 c) {
-    return {srgbToLinear(c.x), srgbToLinear(c.y), srgbToLinear(c.z)};
-}
-dvec3 linearToSrgb(dvec3 c) {
-    return {linearToSrgb(c.x), linearToSrgb(c.y), linearToSrgb(c.z)};
-}
+double srgbToLinear(double c) { return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4); }
+double linearToSrgb(double c) { return c <= 0.0031308 ? c * 12.92 : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055; }
+dvec3 srgbToLinear(dvec3 c) { return {srgbToLinear(c.x), srgbToLinear(c.y), srgbToLinear(c.z)}; }
+dvec3 linearToSrgb(dvec3 c) { return {linearToSrgb(c.x), linearToSrgb(c.y), linearToSrgb(c.z)}; }
 
 // In float, as the GL converts a fragment to UNORM8: 0.9f * 255 is exactly
 // 229.5 in float (so 230) but 229.49999 in double (so 229).
-glm::u8vec3 toBytes(dvec3 srgb) {
-    return glm::u8vec3(glm::round(255.0f * glm::clamp(glm::vec3(srgb), 0.0f, 1.0f)));
-}
+glm::u8vec3 toBytes(dvec3 srgb) { return glm::u8vec3(glm::round(255.0f * glm::clamp(glm::vec3(srgb), 0.0f, 1.0f))); }
 
 struct Ray {
     dvec3 origin;
@@ -146,8 +136,7 @@ struct Tracer {
     dvec3 lightLinear{0.0};
 
     Tracer(const Scene& s, double timeS) : scene(s) {
-        for (const Object& o : s.objects)
-            placed.push_back({&o, dvec3(objectCenterAt(o, timeS))});
+        for (const Object& o : s.objects) placed.push_back({&o, dvec3(objectCenterAt(o, timeS))});
         const dvec3 dir(s.light.direction);
         if (glm::length(dir) > 0.0) toLight = -glm::normalize(dir);
         lightLinear = dvec3(srgbToLinear(dvec3(s.light.color)));
@@ -216,12 +205,8 @@ struct CameraRays {
 
 } // namespace
 
-glm::vec3 srgbToLinear(glm::vec3 c) {
-    return glm::vec3(srgbToLinear(dvec3(c)));
-}
-glm::vec3 linearToSrgb(glm::vec3 c) {
-    return glm::vec3(linearToSrgb(dvec3(c)));
-}
+glm::vec3 srgbToLinear(glm::vec3 c) { return glm::vec3(srgbToLinear(dvec3(c))); }
+glm::vec3 linearToSrgb(glm::vec3 c) { return glm::vec3(linearToSrgb(dvec3(c))); }
 
 ReferenceFrame traceReference(const Scene& scene, int width, int height, double timeS, bool includeBall) {
     ReferenceFrame frame;
@@ -254,8 +239,7 @@ ReferenceFrame traceReference(const Scene& scene, int width, int height, double 
                 id = seen.id;
             }
             frame.objectId[i] = id;
-            for (int c = 0; c < 3; ++c)
-                frame.image.rgb[3 * i + c] = rgb[c];
+            for (int c = 0; c < 3; ++c) frame.image.rgb[3 * i + c] = rgb[c];
         }
     }
     return frame;

@@ -27,8 +27,6 @@ glm::vec3 objectNormal(const NormalMapImage& map, int x, int y);
 // gentle height pattern; so a test notices a stamp that loses what was there.
 NormalMapImage paintedMap(int width, int height);
 
-inline bool sameBits(const glm::vec4& a, const glm::vec4& b) {
-    return std::memcmp(&a, &b, sizeof a) == 0;
-}
+inline bool sameBits(const glm::vec4& a, const glm::vec4& b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
 } // namespace dimple::test

@@ -13,7 +13,7 @@
 namespace dimple::test {
 
 class TempDir {
-  public:
+public:
     TempDir();
     ~TempDir();
     TempDir(const TempDir&) = delete;
@@ -25,7 +25,7 @@ class TempDir {
     // The directory's entries, sorted: for checking that nothing was left behind.
     std::vector<std::string> entries() const;
 
-  private:
+private:
     std::string path_;
 };
 
@@ -33,13 +33,13 @@ class TempDir {
 // Tests run as root, where a read-only mode does not stop a write; a file
 // size limit does.
 class FileSizeLimit {
-  public:
+public:
     explicit FileSizeLimit(rlim_t bytes);
     ~FileSizeLimit();
     FileSizeLimit(const FileSizeLimit&) = delete;
     FileSizeLimit& operator=(const FileSizeLimit&) = delete;
 
-  private:
+private:
     rlimit old_{};
     void (*oldHandler_)(int) = SIG_DFL;
 };
