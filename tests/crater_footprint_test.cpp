@@ -15,9 +15,6 @@
 namespace dimple {
 namespace {
 
-const Mesh& sphere() { return test::fineSphere(); }
-const MeshBvh& sphereBvh() { return test::fineSphereBvh(); }
-
 Crater craterFacing(glm::vec3 direction, float radius = 0.15f) {
     const glm::vec3 n = glm::normalize(direction);
     return {n, n, radius, 0.04f, glm::normalize(glm::cross(n, glm::vec3(0.3f, 0.5f, 0.7f))), 1.0f};
@@ -71,7 +68,7 @@ TEST(PadTriangle, RefusesATriangleWithNoArea) {
 
 TEST(CraterFootprint, OnTheEquatorIsOneSmallRectangleAroundTheCentre) {
     // +Z is u = 0.5, v = 0.5.
-    const CraterFootprint fp = craterFootprint(sphere(), sphereBvh(), craterFacing({0, 0, 1}), {1024, 512});
+    const CraterFootprint fp = craterFootprint(test::fineSphereBvh(), craterFacing({0, 0, 1}), {1024, 512});
     ASSERT_EQ(fp.rects.size(), 1u);
     const TexelRect r = fp.rects[0];
     EXPECT_LT(r.x, 512);
@@ -89,7 +86,7 @@ TEST(CraterFootprint, OnTheEquatorIsOneSmallRectangleAroundTheCentre) {
 // edges, and the triangles there are padded.
 TEST(CraterFootprint, PadsOnlyTrianglesOnAUvBorder) {
     const auto padded = [](glm::vec3 d) {
-        return craterFootprint(sphere(), sphereBvh(), craterFacing(d), {1024, 512}).paddedVertices;
+        return craterFootprint(test::fineSphereBvh(), craterFacing(d), {1024, 512}).paddedVertices;
     };
     EXPECT_EQ(padded({0, 0, 1}), 0u);
     EXPECT_GT(padded({0, 1, 0}), 0u);
@@ -98,7 +95,7 @@ TEST(CraterFootprint, PadsOnlyTrianglesOnAUvBorder) {
 
 TEST(CraterFootprint, AcrossTheSeamIsARectangleOnEachSide) {
     // -Z is where u wraps from 1 to 0.
-    const CraterFootprint fp = craterFootprint(sphere(), sphereBvh(), craterFacing({0, 0, -1}), {1024, 512});
+    const CraterFootprint fp = craterFootprint(test::fineSphereBvh(), craterFacing({0, 0, -1}), {1024, 512});
     ASSERT_EQ(fp.rects.size(), 2u);
     const TexelRect west = fp.rects[0], east = fp.rects[1];
     EXPECT_EQ(west.x, 0);
@@ -108,7 +105,7 @@ TEST(CraterFootprint, AcrossTheSeamIsARectangleOnEachSide) {
 }
 
 TEST(CraterFootprint, AtAPoleCoversTheTopRowsOnly) {
-    const CraterFootprint fp = craterFootprint(sphere(), sphereBvh(), craterFacing({0, 1, 0}), {1024, 512});
+    const CraterFootprint fp = craterFootprint(test::fineSphereBvh(), craterFacing({0, 1, 0}), {1024, 512});
     ASSERT_EQ(fp.rects.size(), 2u);
     int lowest = 512;
     for (const TexelRect& r : fp.rects) {
@@ -125,7 +122,7 @@ TEST(CraterFootprint, GrowsWithTheMapOnlyAsTheCraterDoes) {
     const Crater crater = craterFacing({0.5f, 0.3f, 0.8f});
     const auto texels = [&](glm::ivec2 size) {
         long long total = 0;
-        for (const TexelRect& r : craterFootprint(sphere(), sphereBvh(), crater, size).rects) total += r.texels();
+        for (const TexelRect& r : craterFootprint(test::fineSphereBvh(), crater, size).rects) total += r.texels();
         return double(total);
     };
     // Sixteen times the texels: the rectangles grow sixteen-fold too (the
@@ -147,7 +144,7 @@ TEST(CraterFootprint, RectanglesHoldEveryTexelTheStampCanWrite) {
         for (glm::vec3 d : {glm::vec3(0, 0, 1), glm::vec3(0, 0, -1), glm::vec3(0, -1, 0), glm::vec3(0.7f, 0.7f, -0.1f),
                             glm::vec3(0.1f, 0.98f, 0.1f)}) {
             const Crater crater = craterFacing(d);
-            const CraterFootprint fp = craterFootprint(sphere(), sphereBvh(), crater, map);
+            const CraterFootprint fp = craterFootprint(test::fineSphereBvh(), crater, map);
             const glm::vec2 size(map);
             int written = 0;
             for (std::size_t i = 0; i < fp.vertices.size(); i += 3) {
@@ -180,7 +177,7 @@ TEST(CraterFootprint, RectanglesHoldEveryTexelTheStampCanWrite) {
 
 TEST(CraterFootprint, MissingTheMeshTouchesNothing) {
     const Crater far{{0, 0, 5}, {0, 0, 1}, 0.15f, 0.04f, {1, 0, 0}, 1.0f};
-    const CraterFootprint fp = craterFootprint(sphere(), sphereBvh(), far, {1024, 512});
+    const CraterFootprint fp = craterFootprint(test::fineSphereBvh(), far, {1024, 512});
     EXPECT_TRUE(fp.rects.empty());
     EXPECT_TRUE(fp.vertices.empty());
 }

@@ -42,7 +42,7 @@ void CraterStamp::upload(const std::vector<Vertex>& vertices) {
 }
 
 TexelPatch CraterStamp::press(NormalMap& map, const Crater& crater) {
-    const CraterFootprint fp = craterFootprint(bvh_->mesh(), *bvh_, crater, {map.width(), map.height()});
+    const CraterFootprint fp = craterFootprint(*bvh_, crater, {map.width(), map.height()});
     if (fp.rects.empty()) return {};
     // Reading the texels being written needs them elsewhere first. A texture
     // barrier with texelFetch at gl_FragCoord would also do, but only if no

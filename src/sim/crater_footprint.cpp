@@ -15,6 +15,9 @@ float cross2(glm::vec2 a, glm::vec2 b) { return a.x * b.y - a.y * b.x; }
 // lookup could land on; padding them would divide by almost nothing.
 constexpr float kMinTexelArea = 1e-6f;
 
+float texelArea(const glm::vec2 (&p)[3]) { return cross2(p[1] - p[0], p[2] - p[0]); }
+bool hasTexelArea(const glm::vec2 (&p)[3]) { return std::abs(texelArea(p)) > kMinTexelArea; }
+
 Vertex blend(const Vertex (&v)[3], glm::vec3 w, glm::vec2 mapSize, glm::vec2 texel) {
     Vertex out;
     out.position = w.x * v[0].position + w.y * v[1].position + w.z * v[2].position;
@@ -69,8 +72,8 @@ std::optional<Bounds> reachInTexels(const Vertex (&v)[3], const glm::vec2 (&texe
 } // namespace
 
 bool padTriangle(const glm::vec2 (&p)[3], glm::vec3 (&weights)[3]) {
-    const float area = cross2(p[1] - p[0], p[2] - p[0]);
-    if (!(std::abs(area) > kMinTexelArea)) return false;
+    if (!hasTexelArea(p)) return false;
+    const float area = texelArea(p);
     // Edge i runs from corner i to i + 1; its line moves out by the support
     // of the square [-1, 1]^2 along its unit outward normal.
     glm::vec2 normal[3];
@@ -93,7 +96,8 @@ bool padTriangle(const glm::vec2 (&p)[3], glm::vec3 (&weights)[3]) {
     return true;
 }
 
-CraterFootprint craterFootprint(const Mesh& mesh, const MeshBvh& bvh, const Crater& crater, glm::ivec2 mapSize) {
+CraterFootprint craterFootprint(const MeshBvh& bvh, const Crater& crater, glm::ivec2 mapSize) {
+    const Mesh& mesh = bvh.mesh();
     std::vector<std::uint32_t> near;
     bvh.trianglesNear(crater.center, craterReach(crater), near);
     const glm::vec2 size(mapSize);
@@ -109,15 +113,15 @@ CraterFootprint craterFootprint(const Mesh& mesh, const MeshBvh& bvh, const Crat
             v[i] = mesh.vertices[mesh.indices[3 * t + i]];
             texel[i] = v[i].uv * size;
         }
-        glm::vec3 weights[3];
-        if (!padTriangle(texel, weights)) continue;
         // Inside a chart every texel is some triangle's, and the exact pass
         // writes it: padding there would only double the texels shaded.
         const bool padded = bvh.onUvBorder(t);
+        glm::vec3 weights[3];
+        if (padded ? !padTriangle(texel, weights) : !hasTexelArea(texel)) continue;
         glm::vec2 q[3];
         Bounds drawn;
         for (int i = 0; i < 3; ++i) {
-            q[i] = weights[i].x * texel[0] + weights[i].y * texel[1] + weights[i].z * texel[2];
+            if (padded) q[i] = weights[i].x * texel[0] + weights[i].y * texel[1] + weights[i].z * texel[2];
             drawn.grow(padded ? q[i] : texel[i]);
         }
         // On a fine map a triangle spans many crater widths, and the stamp

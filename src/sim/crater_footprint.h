@@ -38,8 +38,9 @@ struct CraterFootprint {
     std::vector<TexelRect> rects;
 };
 
-// mapSize is the normal map's size in texels.
-CraterFootprint craterFootprint(const Mesh& mesh, const MeshBvh& bvh, const Crater& crater, glm::ivec2 mapSize);
+// The crater on the mesh `bvh` was built over; mapSize is the normal map's
+// size in texels.
+CraterFootprint craterFootprint(const MeshBvh& bvh, const Crater& crater, glm::ivec2 mapSize);
 
 // The triangle (a, b, c), given in texels, with each edge pushed outward by
 // the reach of a one-texel square in the edge's normal direction: every
