@@ -1,12 +1,11 @@
-// The window's editing keys, driven as the window drives them: Space dents
-// the ball where the crosshair looks (and nothing when it looks past), the
-// Ctrl keys undo, redo and save, R resets, and +/- change the crater's size.
+// The editing commands the window's keys and panel give (which key gives
+// which: key_bindings_test): a crater where the crosshair looks (and nothing
+// when it looks past), undo, redo, reset, save, a larger or smaller crater,
+// and the unsaved edits kept across a restart.
 
 #include "app/surface_editor.h"
 #include "gl/gl_fixture.h"
 #include "support/temp_dir.h"
-
-#include <GLFW/glfw3.h>
 
 #include <algorithm>
 #include <cstring>
@@ -22,8 +21,6 @@ int changedTexels(const NormalMapImage& a, const NormalMapImage& b) {
     return n;
 }
 
-app::KeyEvent press(int key, int mods = 0) { return {key, mods, true}; }
-
 class SurfaceEditorTest : public GlTest {
 protected:
     TempDir dir;
@@ -37,11 +34,11 @@ protected:
     NormalMapImage map() { return renderer.normalMap().download(); }
 };
 
-TEST_F(SurfaceEditorTest, SpaceDentsWhereTheCrosshairLooksAndAMissDoesNothing) {
+TEST_F(SurfaceEditorTest, ACraterLandsWhereTheCrosshairLooksAndAMissDoesNothing) {
     const NormalMapImage flat = map();
-    EXPECT_TRUE(editor.applyKey(press(GLFW_KEY_SPACE), scene, pastBall));
+    EXPECT_FALSE(editor.pressAtCrosshair(scene, pastBall));
     EXPECT_EQ(changedTexels(flat, map()), 0);
-    EXPECT_TRUE(editor.applyKey(press(GLFW_KEY_SPACE), scene, atBall));
+    EXPECT_TRUE(editor.pressAtCrosshair(scene, atBall));
     const NormalMapImage dented = map();
     EXPECT_GT(changedTexels(flat, dented), 500);
     // The ray meets the ball facing the camera: +Z and a little up and right,
@@ -57,28 +54,25 @@ TEST_F(SurfaceEditorTest, SpaceDentsWhereTheCrosshairLooksAndAMissDoesNothing) {
     EXPECT_LT(at / 512, 150);
 }
 
-TEST_F(SurfaceEditorTest, CtrlZUndoesCtrlShiftZRedoesAndRResets) {
+TEST_F(SurfaceEditorTest, UndoRedoAndResetPutBackWhatWasThere) {
     const NormalMapImage flat = map();
-    editor.applyKey(press(GLFW_KEY_SPACE), scene, atBall);
+    ASSERT_TRUE(editor.pressAtCrosshair(scene, atBall));
     const NormalMapImage dented = map();
-    // Z alone is not undo.
-    EXPECT_FALSE(editor.applyKey(press(GLFW_KEY_Z), scene, atBall));
-    EXPECT_TRUE(editor.applyKey(press(GLFW_KEY_Z, GLFW_MOD_CONTROL), scene, atBall));
+    EXPECT_TRUE(editor.undo());
     EXPECT_EQ(changedTexels(flat, map()), 0);
-    EXPECT_TRUE(editor.applyKey(press(GLFW_KEY_Z, GLFW_MOD_CONTROL | GLFW_MOD_SHIFT), scene, atBall));
+    EXPECT_FALSE(editor.undo()) << "nothing left to undo";
+    EXPECT_TRUE(editor.redo());
     EXPECT_EQ(changedTexels(dented, map()), 0);
-    EXPECT_TRUE(editor.applyKey(press(GLFW_KEY_R), scene, atBall));
+    EXPECT_FALSE(editor.redo()) << "nothing left to redo";
+    editor.reset();
     EXPECT_EQ(changedTexels(flat, map()), 0);
-    // Releases are not presses.
-    EXPECT_FALSE(editor.applyKey({GLFW_KEY_SPACE, 0, false}, scene, atBall));
-    EXPECT_EQ(changedTexels(flat, map()), 0);
+    EXPECT_TRUE(editor.undo()) << "a reset is a step like any other";
+    EXPECT_EQ(changedTexels(dented, map()), 0);
 }
 
-TEST_F(SurfaceEditorTest, CtrlSSavesTheEditedMap) {
-    editor.applyKey(press(GLFW_KEY_SPACE), scene, atBall);
-    // S alone moves the camera.
-    EXPECT_FALSE(editor.applyKey(press(GLFW_KEY_S), scene, atBall));
-    EXPECT_TRUE(editor.applyKey(press(GLFW_KEY_S, GLFW_MOD_CONTROL), scene, atBall));
+TEST_F(SurfaceEditorTest, SaveWritesTheEditedMap) {
+    ASSERT_TRUE(editor.pressAtCrosshair(scene, atBall));
+    ASSERT_TRUE(editor.save());
     const Result<NormalMapImage> saved = loadNormalMap(dir.file("saved.png"), 16384);
     ASSERT_TRUE(saved) << saved.error().message;
     float deepest = 0.0f;
@@ -86,21 +80,21 @@ TEST_F(SurfaceEditorTest, CtrlSSavesTheEditedMap) {
     EXPECT_NEAR(deepest, -0.04f, 2e-3f);
 }
 
-TEST_F(SurfaceEditorTest, PlusAndMinusResizeTheNextCrater) {
+TEST_F(SurfaceEditorTest, ScalingTheCraterScalesTheNextOneAndKeepsItsShape) {
     const NormalMapImage flat = map();
-    editor.applyKey(press(GLFW_KEY_SPACE), scene, atBall);
+    ASSERT_TRUE(editor.pressAtCrosshair(scene, atBall));
     const int normal = changedTexels(flat, map());
-    editor.applyKey(press(GLFW_KEY_R), scene, atBall);
-    EXPECT_TRUE(editor.applyKey(press(GLFW_KEY_KP_ADD), scene, atBall));
-    EXPECT_TRUE(editor.applyKey(press(GLFW_KEY_EQUAL, GLFW_MOD_SHIFT), scene, atBall));
-    editor.applyKey(press(GLFW_KEY_SPACE), scene, atBall);
+    editor.reset();
+    editor.scaleCrater(1.25f);
+    editor.scaleCrater(1.25f);
+    EXPECT_FLOAT_EQ(editor.craterSize().depthM / editor.craterSize().radiusM, 0.04f / 0.2f);
+    ASSERT_TRUE(editor.pressAtCrosshair(scene, atBall));
     const int bigger = changedTexels(flat, map());
-    // Two steps of 1.25: about 1.56 times the radius, 2.4 times the area.
+    // 1.56 times the radius, 2.4 times the area.
     EXPECT_GT(bigger, 2 * normal);
-    editor.applyKey(press(GLFW_KEY_R), scene, atBall);
-    for (int i = 0; i < 4; ++i)
-        EXPECT_TRUE(editor.applyKey(press(i % 2 ? GLFW_KEY_MINUS : GLFW_KEY_KP_SUBTRACT), scene, atBall));
-    editor.applyKey(press(GLFW_KEY_SPACE), scene, atBall);
+    editor.reset();
+    for (int i = 0; i < 4; ++i) editor.scaleCrater(1.0f / 1.25f);
+    ASSERT_TRUE(editor.pressAtCrosshair(scene, atBall));
     EXPECT_LT(changedTexels(flat, map()), normal);
 }
 
@@ -201,11 +195,6 @@ TEST_F(SurfaceEditorTest, AnAutosaveThatNamesNoMapIsNeitherRestoredNorReplaced) 
     const auto still = loadNormalMap(dir.file("saved.autosave.png"), 16384);
     ASSERT_TRUE(still);
     EXPECT_EQ(still->width, 64);
-}
-
-TEST_F(SurfaceEditorTest, OtherKeysAreLeftToTheWindow) {
-    for (int key : {GLFW_KEY_N, GLFW_KEY_C, GLFW_KEY_W, GLFW_KEY_ESCAPE, GLFW_KEY_F12})
-        EXPECT_FALSE(editor.applyKey(press(key), scene, atBall)) << key;
 }
 
 } // namespace

@@ -15,6 +15,8 @@ enum class Action {
     ToggleHelp,
     ToggleCursor,
     Crater, // at the crosshair
+    GrowCrater,
+    ShrinkCrater,
     Undo,
     Redo,
     Reset,

@@ -3,7 +3,6 @@
 #include "render/crater_stamp.h"
 #include "sim/picking.h"
 
-#include <GLFW/glfw3.h>
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -15,8 +14,6 @@ namespace dimple::app {
 
 namespace {
 
-// Each +/- press; five presses about triple the radius.
-constexpr float kResizeFactor = 1.25f;
 constexpr float kMinRadiusM = 0.01f;
 
 // The tEXt keyword an autosave names its map with.
@@ -59,32 +56,6 @@ Status SurfaceEditor::pressFromCentre(const Scene& scene, glm::vec3 direction) {
     if (!crater) return crater.error();
     edits_.press(*crater);
     return Ok{};
-}
-
-bool SurfaceEditor::applyKey(const KeyEvent& key, const Scene& scene, const render::CameraPose& camera) {
-    if (!key.pressed) return false;
-    const bool ctrl = key.mods & GLFW_MOD_CONTROL;
-    const bool shift = key.mods & GLFW_MOD_SHIFT;
-    switch (key.key) {
-    case GLFW_KEY_SPACE: pressAtCrosshair(scene, camera); return true;
-    case GLFW_KEY_Z:
-        if (!ctrl) return false;
-        shift ? redo() : undo();
-        return true;
-    case GLFW_KEY_R:
-        if (ctrl) return false;
-        reset();
-        return true;
-    case GLFW_KEY_S:
-        if (!ctrl) return false;
-        (void)save(); // it reports either way
-        return true;
-    case GLFW_KEY_EQUAL: // '+' is Shift+'=' on most layouts; either will do
-    case GLFW_KEY_KP_ADD: resize(kResizeFactor); return true;
-    case GLFW_KEY_MINUS:
-    case GLFW_KEY_KP_SUBTRACT: resize(1.0f / kResizeFactor); return true;
-    default: return false;
-    }
 }
 
 bool SurfaceEditor::pressAtCrosshair(const Scene& scene, const render::CameraPose& camera) {
@@ -154,12 +125,10 @@ void SurfaceEditor::tickAutosave(AutosaveClock::time_point now) {
 
 Result<bool> SurfaceEditor::keepUnsaved() { return autosave_.settle(edits_.state(), unsaved(), download()); }
 
-void SurfaceEditor::resize(float factor) {
-    // Depth follows the radius so the crater keeps its shape and its slopes.
+void SurfaceEditor::scaleCrater(float factor) {
     const float radius = std::max(size_.radiusM * factor, kMinRadiusM);
     size_.depthM *= radius / size_.radiusM;
     size_.radiusM = radius;
-    std::printf("crater radius %.3f m, depth %.3f m\n", size_.radiusM, size_.depthM);
 }
 
 } // namespace dimple::app

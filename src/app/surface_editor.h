@@ -1,10 +1,9 @@
 #pragma once
-// Denting the mirror by hand: keys become crater, undo, redo, reset and
-// save commands on the renderer's normal map. Also places the craters the
+// Denting the mirror by hand: crater, undo, redo, reset and save commands
+// on the renderer's normal map. Also places the craters the
 // command line asks for, so `dimple render` and the window agree.
 
 #include "app/autosave.h"
-#include "app/window.h"
 #include "render/frame.h"
 #include "render/renderer.h"
 #include "render/surface_edits.h"
@@ -36,21 +35,21 @@ public:
     // The renderer must outlive the editor.
     SurfaceEditor(render::Renderer& renderer, std::string savePath, CraterSize size);
 
-    // Space: crater where the crosshair (the camera's forward ray) first
-    // meets the mirror; Ctrl+Z undo; Ctrl+Shift+Z redo; R reset; Ctrl+S
-    // save; +/- (keypad too) resize. Returns false for any other key.
-    bool applyKey(const KeyEvent& key, const Scene& scene, const render::CameraPose& camera);
-
     Status pressFromCentre(const Scene& scene, glm::vec3 direction);
     // Any crater (a shot's impact, say), through the same undoable history.
     // False when it touched nothing.
     bool press(const Crater& crater) { return edits_.press(crater); }
-    // What Space presses now (+/- change it); shots scale from it.
+    // What Space presses now; shots scale from it.
     CraterSize craterSize() const { return size_; }
     void setCraterSize(CraterSize size) { size_ = size; }
+    // +/-: scales the radius by the factor, and the depth with it so that
+    // the crater keeps its shape and its slopes.
+    void scaleCrater(float factor);
 
-    // The commands the keys above give, for the panel's buttons. Each of
+    // The editing commands, whether a key or a button gave them. Each of
     // save and saveAs prints where it wrote, or the error; the edits stay.
+    // A crater where the crosshair (the camera's forward ray) first meets
+    // the mirror; false on a miss.
     bool pressAtCrosshair(const Scene& scene, const render::CameraPose& camera);
     bool undo() { return edits_.undo(); }
     bool redo() { return edits_.redo(); }
@@ -84,7 +83,6 @@ public:
     Result<bool> keepUnsaved();
 
 private:
-    void resize(float factor);
     Autosave::Download download() const;
 
     const MeshBvh& bvh_;

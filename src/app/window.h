@@ -2,6 +2,7 @@
 // A GLFW window with a GL 4.5 core context. Input arrives as events the
 // application turns into commands; the window itself decides nothing.
 
+#include "app/key_bindings.h"
 #include "core/result.h"
 
 #include <glm/glm.hpp>
@@ -13,12 +14,6 @@
 struct GLFWwindow;
 
 namespace dimple::app {
-
-struct KeyEvent {
-    int key;
-    int mods;
-    bool pressed; // false: released
-};
 
 struct InputState {
     std::vector<KeyEvent> keys; // since the last poll

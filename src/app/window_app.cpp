@@ -4,6 +4,7 @@
 #include "app/gui.h"
 #include "app/gui_panel.h"
 #include "app/gun.h"
+#include "app/key_bindings.h"
 #include "app/screenshot.h"
 #include "app/settings.h"
 #include "app/test_events.h"
@@ -38,21 +39,8 @@ MoveInput moveInput(const Window& w) {
     return m;
 }
 
-// The window's own keys; the surface editor has first pick of the rest.
-std::optional<Action> actionForKey(const KeyEvent& key) {
-    if (!key.pressed) return std::nullopt;
-    switch (key.key) {
-    case GLFW_KEY_ESCAPE: return Action::Quit;
-    case GLFW_KEY_F12: return Action::Screenshot;
-    case GLFW_KEY_N: return Action::ToggleNormals;
-    case GLFW_KEY_C: return Action::ToggleReflections;
-    case GLFW_KEY_TAB: return Action::TogglePanel;
-    case GLFW_KEY_F1: return Action::ToggleHelp;
-    case GLFW_KEY_LEFT_ALT:
-    case GLFW_KEY_RIGHT_ALT: return Action::ToggleCursor;
-    default: return std::nullopt;
-    }
-}
+// Each +/- press; five presses about triple the radius.
+constexpr float kCraterScaleStep = 1.25f;
 
 Clock::duration frameBudget(int fpsCap) {
     if (fpsCap <= 0) return Clock::duration::zero();
@@ -209,12 +197,8 @@ void App::handleInput(const InputState& input, float dtS) {
     if (input.focusLost) window_.forgetCursor();
     for (const KeyEvent& key : input.keys) {
         if (typing) continue;
-        if (const auto action = actionForKey(key))
-            apply({*action});
-        else
-            editor_->applyKey(key, session_.scene, camera_.pose());
+        if (const auto action = actionForKey(key)) apply({*action});
     }
-    values_.craterSize = editor_->craterSize(); // +/- change it too
     if (input.rightButtonPressed) apply({Action::ToggleCursor});
     for (const std::string& path : input.droppedPaths) apply({Action::LoadDropped, path});
     if (window_.cursorCaptured()) camera_.turn(input.mouseDelta.x, input.mouseDelta.y);
@@ -241,6 +225,14 @@ void App::apply(const Command& command) {
     case Action::ToggleHelp: panel_.helpOpen = !panel_.helpOpen; break;
     case Action::ToggleCursor: window_.setCursorCaptured(!window_.cursorCaptured()); break;
     case Action::Crater: editor_->pressAtCrosshair(session_.scene, camera_.pose()); break;
+    case Action::GrowCrater:
+    case Action::ShrinkCrater:
+        editor_->scaleCrater(command.action == Action::GrowCrater ? kCraterScaleStep : 1.0f / kCraterScaleStep);
+        values_.craterSize = editor_->craterSize();
+        report(fmt::format("crater radius {:.3f} m, depth {:.3f} m", values_.craterSize.radiusM,
+                           values_.craterSize.depthM),
+               false);
+        break;
     case Action::Undo: editor_->undo(); break;
     case Action::Redo: editor_->redo(); break;
     case Action::Reset: editor_->reset(); break;

@@ -1,0 +1,38 @@
+#include "app/key_bindings.h"
+
+#include <GLFW/glfw3.h>
+
+namespace dimple::app {
+
+std::optional<Action> actionForKey(const KeyEvent& key) {
+    if (!key.pressed) return std::nullopt;
+    const bool ctrl = key.mods & GLFW_MOD_CONTROL;
+    const bool shift = key.mods & GLFW_MOD_SHIFT;
+    switch (key.key) {
+    case GLFW_KEY_SPACE: return Action::Crater;
+    case GLFW_KEY_EQUAL: // '+' is Shift+'=' on most layouts; either will do
+    case GLFW_KEY_KP_ADD: return Action::GrowCrater;
+    case GLFW_KEY_MINUS:
+    case GLFW_KEY_KP_SUBTRACT: return Action::ShrinkCrater;
+    case GLFW_KEY_Z:
+        if (!ctrl) return std::nullopt;
+        return shift ? Action::Redo : Action::Undo;
+    case GLFW_KEY_R:
+        if (ctrl) return std::nullopt;
+        return Action::Reset;
+    case GLFW_KEY_S:
+        if (!ctrl) return std::nullopt; // S alone moves the camera back
+        return Action::Save;
+    case GLFW_KEY_N: return Action::ToggleNormals;
+    case GLFW_KEY_C: return Action::ToggleReflections;
+    case GLFW_KEY_TAB: return Action::TogglePanel;
+    case GLFW_KEY_F1: return Action::ToggleHelp;
+    case GLFW_KEY_F12: return Action::Screenshot;
+    case GLFW_KEY_LEFT_ALT:
+    case GLFW_KEY_RIGHT_ALT: return Action::ToggleCursor;
+    case GLFW_KEY_ESCAPE: return Action::Quit;
+    default: return std::nullopt;
+    }
+}
+
+} // namespace dimple::app

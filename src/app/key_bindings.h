@@ -1,0 +1,26 @@
+#pragma once
+// Which key does what. Every key that is a command becomes an Action here,
+// the same Action the panel's buttons give, so a command does the same,
+// on-screen note included, whichever gave it. The movement keys are held
+// rather than pressed, and are read as they are held (app/fly_camera.h).
+
+#include "app/commands.h"
+
+#include <optional>
+
+namespace dimple::app {
+
+// A key's GLFW code and modifier bits, as the window reports them.
+struct KeyEvent {
+    int key;
+    int mods;
+    bool pressed; // false: released
+};
+
+// Space: a crater at the crosshair; +/- (keypad too): grow / shrink the
+// next crater; Ctrl+Z undo; Ctrl+Shift+Z redo; R reset; Ctrl+S save; N
+// normals; C centre / corrected; Tab panel; F1 help; F12 screenshot; Alt
+// frees the cursor; Escape quits. Releases, and any other key, are nothing.
+std::optional<Action> actionForKey(const KeyEvent& key);
+
+} // namespace dimple::app

@@ -1,0 +1,58 @@
+// Each key the help lists does what it says, and the keys it does not list,
+// or lists for something else (S moves the camera), are no command.
+
+#include "app/key_bindings.h"
+
+#include <GLFW/glfw3.h>
+#include <gtest/gtest.h>
+
+namespace dimple::app {
+namespace {
+
+struct Binding {
+    const char* name;
+    KeyEvent key;
+    std::optional<Action> action;
+};
+
+constexpr int kCtrl = GLFW_MOD_CONTROL, kShift = GLFW_MOD_SHIFT;
+
+const Binding kBindings[] = {
+    {"Space", {GLFW_KEY_SPACE, 0, true}, Action::Crater},
+    {"Plus", {GLFW_KEY_EQUAL, kShift, true}, Action::GrowCrater},
+    {"Equals", {GLFW_KEY_EQUAL, 0, true}, Action::GrowCrater},
+    {"KeypadPlus", {GLFW_KEY_KP_ADD, 0, true}, Action::GrowCrater},
+    {"Minus", {GLFW_KEY_MINUS, 0, true}, Action::ShrinkCrater},
+    {"KeypadMinus", {GLFW_KEY_KP_SUBTRACT, 0, true}, Action::ShrinkCrater},
+    {"CtrlZ", {GLFW_KEY_Z, kCtrl, true}, Action::Undo},
+    {"CtrlShiftZ", {GLFW_KEY_Z, kCtrl | kShift, true}, Action::Redo},
+    {"ZAlone", {GLFW_KEY_Z, 0, true}, std::nullopt},
+    {"R", {GLFW_KEY_R, 0, true}, Action::Reset},
+    {"CtrlR", {GLFW_KEY_R, kCtrl, true}, std::nullopt},
+    {"CtrlS", {GLFW_KEY_S, kCtrl, true}, Action::Save},
+    {"SAloneMoves", {GLFW_KEY_S, 0, true}, std::nullopt},
+    {"WMoves", {GLFW_KEY_W, 0, true}, std::nullopt},
+    {"N", {GLFW_KEY_N, 0, true}, Action::ToggleNormals},
+    {"C", {GLFW_KEY_C, 0, true}, Action::ToggleReflections},
+    {"Tab", {GLFW_KEY_TAB, 0, true}, Action::TogglePanel},
+    {"F1", {GLFW_KEY_F1, 0, true}, Action::ToggleHelp},
+    {"F12", {GLFW_KEY_F12, 0, true}, Action::Screenshot},
+    {"LeftAlt", {GLFW_KEY_LEFT_ALT, 0, true}, Action::ToggleCursor},
+    {"RightAlt", {GLFW_KEY_RIGHT_ALT, 0, true}, Action::ToggleCursor},
+    {"Escape", {GLFW_KEY_ESCAPE, 0, true}, Action::Quit},
+    {"SpaceReleased", {GLFW_KEY_SPACE, 0, false}, std::nullopt},
+    {"CtrlSReleased", {GLFW_KEY_S, kCtrl, false}, std::nullopt},
+};
+
+class KeyBinding : public testing::TestWithParam<Binding> {};
+
+TEST_P(KeyBinding, GivesItsCommand) {
+    const Binding& b = GetParam();
+    EXPECT_EQ(actionForKey(b.key), b.action);
+}
+
+INSTANTIATE_TEST_SUITE_P(Keys, KeyBinding, testing::ValuesIn(kBindings),
+                         [](const testing::TestParamInfo<Binding>& info) { return info.param.name; });
+
+} // namespace
+} // namespace dimple::app
