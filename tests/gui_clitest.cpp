@@ -5,6 +5,7 @@
 // input of the frames it names.
 
 #include "cli/cli_fixture.h"
+#include "support/map_compare.h"
 #include "support/temp_dir.h"
 
 #include <nlohmann/json.hpp>
@@ -158,28 +159,37 @@ TEST_F(Gui, ADroppedNormalMapLoads) {
 // on the next start, and gone once the map is saved.
 TEST_F(Gui, UnsavedDentsAreKeptOnQuitAndComeBackOnTheNextStart) {
     const std::string autosave = dir.file("normal_map.autosave.png"), map = dir.file("normal_map.png");
-    const ProcessResult dent = run({"--size", "320x200"}, "Space@2");
+    // Wide enough to show around the crosshair, which compareMiddle leaves out.
+    const std::vector<std::string> args = {"--size", "320x200", "--crater-radius", "0.4"};
+    ASSERT_EQ(run(args).status, 0);
+    const RgbImage plain = readRgbPng(shot);
+    const ProcessResult dent = run(args, "Space@2");
     ASSERT_EQ(dent.status, 0) << dent.err;
     EXPECT_NE(dent.out.find("unsaved edits kept in normal_map.autosave.png"), std::string::npos) << dent.out;
-    ASSERT_TRUE(std::filesystem::exists(autosave));
     EXPECT_FALSE(std::filesystem::exists(map)) << "only Ctrl+S writes the map";
     const RgbImage dented = readRgbPng(shot);
+    const Result<NormalMapImage> kept = loadNormalMap(autosave, 16384);
+    ASSERT_TRUE(kept) << kept.error().message;
+    EXPECT_GT(changedTexels(*kept, flatNormalMap(kept->width, kept->height)), 1000) << "the dent is in it";
 
-    const ProcessResult back = run({"--size", "320x200"}, "Ctrl+S@4");
+    const ProcessResult back = run(args, "Ctrl+S@4");
     ASSERT_EQ(back.status, 0) << back.err;
     EXPECT_NE(back.out.find("restored unsaved edits from normal_map.autosave.png"), std::string::npos) << back.out;
     // The restored dent is where it was: the ball's middle agrees within a
-    // few levels (real time moves the orbiting objects a little).
-    const MiddleAgreement m = compareMiddle(readRgbPng(shot), dented);
+    // few levels (real time moves the orbiting objects a little), and not
+    // with the undented ball.
+    const MiddleAgreement m = compareMiddle(readRgbPng(shot), dented, &plain);
     EXPECT_GT(m.agree, m.compared * 9 / 10);
-    // Saved, the map holds exactly what the autosave held, and the autosave
-    // has nothing left to keep.
+    EXPECT_LT(m.likePlain, m.compared / 4);
+    // Saved, the map holds what the autosave held, and the autosave has
+    // nothing left to keep.
     EXPECT_FALSE(std::filesystem::exists(autosave));
-    ASSERT_TRUE(std::filesystem::exists(map));
-    const ProcessResult plain = run({"--size", "320x200", "--normal-map", map});
-    ASSERT_EQ(plain.status, 0) << plain.err;
-    EXPECT_EQ(plain.out.find("restored"), std::string::npos) << plain.out;
-    EXPECT_GT(compareMiddle(readRgbPng(shot), dented).agree, m.compared * 9 / 10);
+    const Result<NormalMapImage> saved = loadNormalMap(map, 16384);
+    ASSERT_TRUE(saved) << saved.error().message;
+    EXPECT_LT(largestTexelDifference(*kept, *saved), 1e-3f);
+    const ProcessResult again = run({"--size", "320x200", "--normal-map", map});
+    ASSERT_EQ(again.status, 0) << again.err;
+    EXPECT_EQ(again.out.find("restored"), std::string::npos) << again.out;
 }
 
 // Taking the restore off is not letting go of it: the autosave stays until

@@ -5,21 +5,14 @@
 
 #include "app/surface_editor.h"
 #include "gl/gl_fixture.h"
+#include "support/map_compare.h"
 #include "support/temp_dir.h"
 
 #include <algorithm>
-#include <cstring>
 #include <filesystem>
 
 namespace dimple::test {
 namespace {
-
-int changedTexels(const NormalMapImage& a, const NormalMapImage& b) {
-    int n = 0;
-    for (std::size_t i = 0; i < a.texels.size(); ++i)
-        n += std::memcmp(&a.texels[i], &b.texels[i], sizeof(glm::vec4)) != 0;
-    return n;
-}
 
 class SurfaceEditorTest : public GlTest {
 protected:
@@ -116,18 +109,6 @@ TEST_F(SurfaceEditorTest, UnsavedFollowsWhatTheMapHoldsNotHowManyStepsWereTaken)
     EXPECT_TRUE(editor.unsaved());
 }
 
-// The largest difference between two maps, per component: 16-bit PNG
-// quantisation (1/65535 of the -1..1 range) and the normalisation on load
-// leave well under 1e-3; a crater's normals lean by tenths.
-float largestDifference(const NormalMapImage& a, const NormalMapImage& b) {
-    float d = 0.0f;
-    for (std::size_t i = 0; i < a.texels.size(); ++i) {
-        const glm::vec4 e = glm::abs(a.texels[i] - b.texels[i]);
-        d = std::max({d, e.x, e.y, e.z, e.w});
-    }
-    return d;
-}
-
 TEST_F(SurfaceEditorTest, KeptEditsComeBackInTheNextEditorAsOneUndoableStep) {
     ASSERT_TRUE(editor.pressAtCrosshair(scene, atBall));
     const NormalMapImage dented = map();
@@ -142,7 +123,7 @@ TEST_F(SurfaceEditorTest, KeptEditsComeBackInTheNextEditorAsOneUndoableStep) {
     const auto note = again.restoreAutosave(16384);
     ASSERT_TRUE(note);
     EXPECT_FALSE(note->error) << note->text;
-    EXPECT_LT(largestDifference(dented, next.normalMap().download()), 1e-3f);
+    EXPECT_LT(largestTexelDifference(dented, next.normalMap().download()), 1e-3f);
     EXPECT_TRUE(again.unsaved());
     EXPECT_EQ(again.undoSteps(), 1u);
     ASSERT_TRUE(again.undo());
