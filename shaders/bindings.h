@@ -8,7 +8,7 @@
 #define ATTR_NORMAL 1
 #define ATTR_TANGENT 2
 #define ATTR_UV 3
-// Per-instance attributes of a scene object (render/object_instances.h).
+// Per-instance attributes of a scene object (ObjectInstance, render/scene_pass.h).
 #define ATTR_INSTANCE_CENTER 4  // xyz centre, w checker cell size (0: no checker)
 #define ATTR_INSTANCE_SCALE 5   // xyz scale of the unit mesh, w 1 when unlit
 #define ATTR_INSTANCE_COLOR 6   // rgb linear albedo (sRGB as given, when unlit)
@@ -26,12 +26,12 @@
 #define UBO_CUBE_FACES 4 // the capture's faces, for drawing them in one pass (render/cube_capture.h)
 
 // Texture units.
-#define TEX_ENVIRONMENT 0 // cube map captured around the mirror: rgb linear, a distance
+#define TEX_ENVIRONMENT 0 // cube map captured around the mirror: rgb linear, a unused
 #define TEX_NORMAL_MAP 1  // tangent-space normals (rgb) and height (a)
 #define TEX_SOURCE 2      // whatever a full-screen pass reads
 #define TEX_DISTANCE 3    // the capture's distance alone, R16F (CubeCapture::distanceTexture)
 
-// Sky pixels in the environment's alpha: farther than anything in a scene,
+// Sky texels in the distance cube: farther than anything in a scene,
 // and still finite in half floats (max 65504).
 #define SKY_DISTANCE 60000.0
 

@@ -31,7 +31,7 @@
 // and 3 refinements are the fewest taps tried that meet the accuracy tests.
 // The distances are nearest samples (bilinear ones blend a silhouette with
 // the sky behind it into surfaces that are not there) of a separate R16F
-// cube, a third cheaper to tap than the colour cube's alpha.
+// cube, a third cheaper to tap than an RGBA16F cube.
 
 layout(binding = TEX_DISTANCE) uniform samplerCube u_distances;
 

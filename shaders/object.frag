@@ -8,8 +8,8 @@ flat in vec4 v_color;
 flat in vec4 v_checker;
 flat in float v_unlit;
 
-layout(location = 0) out vec4 o_color; // rgb linear, a distance from the eye
-layout(location = 1) out float o_distance; // the same, for the capture's distance cube; no-op elsewhere
+layout(location = 0) out vec4 o_color;     // rgb linear; a unused
+layout(location = 1) out float o_distance; // from the eye, for the capture's distance cube; no-op elsewhere
 
 void main() {
     vec3 albedo = v_color.rgb;
@@ -30,5 +30,5 @@ void main() {
         color = albedo * (u_scene.lightColor.w + u_scene.lightColor.rgb * diffuse);
     }
     o_distance = distance(v_world, u_view.eye.xyz);
-    o_color = vec4(color, o_distance);
+    o_color = vec4(color, 1.0);
 }

@@ -9,6 +9,6 @@ void main() {
     // The far plane is at infinity (w = 0 there), so unproject a point in between.
     vec4 p = u_view.invViewProj * vec4(v_ndc, 0.0, 1.0);
     vec3 dir = p.xyz / p.w - u_view.eye.xyz;
-    o_color = vec4(skyRadiance(dir), SKY_DISTANCE);
+    o_color = vec4(skyRadiance(dir), 1.0);
     o_distance = SKY_DISTANCE;
 }

@@ -21,21 +21,9 @@ void countDeleted();
 template <typename Traits> class Object {
 public:
     Object() = default;
-    static Object create(std::string_view label) {
-        Object o;
-        o.id_ = Traits::create();
-        detail::countCreated();
-        if (!label.empty()) glObjectLabel(Traits::labelKind, o.id_, static_cast<GLsizei>(label.size()), label.data());
-        return o;
-    }
-    // Takes ownership of an id made elsewhere (e.g. glCreateShaderProgram-style calls).
-    static Object adopt(GLuint id, std::string_view label) {
-        Object o;
-        o.id_ = id;
-        detail::countCreated();
-        if (!label.empty()) glObjectLabel(Traits::labelKind, id, static_cast<GLsizei>(label.size()), label.data());
-        return o;
-    }
+    static Object create(std::string_view label) { return owning(Traits::create(), label); }
+    // Textures and queries are made for a target, which they keep for life.
+    static Object create(GLenum target, std::string_view label) { return owning(Traits::create(target), label); }
     ~Object() { reset(); }
     Object(const Object&) = delete;
     Object& operator=(const Object&) = delete;
@@ -59,6 +47,14 @@ public:
     }
 
 private:
+    static Object owning(GLuint id, std::string_view label) {
+        Object o;
+        o.id_ = id;
+        detail::countCreated();
+        if (!label.empty()) glObjectLabel(Traits::labelKind, id, static_cast<GLsizei>(label.size()), label.data());
+        return o;
+    }
+
     GLuint id_ = 0;
 };
 
@@ -94,59 +90,30 @@ struct ProgramTraits {
     static GLuint create() { return glCreateProgram(); }
     static void destroy(GLuint id) { glDeleteProgram(id); }
 };
-struct SamplerTraits {
-    static constexpr GLenum labelKind = GL_SAMPLER;
-    static GLuint create() {
+struct TextureTraits {
+    static constexpr GLenum labelKind = GL_TEXTURE;
+    static GLuint create(GLenum target) {
         GLuint id;
-        glCreateSamplers(1, &id);
+        glCreateTextures(target, 1, &id);
         return id;
     }
-    static void destroy(GLuint id) { glDeleteSamplers(1, &id); }
+    static void destroy(GLuint id) { glDeleteTextures(1, &id); }
+};
+struct QueryTraits {
+    static constexpr GLenum labelKind = GL_QUERY;
+    static GLuint create(GLenum target) {
+        GLuint id;
+        glCreateQueries(target, 1, &id);
+        return id;
+    }
+    static void destroy(GLuint id) { glDeleteQueries(1, &id); }
 };
 
 using Buffer = Object<BufferTraits>;
 using VertexArray = Object<VertexArrayTraits>;
 using Framebuffer = Object<FramebufferTraits>;
 using Program = Object<ProgramTraits>;
-using Sampler = Object<SamplerTraits>;
-
-// Textures need their target at creation, so they get a class of their own.
-class Texture {
-public:
-    Texture() = default;
-    static Texture create(GLenum target, std::string_view label);
-    ~Texture() { reset(); }
-    Texture(const Texture&) = delete;
-    Texture& operator=(const Texture&) = delete;
-    Texture(Texture&& other) noexcept : id_(std::exchange(other.id_, 0)), target_(other.target_) {}
-    Texture& operator=(Texture&& other) noexcept;
-
-    GLuint id() const { return id_; }
-    GLenum target() const { return target_; }
-    explicit operator bool() const { return id_ != 0; }
-    void reset();
-
-private:
-    GLuint id_ = 0;
-    GLenum target_ = 0;
-};
-
-// Queries likewise.
-class Query {
-public:
-    Query() = default;
-    static Query create(GLenum target, std::string_view label);
-    ~Query() { reset(); }
-    Query(const Query&) = delete;
-    Query& operator=(const Query&) = delete;
-    Query(Query&& other) noexcept : id_(std::exchange(other.id_, 0)) {}
-    Query& operator=(Query&& other) noexcept;
-
-    GLuint id() const { return id_; }
-    void reset();
-
-private:
-    GLuint id_ = 0;
-};
+using Texture = Object<TextureTraits>;
+using Query = Object<QueryTraits>;
 
 } // namespace dimple::gl

@@ -18,6 +18,7 @@ public:
 
 private:
     Buffer buffer_;
+    int slots_ = 0;
     GLsizeiptr blockSize_ = 0;
     GLsizeiptr stride_ = 0;
 };

@@ -76,6 +76,9 @@ TexelPatch CraterStamp::press(NormalMap& map, const Crater& crater) {
     }
     glDisable(GL_SCISSOR_TEST);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    // An attachment keeps its texture alive: a map replaced by a larger one
+    // (up to 1 GiB) would otherwise stay until the next crater.
+    glNamedFramebufferTexture(framebuffer_.id(), GL_COLOR_ATTACHMENT0, 0, 0);
     return before;
 }
 

@@ -72,7 +72,8 @@ void CubeCapture::draw(glm::vec3 center, float mirrorRadius, int faceMask, Captu
                        gl::UniformSlots<ViewBlock>& views, FrameStats& stats) {
     glViewport(0, 0, size_, size_);
     glDisable(GL_SCISSOR_TEST);
-    const GLfloat clearColor[4] = {0, 0, 0, float(SKY_DISTANCE)};
+    const GLfloat clearColor[4] = {0, 0, 0, 1};
+    static constexpr GLfloat kClearDistance = SKY_DISTANCE;
     static constexpr GLfloat kFarDepth = 1.0f;
     std::array<View, 6> drawn;
     std::array<int, 6> drawnFace{};
@@ -87,7 +88,7 @@ void CubeCapture::draw(glm::vec3 center, float mirrorRadius, int faceMask, Captu
         // also wipe the faces that are not drawn again.
         const GLuint fb = faces_[std::size_t(face)].id();
         glClearNamedFramebufferfv(fb, GL_COLOR, 0, clearColor);
-        glClearNamedFramebufferfv(fb, GL_COLOR, 1, &clearColor[3]);
+        glClearNamedFramebufferfv(fb, GL_COLOR, 1, &kClearDistance);
         glClearNamedFramebufferfv(fb, GL_DEPTH, 0, &kFarDepth);
     }
     if (count == 0) return;

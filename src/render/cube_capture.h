@@ -1,8 +1,8 @@
 #pragma once
 // The mirror's environment: the scene without the mirror, seen from the
-// mirror's centre into the six faces of a cube map. Colour is linear RGB;
-// alpha holds the distance from the centre, and a second cube holds that
-// distance alone for the corrected reflection lookup to search against.
+// mirror's centre into the six faces of a cube map. Colour is linear RGB
+// (alpha unused), and a second cube holds each texel's distance from the
+// centre for the corrected reflection lookup to search against.
 
 #include "core/capture_method.h"
 #include "gl/object.h"

@@ -51,7 +51,7 @@ struct FrameContext {
 
 // Milliseconds per pass, measured as the renderer's timing mode says.
 struct PassTimes {
-    double capture = 0, main = 0, mirror = 0, crater = 0, present = 0;
+    double capture = 0, main = 0, mirror = 0, present = 0;
 };
 
 struct FrameStats {

@@ -21,8 +21,7 @@ void describeVertexLayout(GLuint vao) {
 
 GpuMesh::GpuMesh(const Mesh& mesh, std::string_view label)
     : vertices_(gl::Buffer::create(std::string(label) + " vertices")),
-      indices_(gl::Buffer::create(std::string(label) + " indices")), vao_(gl::VertexArray::create(label)),
-      indexCount_(static_cast<GLsizei>(mesh.indices.size())) {
+      indices_(gl::Buffer::create(std::string(label) + " indices")), vao_(gl::VertexArray::create(label)) {
     glNamedBufferStorage(vertices_.id(), static_cast<GLsizeiptr>(mesh.vertices.size() * sizeof(Vertex)),
                          mesh.vertices.data(), 0);
     glNamedBufferStorage(indices_.id(), static_cast<GLsizeiptr>(mesh.indices.size() * sizeof(std::uint32_t)),

@@ -23,13 +23,11 @@ public:
     void attachInstances(GLuint buffer, GLsizei stride);
 
     GLuint vao() const { return vao_.id(); }
-    GLsizei indexCount() const { return indexCount_; }
 
 private:
     gl::Buffer vertices_;
     gl::Buffer indices_;
     gl::VertexArray vao_;
-    GLsizei indexCount_ = 0;
 };
 
 } // namespace dimple::render

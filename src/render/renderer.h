@@ -1,7 +1,9 @@
 #pragma once
 // The frame, as a readable sequence of passes:
-//   capture (the environment around the mirror), main (the scene),
-//   mirror (the reflective body), present (linear -> sRGB into the target).
+//   capture (the environment around the mirror, the faces that changed),
+//   mirror (the reflective body, or last frame's pixels of it when nothing
+//   it shows changed), main (the scene, behind the mirror's depth), present
+//   (linear -> sRGB into the target).
 // Crater stamps run between frames, when commands ask for them.
 
 #include "render/cube_capture.h"
@@ -40,6 +42,10 @@ struct RendererOptions {
 class Renderer {
 public:
     Renderer(const RendererOptions& options, const NormalMapImage& normalMap);
+    // The BVH refers to the mesh beside it, and editors, stamps and guns
+    // to the BVH: the renderer stays where it was made.
+    Renderer(const Renderer&) = delete;
+    Renderer& operator=(const Renderer&) = delete;
 
     void render(const FrameContext& frame, const RenderTarget& target);
 

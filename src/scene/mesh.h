@@ -35,7 +35,7 @@ Mesh makeBox();
 // Unit square in the XZ plane centred at the origin, normal +Y.
 Mesh makePlane();
 
-// Indices of one triangle, for code that walks a mesh triangle by triangle.
+// The corners of one triangle, for code that walks a mesh triangle by triangle.
 struct Triangle {
     glm::vec3 a, b, c;
 };

@@ -19,9 +19,9 @@ struct MirrorHit {
 };
 
 // The first place the ray meets the mirror's outside, with `model` taking
-// object to world space. Faces seen from behind are passed through, as the
-// mirror pass culls them: from inside the mirror nothing of it is visible,
-// so nothing is hit. A zero or non-finite direction never hits.
+// object to world space. Faces seen from behind are passed through: from
+// inside the mirror nothing of it is visible (the mirror pass draws
+// nothing), so nothing is hit. A zero or non-finite direction never hits.
 std::optional<MirrorHit> pickMirror(const MeshBvh& bvh, const Ray& world, const glm::mat4& model);
 
 // Where the ray from the mirror's centre along `direction` (world space)
