@@ -58,30 +58,33 @@ private:
     GLuint id_ = 0;
 };
 
+namespace detail {
+// The glCreate* calls make n objects at once; the wrappers own one each.
+template <typename Make> GLuint createOne(Make&& make) {
+    GLuint id = 0;
+    make(&id);
+    return id;
+}
+} // namespace detail
+
 struct BufferTraits {
     static constexpr GLenum labelKind = GL_BUFFER;
     static GLuint create() {
-        GLuint id;
-        glCreateBuffers(1, &id);
-        return id;
+        return detail::createOne([](GLuint* id) { glCreateBuffers(1, id); });
     }
     static void destroy(GLuint id) { glDeleteBuffers(1, &id); }
 };
 struct VertexArrayTraits {
     static constexpr GLenum labelKind = GL_VERTEX_ARRAY;
     static GLuint create() {
-        GLuint id;
-        glCreateVertexArrays(1, &id);
-        return id;
+        return detail::createOne([](GLuint* id) { glCreateVertexArrays(1, id); });
     }
     static void destroy(GLuint id) { glDeleteVertexArrays(1, &id); }
 };
 struct FramebufferTraits {
     static constexpr GLenum labelKind = GL_FRAMEBUFFER;
     static GLuint create() {
-        GLuint id;
-        glCreateFramebuffers(1, &id);
-        return id;
+        return detail::createOne([](GLuint* id) { glCreateFramebuffers(1, id); });
     }
     static void destroy(GLuint id) { glDeleteFramebuffers(1, &id); }
 };
@@ -93,18 +96,14 @@ struct ProgramTraits {
 struct TextureTraits {
     static constexpr GLenum labelKind = GL_TEXTURE;
     static GLuint create(GLenum target) {
-        GLuint id;
-        glCreateTextures(target, 1, &id);
-        return id;
+        return detail::createOne([=](GLuint* id) { glCreateTextures(target, 1, id); });
     }
     static void destroy(GLuint id) { glDeleteTextures(1, &id); }
 };
 struct QueryTraits {
     static constexpr GLenum labelKind = GL_QUERY;
     static GLuint create(GLenum target) {
-        GLuint id;
-        glCreateQueries(target, 1, &id);
-        return id;
+        return detail::createOne([=](GLuint* id) { glCreateQueries(target, 1, id); });
     }
     static void destroy(GLuint id) { glDeleteQueries(1, &id); }
 };
