@@ -29,6 +29,9 @@ struct Bench {
         return craterAt(*pickFromCentre(renderer.mirrorBvh(), direction, glm::mat4(1.0f)), 0.3f, 0.05f, 1.0f);
     }
     NormalMapImage map() { return renderer.normalMap().download(); }
+    render::SurfaceEdits edits(render::EditLimits limits = {}) {
+        return {renderer.normalMap(), renderer.mirrorBvh(), limits};
+    }
 };
 
 const glm::vec3 kPlaces[] = {{0, 0, 1}, {0.1f, 0.1f, 1}, {0, 1, 0}, {0, 0.1f, -1}};
@@ -37,7 +40,7 @@ class SurfaceEditsTest : public GlTest {};
 
 TEST_F(SurfaceEditsTest, UndoRestoresEachPreviousMapBitExactly) {
     Bench bench;
-    render::SurfaceEdits edits(bench.renderer.normalMap(), bench.renderer.mirrorBvh());
+    render::SurfaceEdits edits = bench.edits();
     std::vector<NormalMapImage> states{bench.map()};
     for (glm::vec3 place : kPlaces) {
         ASSERT_TRUE(edits.press(bench.toward(place)));
@@ -54,7 +57,7 @@ TEST_F(SurfaceEditsTest, UndoRestoresEachPreviousMapBitExactly) {
 
 TEST_F(SurfaceEditsTest, RedoReappliesBitExactlyUntilANewCrater) {
     Bench bench;
-    render::SurfaceEdits edits(bench.renderer.normalMap(), bench.renderer.mirrorBvh());
+    render::SurfaceEdits edits = bench.edits();
     edits.press(bench.toward(kPlaces[0]));
     edits.press(bench.toward(kPlaces[1]));
     const NormalMapImage pressed = bench.map();
@@ -72,10 +75,27 @@ TEST_F(SurfaceEditsTest, RedoReappliesBitExactlyUntilANewCrater) {
     EXPECT_EQ(edits.undoSteps(), 2u);
 }
 
+// The panel's crater time: measured only while someone can read it, since
+// the fences stall the pipeline.
+TEST_F(SurfaceEditsTest, PressesAreTimedOnlyWhenFenced) {
+    Bench bench;
+    render::SurfaceEdits edits = bench.edits();
+    ASSERT_TRUE(edits.press(bench.toward(kPlaces[0])));
+    EXPECT_FALSE(edits.lastPressMs());
+    edits.setFenced(true);
+    ASSERT_TRUE(edits.press(bench.toward(kPlaces[1])));
+    ASSERT_TRUE(edits.lastPressMs());
+    EXPECT_GT(*edits.lastPressMs(), 0.0);
+    const double timed = *edits.lastPressMs();
+    edits.setFenced(false);
+    ASSERT_TRUE(edits.press(bench.toward(kPlaces[2])));
+    EXPECT_EQ(edits.lastPressMs(), timed) << "the last timed press stays on show";
+}
+
 TEST_F(SurfaceEditsTest, ResetRestoresTheLoadedMapAndCanBeUndone) {
     Bench bench;
     const NormalMapImage loaded = bench.map();
-    render::SurfaceEdits edits(bench.renderer.normalMap(), bench.renderer.mirrorBvh());
+    render::SurfaceEdits edits = bench.edits();
     edits.press(bench.toward(kPlaces[0]));
     edits.press(bench.toward(kPlaces[3]));
     const NormalMapImage dented = bench.map();
@@ -91,7 +111,7 @@ TEST_F(SurfaceEditsTest, ResetRestoresTheLoadedMapAndCanBeUndone) {
 // loaded state, which is how the editor tells unsaved work from none.
 TEST_F(SurfaceEditsTest, StatesFollowTheTexels) {
     Bench bench;
-    render::SurfaceEdits edits(bench.renderer.normalMap(), bench.renderer.mirrorBvh());
+    render::SurfaceEdits edits = bench.edits();
     const std::uint64_t loaded = edits.state();
     edits.press(bench.toward(kPlaces[0]));
     const std::uint64_t one = edits.state();
@@ -132,12 +152,12 @@ TEST_F(SurfaceEditsTest, BandedDownloadReadsTheWholeMap) {
 
 TEST_F(SurfaceEditsTest, HistoryIsBoundedInStepsAndBytes) {
     Bench bench;
-    render::SurfaceEdits bySteps(bench.renderer.normalMap(), bench.renderer.mirrorBvh(), {3, std::size_t(1) << 30});
+    render::SurfaceEdits bySteps = bench.edits({3, std::size_t(1) << 30});
     for (int i = 0; i < 6; ++i) bySteps.press(bench.toward(kPlaces[i % 4]));
     EXPECT_EQ(bySteps.undoSteps(), 3u);
 
     // A whole-map reset of 256x128 half-float RGBA is 256 KiB: over this budget.
-    render::SurfaceEdits byBytes(bench.renderer.normalMap(), bench.renderer.mirrorBvh(), {100, 200 << 10});
+    render::SurfaceEdits byBytes = bench.edits({100, 200 << 10});
     for (int i = 0; i < 40; ++i) byBytes.press(bench.toward(kPlaces[i % 4]));
     EXPECT_LT(byBytes.undoSteps(), 40u);
     EXPECT_GT(byBytes.undoSteps(), 0u);
@@ -148,7 +168,7 @@ TEST_F(SurfaceEditsTest, HistoryIsBoundedInStepsAndBytes) {
 TEST_F(SurfaceEditsTest, SavedMapLoadsAndRendersTheSameBall) {
     TempDir dir;
     Bench bench;
-    render::SurfaceEdits edits(bench.renderer.normalMap(), bench.renderer.mirrorBvh());
+    render::SurfaceEdits edits = bench.edits();
     for (glm::vec3 place : kPlaces) edits.press(bench.toward(place));
     const std::string path = dir.file("dented.png");
     ASSERT_TRUE(edits.save(path));
@@ -182,7 +202,7 @@ TEST_F(SurfaceEditsTest, SavedMapLoadsAndRendersTheSameBall) {
 TEST_F(SurfaceEditsTest, FailedSaveSaysWhyAndKeepsTheOldFileAndTheEdits) {
     TempDir dir;
     Bench bench;
-    render::SurfaceEdits edits(bench.renderer.normalMap(), bench.renderer.mirrorBvh());
+    render::SurfaceEdits edits = bench.edits();
     edits.press(bench.toward(kPlaces[0]));
     const std::string path = dir.file("map.png");
     ASSERT_TRUE(edits.save(path));
@@ -219,7 +239,7 @@ TEST_F(SurfaceEditsTest, ReleasesEveryGlObject) {
     const int live = gl::liveObjectCount();
     {
         Bench bench;
-        render::SurfaceEdits edits(bench.renderer.normalMap(), bench.renderer.mirrorBvh());
+        render::SurfaceEdits edits = bench.edits();
         edits.press(bench.toward(kPlaces[0]));
         edits.reset();
         edits.undo();

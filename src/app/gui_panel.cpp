@@ -84,8 +84,12 @@ void GuiPanel::drawStats(const PanelReadout& r) {
     ImGui::Text("%.0f FPS  (%.2f ms)", ms > 0.0f ? 1000.0f / ms : 0.0f, ms);
     ImGui::PlotLines("##frame", frameMs_.data(), kGraphFrames, graphHead_, "frame ms", 0.0f, FLT_MAX, {0, 50});
     const render::PassTimes& t = r.stats.ms;
-    ImGui::Text("capture %.2f  main %.2f", t.capture, t.main);
-    ImGui::Text("mirror %.2f  present %.2f ms", t.mirror, t.present);
+    ImGui::Text("capture %.2f  main %.2f  mirror %.2f", t.capture, t.main, t.mirror);
+    // Craters come now and then: the last one's time, not this frame's.
+    if (r.lastCraterMs)
+        ImGui::Text("present %.2f ms  last crater %.2f ms", t.present, *r.lastCraterMs);
+    else
+        ImGui::Text("present %.2f ms  (no crater timed yet)", t.present);
     const char* how = r.stats.captureFaces == 0                         ? ""
                       : r.stats.captureMethod == CaptureMethod::Layered ? " (layered)"
                                                                         : " (a pass each)";

@@ -9,6 +9,7 @@
 #include "sim/projectiles.h"
 
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,7 @@ struct PanelValues {
 // What the panel shows but does not change.
 struct PanelReadout {
     const render::FrameStats& stats;
+    std::optional<double> lastCraterMs;
     std::size_t undoSteps, redoSteps;
     const std::string& savePath;
     bool unsaved;

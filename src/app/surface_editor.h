@@ -39,6 +39,9 @@ public:
     // Any crater (a shot's impact, say), through the same undoable history.
     // False when it touched nothing.
     bool press(const Crater& crater) { return edits_.press(crater); }
+    // See render::SurfaceEdits::setFenced: on while the panel shows times.
+    void setTimed(bool timed) { edits_.setFenced(timed); }
+    std::optional<double> lastCraterMs() const { return edits_.lastPressMs(); }
     // What Space presses now; shots scale from it.
     CraterSize craterSize() const { return size_; }
     void setCraterSize(CraterSize size) { size_ = size; }

@@ -172,6 +172,7 @@ int App::run() {
         }
         // Per-pass times stall the pipeline, so only while someone can read them.
         renderer_.setTiming(panel_.panelOpen ? render::Timing::Finish : render::Timing::Off);
+        editor_->setTimed(panel_.panelOpen);
         const render::FrameContext ctx{session_.scene,     simTimeS_,           camera_.pose(), size,
                                        values_.mirrorView, values_.reflections, true,           shots};
         const render::RenderTarget backBuffer{0, size.x, size.y};
@@ -360,8 +361,8 @@ void App::drawGui(const render::FrameStats& stats) {
     gui_.beginFrame(!window_.cursorCaptured());
     const std::vector<Command> commands =
         panel_.draw(values_,
-                    {stats, editor_->undoSteps(), editor_->redoSteps(), editor_->savePath(), editor_->unsaved(),
-                     editor_->autosavePath()},
+                    {stats, editor_->lastCraterMs(), editor_->undoSteps(), editor_->redoSteps(), editor_->savePath(),
+                     editor_->unsaved(), editor_->autosavePath()},
                     simTimeS_);
     gui_.endFrame();
     applyPanelValues();

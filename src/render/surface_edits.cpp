@@ -1,5 +1,6 @@
 #include "render/surface_edits.h"
 
+#include <chrono>
 #include <stdexcept>
 
 namespace dimple::render {
@@ -12,7 +13,13 @@ SurfaceEdits::SurfaceEdits(NormalMap& map, const MeshBvh& mirror, EditLimits lim
     : map_(map), stamp_(mirror), limits_(limits), loaded_(map, {wholeMap(map)}) {}
 
 bool SurfaceEdits::press(const Crater& crater) {
+    if (fenced_) glFinish();
+    const auto start = std::chrono::steady_clock::now();
     TexelPatch before = stamp_.press(map_, crater);
+    if (fenced_) {
+        glFinish();
+        lastPressMs_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    }
     if (before.rects().empty()) return false;
     record(std::move(before));
     return true;

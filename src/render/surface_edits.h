@@ -11,6 +11,7 @@
 
 #include <cstdint>
 #include <deque>
+#include <optional>
 #include <string>
 
 namespace dimple::render {
@@ -33,6 +34,10 @@ public:
 
     // False when the crater touched nothing (nothing to undo either).
     bool press(const Crater& crater);
+    // Fenced, each press is timed (the panel shows it); unfenced, presses
+    // do not stall the pipeline and lastPressMs() keeps its last value.
+    void setFenced(bool fenced) { fenced_ = fenced; }
+    std::optional<double> lastPressMs() const { return lastPressMs_; }
     // Each returns false when there was nothing to undo / redo.
     bool undo();
     bool redo();
@@ -77,6 +82,8 @@ private:
     static constexpr std::uint64_t kLoadedState = 0;
     std::uint64_t state_ = kLoadedState;
     std::uint64_t lastState_ = kLoadedState;
+    bool fenced_ = false;
+    std::optional<double> lastPressMs_;
 };
 
 } // namespace dimple::render
