@@ -135,5 +135,36 @@ TEST(AtomicFile, FailedWriteLeavesTheOldFileAndNoTemporary) {
     EXPECT_EQ(dir.entries(), std::vector<std::string>{"a"});
 }
 
+// Files that go together: when the second cannot be written, the first,
+// though it could have been, is not replaced either.
+TEST(AtomicFiles, OneThatFailsLeavesEveryOldFileAndNoTemporary) {
+    TempDir dir;
+    ASSERT_TRUE(writeFileAtomic(dir.file("a"), kOld).ok());
+    ASSERT_TRUE(writeFileAtomic(dir.file("b"), kOld).ok());
+    const std::vector<std::uint8_t> small = {'n', 'e', 'w'}, large = manyBytes(1 << 20);
+    Status saved = Ok{};
+    {
+        FileSizeLimit limit(4096);
+        const FileBytes files[] = {{dir.file("a"), small}, {dir.file("b"), large}};
+        saved = writeFilesAtomic(files);
+    }
+    ASSERT_FALSE(saved.ok());
+    EXPECT_EQ(saved.error().message, dir.file("b") + ": cannot save: File too large");
+    EXPECT_EQ(readFileBytes(dir.file("a")), kOld);
+    EXPECT_EQ(readFileBytes(dir.file("b")), kOld);
+    EXPECT_EQ(dir.entries(), (std::vector<std::string>{"a", "b"}));
+}
+
+TEST(AtomicFiles, AllArriveWhenAllCanBeWritten) {
+    TempDir dir;
+    ASSERT_TRUE(writeFileAtomic(dir.file("a"), kOld).ok());
+    const std::vector<std::uint8_t> one = manyBytes(10), two = manyBytes(20000);
+    const FileBytes files[] = {{dir.file("a"), one}, {dir.file("b"), two}};
+    ASSERT_TRUE(writeFilesAtomic(files).ok());
+    EXPECT_EQ(readFileBytes(dir.file("a")), one);
+    EXPECT_EQ(readFileBytes(dir.file("b")), two);
+    EXPECT_EQ(dir.entries(), (std::vector<std::string>{"a", "b"}));
+}
+
 } // namespace
 } // namespace dimple

@@ -94,6 +94,29 @@ TEST_F(CraterCommand, WindowPressesTheSameCratersBeforeItsFirstFrame) {
     EXPECT_LT(m.likePlain, m.compared / 4);
 }
 
+// The render and the map it was rendered with are written together or not
+// at all: here the picture's name is too long for the file system, which
+// only the write itself finds out.
+TEST_F(CraterCommand, AFailedRenderLeavesTheMapItWouldHaveSavedOverAsItWas) {
+    const std::string map = dir.file("map.png");
+    ASSERT_TRUE(saveNormalMap(map, flatNormalMap(64, 32)));
+    const std::vector<std::uint8_t> before = readFileBytes(map);
+    const ProcessResult r = runDimple({"render", "--out", dir.file(std::string(300, 'a') + ".png"), "--size", "16x16",
+                                       "--normal-map", map, "--crater", "0,0,1", "--save-normal-map", map});
+    expectUsageError(r);
+    EXPECT_NE(r.err.find("cannot save"), std::string::npos) << r.err;
+    EXPECT_EQ(readFileBytes(map), before);
+    EXPECT_EQ(dir.entries(), std::vector<std::string>{"map.png"});
+}
+
+TEST_F(CraterCommand, ThePictureAndTheMapCannotBeOneFile) {
+    const ProcessResult r = runDimple(
+        {"render", "--out", dir.file("x.png"), "--crater", "0,0,1", "--save-normal-map", dir.path() + "/./x.png"});
+    expectUsageError(r);
+    EXPECT_NE(r.err.find("both name"), std::string::npos) << r.err;
+    EXPECT_EQ(dir.entries(), std::vector<std::string>{});
+}
+
 struct BadCraterCase {
     const char* name;
     std::vector<std::string> args;

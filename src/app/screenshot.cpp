@@ -1,5 +1,6 @@
 #include "app/screenshot.h"
 
+#include "core/atomic_file.h"
 #include "scene/png_image.h"
 
 #include <fmt/chrono.h>
@@ -19,6 +20,12 @@ std::string screenshotFileName() {
 }
 
 Status saveScreenshot(const std::string& path, const render::RenderTarget& target) {
+    const auto bytes = encodeScreenshot(path, target);
+    if (!bytes) return bytes.error();
+    return writeFileAtomic(path, *bytes);
+}
+
+Result<std::vector<std::uint8_t>> encodeScreenshot(const std::string& path, const render::RenderTarget& target) {
     const auto rgba = render::readPixels(target);
     Image16 image;
     image.width = target.width;
@@ -28,7 +35,7 @@ Status saveScreenshot(const std::string& path, const render::RenderTarget& targe
     image.pixels.resize(std::size_t(target.width) * std::size_t(target.height) * 3);
     for (std::size_t i = 0, n = std::size_t(target.width) * std::size_t(target.height); i < n; ++i)
         for (std::size_t c = 0; c < 3; ++c) image.pixels[3 * i + c] = std::uint16_t(rgba[4 * i + c] * 257);
-    return writePngAtomic(path, image, 8);
+    return encodePngFile(path, image, 8);
 }
 
 } // namespace dimple::app

@@ -12,5 +12,7 @@ std::string screenshotFileName();
 
 // The target's pixels as an 8-bit RGB PNG, written atomically.
 Status saveScreenshot(const std::string& path, const render::RenderTarget& target);
+// The bytes saveScreenshot writes to `path`, for writing with other files.
+Result<std::vector<std::uint8_t>> encodeScreenshot(const std::string& path, const render::RenderTarget& target);
 
 } // namespace dimple::app

@@ -3,6 +3,7 @@
 #include "app/surface_editor.h"
 #include "cli/gl_limits.h"
 #include "cli/headless.h"
+#include "core/atomic_file.h"
 #include "gl/debug.h"
 #include "gl/egl_context.h"
 #include "render/crater_stamp.h"
@@ -12,6 +13,7 @@
 #include <fmt/format.h>
 
 #include <cstdio>
+#include <filesystem>
 
 namespace dimple::cli {
 
@@ -37,6 +39,14 @@ std::vector<Object> shoot(render::Renderer& renderer, const Scene& scene, const 
     return drawn;
 }
 
+// Neither file need exist yet: the paths are compared as the OS would resolve them.
+bool sameFile(const std::string& a, const std::string& b) {
+    std::error_code ea, eb;
+    const auto pa = std::filesystem::weakly_canonical(std::filesystem::absolute(a), ea);
+    const auto pb = std::filesystem::weakly_canonical(std::filesystem::absolute(b), eb);
+    return !ea && !eb && pa == pb;
+}
+
 } // namespace
 
 Result<Headless> startHeadless(const SceneOptions& scene, int cubeSize) {
@@ -60,8 +70,11 @@ int fail(const Error& error) {
 int runRender(const RenderCommand& command) {
     if (auto writable = checkOutputPath(command.outPath); !writable) return fail(writable.error());
     const std::string& mapOut = command.craters.saveNormalMapPath;
-    if (!mapOut.empty())
+    if (!mapOut.empty()) {
         if (auto writable = checkOutputPath(mapOut); !writable) return fail(writable.error());
+        if (sameFile(mapOut, command.outPath))
+            return fail(Error{"--out and --save-normal-map both name " + mapOut + ": one would overwrite the other"});
+    }
     auto headless = startHeadless(command.scene, command.cubeSize);
     if (!headless) return fail(headless.error());
     app::Session& session = headless->session;
@@ -73,8 +86,12 @@ int runRender(const RenderCommand& command) {
     if (auto pressed = app::pressCraters(renderer, session.scene, command.craters.directions, craterSize); !pressed)
         return fail(pressed.error());
     const std::vector<Object> projectiles = shoot(renderer, session.scene, command);
-    if (!mapOut.empty())
-        if (auto saved = saveNormalMap(mapOut, renderer.normalMap().download()); !saved) return fail(saved.error());
+    std::vector<std::uint8_t> mapBytes;
+    if (!mapOut.empty()) {
+        auto encoded = encodeNormalMap(mapOut, renderer.normalMap().download());
+        if (!encoded) return fail(encoded.error());
+        mapBytes = std::move(encoded).value();
+    }
     render::OffscreenTarget target(command.scene.size.x, command.scene.size.y);
     const render::FrameContext frame{session.scene,
                                      command.timeS,
@@ -85,7 +102,13 @@ int runRender(const RenderCommand& command) {
                                      true,
                                      projectiles};
     renderer.render(frame, target.target());
-    if (auto saved = app::saveScreenshot(command.outPath, target.target()); !saved) return fail(saved.error());
+    const auto picture = app::encodeScreenshot(command.outPath, target.target());
+    if (!picture) return fail(picture.error());
+    // Both or neither: a picture that cannot be written must not leave the
+    // map it was rendered with saved over the one that was there.
+    std::vector<FileBytes> outputs{{command.outPath, *picture}};
+    if (!mapOut.empty()) outputs.push_back({mapOut, mapBytes});
+    if (auto saved = writeFilesAtomic(outputs); !saved) return fail(saved.error());
     return 0;
 }
 

@@ -9,6 +9,7 @@
 #include <random>
 #include <system_error>
 #include <utility>
+#include <vector>
 
 namespace dimple {
 namespace {
@@ -100,7 +101,16 @@ int syncDirectory(const std::string& dir) {
 
 } // namespace
 
-Status writeFileAtomic(const std::string& path, std::span<const std::uint8_t> bytes) {
+namespace {
+
+// Written, flushed and closed beside its target, waiting to be renamed over it.
+struct StagedFile {
+    std::string path, dir;
+    PendingFile temp;
+};
+
+Result<StagedFile> stage(const FileBytes& file) {
+    const std::string& path = file.path;
     const std::filesystem::path target(path);
     const std::string name = target.filename().string();
     if (name.empty() || name == "." || name == "..") return cannotSave(path, "not a file name");
@@ -117,18 +127,43 @@ Status writeFileAtomic(const std::string& path, std::span<const std::uint8_t> by
     // Best effort: a file we cannot chmod is still worth saving.
     if (replacing && S_ISREG(old.st_mode)) (void)::fchmod(temp.fd(), old.st_mode & 07777);
 
-    if (const int error = writeAll(temp.fd(), bytes)) return cannotSave(path, describe(error));
+    if (const int error = writeAll(temp.fd(), file.bytes)) return cannotSave(path, describe(error));
     if (::fsync(temp.fd()) != 0) return cannotSave(path, "cannot flush to disk: " + describe(errno));
     if (temp.close() != 0) return cannotSave(path, describe(errno));
-    if (::rename(temp.path().c_str(), path.c_str()) != 0) {
-        const int error = errno;
-        return cannotSave(path, error == EISDIR ? "it is a directory" : describe(error));
-    }
-    temp.markRenamed();
+    return StagedFile{path, dir, std::move(temp)};
+}
 
-    if (const int error = syncDirectory(dir))
-        return cannotSave(path,
-                          "the file was replaced, but directory '" + dir + "' cannot be flushed: " + describe(error));
+Status commit(StagedFile& staged) {
+    if (::rename(staged.temp.path().c_str(), staged.path.c_str()) != 0) {
+        const int error = errno;
+        return cannotSave(staged.path, error == EISDIR ? "it is a directory" : describe(error));
+    }
+    staged.temp.markRenamed();
+    if (const int error = syncDirectory(staged.dir))
+        return cannotSave(staged.path, "the file was replaced, but directory '" + staged.dir +
+                                           "' cannot be flushed: " + describe(error));
+    return Ok{};
+}
+
+} // namespace
+
+Status writeFileAtomic(const std::string& path, std::span<const std::uint8_t> bytes) {
+    const FileBytes file{path, bytes};
+    return writeFilesAtomic({&file, 1});
+}
+
+Status writeFilesAtomic(std::span<const FileBytes> files) {
+    // Every file is written before any is renamed: whatever can fail (a bad
+    // path, a full disk) fails while every target still holds its old bytes.
+    std::vector<StagedFile> staged;
+    staged.reserve(files.size());
+    for (const FileBytes& file : files) {
+        Result<StagedFile> s = stage(file);
+        if (!s) return s.error();
+        staged.push_back(std::move(s).value());
+    }
+    for (StagedFile& s : staged)
+        if (Status done = commit(s); !done) return done;
     return Ok{};
 }
 

@@ -18,4 +18,16 @@ namespace dimple {
 // file keeps that file's permissions.
 Status writeFileAtomic(const std::string& path, std::span<const std::uint8_t> bytes);
 
+struct FileBytes {
+    std::string path;
+    std::span<const std::uint8_t> bytes;
+};
+
+// All or nothing, for a command whose outputs go together (a render and the
+// normal map it used): no file is replaced until every one has been written
+// in full beside its target. Only a rename failing after another succeeded
+// (the temporary files are in the targets' own directories, so this takes a
+// file system failing between two renames) leaves some files replaced.
+Status writeFilesAtomic(std::span<const FileBytes> files);
+
 } // namespace dimple

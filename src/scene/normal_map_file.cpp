@@ -1,5 +1,6 @@
 #include "scene/normal_map_file.h"
 
+#include "core/atomic_file.h"
 #include "scene/png_image.h"
 
 #include <cmath>
@@ -115,6 +116,12 @@ NormalMapImage flatNormalMap(int width, int height) {
 }
 
 Status saveNormalMap(const std::string& path, const NormalMapImage& map) {
+    const auto bytes = encodeNormalMap(path, map);
+    if (!bytes) return bytes.error();
+    return writeFileAtomic(path, *bytes);
+}
+
+Result<std::vector<std::uint8_t>> encodeNormalMap(const std::string& path, const NormalMapImage& map) {
     if (map.width <= 0 || map.height <= 0 || map.texels.size() != std::size_t(map.width) * map.height)
         return Error{path + ": cannot save: the normal map's texels do not fill its " + std::to_string(map.width) +
                      "x" + std::to_string(map.height) + " size"};
@@ -135,7 +142,7 @@ Status saveNormalMap(const std::string& path, const NormalMapImage& map) {
             out[3] = static_cast<std::uint16_t>(toSample(row[x].w + 0.5f));
         }
     }
-    return writePngAtomic(path, image, 16);
+    return encodePngFile(path, image, 16);
 }
 
 } // namespace dimple

@@ -33,5 +33,7 @@ NormalMapImage flatNormalMap(int width, int height);
 // does, heights clamped to [-0.5, 0.5]. Quantisation is stable: saving what
 // loadNormalMap read from a saved file writes the same bytes again.
 Status saveNormalMap(const std::string& path, const NormalMapImage& map);
+// The bytes saveNormalMap writes to `path`, for writing with other files.
+Result<std::vector<std::uint8_t>> encodeNormalMap(const std::string& path, const NormalMapImage& map);
 
 } // namespace dimple

@@ -301,10 +301,16 @@ std::vector<std::uint8_t> encodePng(const Image16& image, int bitDepth) {
     return out;
 }
 
-Status writePngAtomic(const std::string& path, const Image16& image, int bitDepth) {
-    const std::vector<std::uint8_t> bytes = encodePng(image, bitDepth);
+Result<std::vector<std::uint8_t>> encodePngFile(const std::string& path, const Image16& image, int bitDepth) {
+    std::vector<std::uint8_t> bytes = encodePng(image, bitDepth);
     if (bytes.empty()) return Error{path + ": cannot save: the image cannot be encoded as PNG"};
-    return writeFileAtomic(path, bytes);
+    return bytes;
+}
+
+Status writePngAtomic(const std::string& path, const Image16& image, int bitDepth) {
+    const auto bytes = encodePngFile(path, image, bitDepth);
+    if (!bytes) return bytes.error();
+    return writeFileAtomic(path, *bytes);
 }
 
 } // namespace dimple

@@ -49,6 +49,8 @@ Result<Image16> decodePng(std::span<const std::uint8_t> bytes, const std::string
 // Precondition: 1 <= channels <= 4, width and height > 0, pixels sized to match.
 // Empty only if libpng fails (out of memory).
 std::vector<std::uint8_t> encodePng(const Image16& image, int bitDepth);
+// encodePng, for the file at `path`: fails as "PATH: cannot save: <reason>".
+Result<std::vector<std::uint8_t>> encodePngFile(const std::string& path, const Image16& image, int bitDepth);
 // Encodes, then saves with writeFileAtomic: "PATH: cannot save: <reason>".
 Status writePngAtomic(const std::string& path, const Image16& image, int bitDepth);
 
