@@ -105,6 +105,8 @@ TEST_F(Gui, SettingsWrittenOnExitAreReadOnTheNextStartAndFlagsWin) {
     ASSERT_EQ(run({"--size", "320x200", "--crater-radius", "0.3"}).status, 0);
     EXPECT_EQ(readRgbPng(shot).width, 320);
     EXPECT_NEAR(storedSettings()["crater_radius"].get<double>(), 0.3, 1e-4);
+    // Only the flag given wins: the '+' made the depth 0.05 m, and it stays.
+    EXPECT_NEAR(storedSettings()["crater_depth"].get<double>(), 0.05, 1e-4);
 }
 
 TEST_F(Gui, ACorruptSettingsFileIsIgnoredWithAWarning) {

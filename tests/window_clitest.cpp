@@ -76,6 +76,25 @@ TEST_F(Window, ScreenshotShowsTheSameSceneAsTheHeadlessRender) {
     EXPECT_GT(shareWithin(a, b, 8), 0.9);
 }
 
+// The normals view is where craters are inspected: the window opens in it
+// with --view normals, as render does, and shows what render shows.
+TEST_F(Window, ViewNormalsOpensInTheNormalsView) {
+    const std::string shot = dir.file("shot.png"), still = dir.file("still.png");
+    const std::vector<std::string> view = {"--size", "320x180", "--view", "normals", "--crater", "0,0.3,1"};
+    std::vector<std::string> window = {"--frames", "3", "--screenshot", shot};
+    window.insert(window.end(), view.begin(), view.end());
+    const ProcessResult w = runInWindow(window, dir.path());
+    ASSERT_EQ(w.status, 0) << w.err;
+    std::vector<std::string> render = {"render", "--out", still};
+    render.insert(render.end(), view.begin(), view.end());
+    ASSERT_EQ(runDimple(render).status, 0);
+    const RgbImage a = readRgbPng(shot), b = readRgbPng(still);
+    EXPECT_EQ(a.at(0, 0), glm::u8vec3(0, 0, 0)) << "everything but the ball is black";
+    // Nothing moves in this view, so only rounding between the window's
+    // framebuffer and the offscreen target, and the crosshair, differ.
+    EXPECT_GT(shareWithin(a, b, 2), 0.99);
+}
+
 // Minimised (the framebuffer reads 0x0), defocused, shrunk to one pixel and
 // grown again: none of it stops the window drawing the scene at its size.
 TEST_F(Window, MinimiseFocusLossAndResizesLeaveTheSceneIntact) {

@@ -116,7 +116,10 @@ App::App(Window& window, Session session, const WindowSettings& settings, const 
     values_.tint = session_.scene.ball.tint;
     values_.autoCubeSize = settings.cubeSize == 0;
     if (settings.cubeSize > 0) values_.fixedCubeSize = settings.cubeSize;
-    values_.craterSize = settings.craterSizeGiven ? settings.craterSize : stored.craterSize;
+    values_.craterSize = stored.craterSize;
+    if (settings.craterRadiusGiven) values_.craterSize.radiusM = settings.craterSize.radiusM;
+    if (settings.craterDepthGiven) values_.craterSize.depthM = settings.craterSize.depthM;
+    values_.mirrorView = settings.mirrorView;
     values_.projectileSpeed = settings.projectiles.speed;
     values_.gravity = settings.projectiles.gravity;
     panel_.panelOpen = stored.panelOpen;

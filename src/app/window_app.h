@@ -9,9 +9,11 @@ namespace dimple::app {
 
 struct WindowSettings {
     glm::ivec2 size{1280, 720};
-    // Given on the command line: these win over settings.json's.
+    // Given on the command line: each wins over settings.json's, alone.
     bool sizeGiven = false;
-    bool craterSizeGiven = false;
+    bool craterRadiusGiven = false;
+    bool craterDepthGiven = false;
+    render::MirrorView mirrorView = render::MirrorView::Shaded;
     int fpsCap = 100; // 0: uncapped
     int frames = 0;   // 0: until closed
     std::string screenshotPath;

@@ -132,6 +132,20 @@ void addCubeSizeOption(CLI::App& app, int& cubeSize) {
         "Environment cube face size, or auto (default: from the mirror's size on screen)");
 }
 
+void addViewOption(CLI::App& app, render::MirrorView& view) {
+    app.add_option_function<std::string>(
+        "--view",
+        [&view](const std::string& s) {
+            if (s == "shaded")
+                view = render::MirrorView::Shaded;
+            else if (s == "normals")
+                view = render::MirrorView::Normals;
+            else
+                throw CLI::ValidationError("--view", fmt::format("'{}' is neither 'shaded' nor 'normals'", s));
+        },
+        "shaded | normals (the mirror's shading normals, n * 0.5 + 0.5, on black)");
+}
+
 } // namespace
 
 Status checkShootAt(glm::vec3 camera, const std::vector<glm::vec3>& shootAt) {
@@ -182,6 +196,7 @@ Result<Command> parseCommandLine(const std::vector<std::string>& args) {
         ->check(CLI::Range(1, std::numeric_limits<int>::max()));
     app.add_option("--screenshot", window.screenshotPath, "Write the last frame to this PNG on exit");
     addCubeSizeOption(app, window.cubeSize);
+    addViewOption(app, window.view);
 
     CLI::App* renderCmd = app.add_subcommand("render", "Render one frame headless to a PNG");
     addSceneOptions(*renderCmd, render.scene, true);
@@ -189,17 +204,7 @@ Result<Command> parseCommandLine(const std::vector<std::string>& args) {
     renderCmd->add_option("--out", render.outPath, "Output PNG")->required();
     addBoundedFloat(*renderCmd, "--time", render.timeS, {0.0f, 1.0e6f, true}, "Simulate to this time in seconds");
     addCubeSizeOption(*renderCmd, render.cubeSize);
-    renderCmd->add_option_function<std::string>(
-        "--view",
-        [&render](const std::string& s) {
-            if (s == "shaded")
-                render.view = render::MirrorView::Shaded;
-            else if (s == "normals")
-                render.view = render::MirrorView::Normals;
-            else
-                throw CLI::ValidationError("--view", fmt::format("'{}' is neither 'shaded' nor 'normals'", s));
-        },
-        "shaded | normals");
+    addViewOption(*renderCmd, render.view);
 
     CLI::App* benchCmd = app.add_subcommand("bench", "Render frames headless and print timings as JSON");
     addSceneOptions(*benchCmd, bench.scene, true);
@@ -243,7 +248,8 @@ Result<Command> parseCommandLine(const std::vector<std::string>& args) {
     if (renderCmd->parsed()) return Command{render};
     if (benchCmd->parsed()) return Command{bench};
     window.sizeGiven = app.count("--size") > 0;
-    window.craterSizeGiven = app.count("--crater-radius") + app.count("--crater-depth") > 0;
+    window.craterRadiusGiven = app.count("--crater-radius") > 0;
+    window.craterDepthGiven = app.count("--crater-depth") > 0;
     return Command{window};
 }
 

@@ -35,9 +35,11 @@ struct WindowCommand {
     int frames = 0;   // 0: until closed
     std::string screenshotPath;
     int cubeSize = 0; // 0: auto
+    render::MirrorView view = render::MirrorView::Shaded; // N toggles it
     // Given on the command line, so they win over the window's stored settings.
     bool sizeGiven = false;
-    bool craterSizeGiven = false;
+    bool craterRadiusGiven = false;
+    bool craterDepthGiven = false;
 };
 
 struct RenderCommand {

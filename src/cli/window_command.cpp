@@ -24,6 +24,7 @@ int runWindow(const WindowCommand& command) {
         render.craters = command.craters;
         render.outPath = command.screenshotPath.empty() ? "dimple-demo.png" : command.screenshotPath;
         render.cubeSize = command.cubeSize;
+        render.view = command.view;
         const int status = runRender(render);
         if (status == 0) std::printf("no display: rendered the scene headless to %s\n", render.outPath.c_str());
         return status;
@@ -41,7 +42,9 @@ int runWindow(const WindowCommand& command) {
     app::WindowSettings settings;
     settings.size = command.scene.size;
     settings.sizeGiven = command.sizeGiven;
-    settings.craterSizeGiven = command.craterSizeGiven;
+    settings.craterRadiusGiven = command.craterRadiusGiven;
+    settings.craterDepthGiven = command.craterDepthGiven;
+    settings.mirrorView = command.view;
     settings.fpsCap = command.fpsCap;
     settings.frames = command.frames;
     settings.screenshotPath = command.screenshotPath;
