@@ -6,6 +6,7 @@
 #include "support/temp_dir.h"
 
 #include <cstdlib>
+#include <filesystem>
 
 namespace dimple::test {
 namespace {
@@ -131,6 +132,21 @@ TEST_F(Window, SavingIntoAMissingDirectoryExitsTwoBeforeOpening) {
     expectUsageError(r);
     EXPECT_NE(r.err.find("missing"), std::string::npos) << r.err;
     EXPECT_EQ(dir.entries(), std::vector<std::string>{});
+}
+
+// Whether an 8192 cube can be made is the driver's to say; whatever it says,
+// the window says the same as render, and before it draws anything.
+TEST_F(Window, ACubeSizeTheGlCannotMakeIsRefusedAsRenderRefusesIt) {
+    const TempDir elsewhere;
+    const ProcessResult render =
+        runDimple({"render", "--out", elsewhere.file("x.png"), "--size", "8x8", "--cube-size", "8192"});
+    if (render.status == 0) GTEST_SKIP() << "this GL makes an 8192 cube";
+    expectUsageError(render);
+    const ProcessResult r =
+        runInWindow({"--frames", "2", "--screenshot", dir.file("shot.png"), "--cube-size", "8192"}, dir.path());
+    expectUsageError(r);
+    EXPECT_EQ(r.errLines(), render.errLines());
+    EXPECT_FALSE(std::filesystem::exists(dir.file("shot.png")));
 }
 
 } // namespace

@@ -10,6 +10,7 @@
 #include "app/test_events.h"
 #include "app/window.h"
 #include "gl/debug.h"
+#include "gl/limits.h"
 #include "render/overlay_pass.h"
 #include "render/renderer.h"
 
@@ -417,6 +418,13 @@ int runWindowApp(Session session, const WindowSettings& settings) {
         return 2;
     }
     Window& window = **opened;
+    // As render checks them, now that there is a context to ask.
+    const gl::Limits limits = gl::queryLimits();
+    if (settings.cubeSize > 0)
+        if (auto ok = gl::checkCubeSize(settings.cubeSize, limits); !ok) {
+            std::fprintf(stderr, "dimple: error: %s\n", ok.error().message.c_str());
+            return 2;
+        }
     if (stored.windowPos) window.setPosition(*stored.windowPos);
     gl::installDebugOutput();
     // The cap paces frames itself; vsync would fight it.

@@ -1,11 +1,12 @@
 #include "app/screenshot.h"
 #include "app/session.h"
 #include "app/surface_editor.h"
-#include "cli/gl_limits.h"
 #include "cli/headless.h"
+#include "cli/output_path.h"
 #include "core/atomic_file.h"
 #include "gl/debug.h"
 #include "gl/egl_context.h"
+#include "gl/limits.h"
 #include "render/crater_stamp.h"
 #include "render/renderer.h"
 #include "sim/projectiles.h"
@@ -53,10 +54,10 @@ Result<Headless> startHeadless(const SceneOptions& scene, int cubeSize) {
     auto context = gl::EglContext::create(false);
     if (!context) return context.error();
     gl::installDebugOutput();
-    const GlLimits limits = queryGlLimits();
-    if (auto ok = checkFrameSize(scene.size, limits); !ok) return ok.error();
+    const gl::Limits limits = gl::queryLimits();
+    if (auto ok = gl::checkFrameSize(scene.size, limits); !ok) return ok.error();
     if (cubeSize > 0)
-        if (auto ok = checkCubeSize(cubeSize, limits); !ok) return ok.error();
+        if (auto ok = gl::checkCubeSize(cubeSize, limits); !ok) return ok.error();
     auto session = loadSession(scene, limits.maxTextureSize);
     if (!session) return session.error();
     return Headless{std::move(context).value(), std::move(session).value()};

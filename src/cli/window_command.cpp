@@ -1,7 +1,7 @@
 #include "app/screenshot.h"
 #include "app/window_app.h"
-#include "cli/gl_limits.h"
 #include "cli/headless.h"
+#include "cli/output_path.h"
 
 #include <cstdio>
 #include <cstdlib>
