@@ -62,6 +62,25 @@ const BadInputCase kBadInputCases[] = {
      "{\"ball\": {\"radius\": -1}}"},
     {"SceneMissingWindow", {"--scene", "{IN}/absent.json", "--screenshot", "{OUT}"}, "absent.json"},
     {"NormalMapMissing", {"render", "--out", "{OUT}", "--normal-map", "{IN}/absent.png"}, "absent.png"},
+    // An empty path would otherwise read as the option left out.
+    {"OutEmpty", {"render", "--out", ""}, "--out"},
+    {"SceneEmpty", {"render", "--out", "{OUT}", "--scene", ""}, "--scene"},
+    {"NormalMapEmpty", {"render", "--out", "{OUT}", "--normal-map", ""}, "--normal-map"},
+    {"SaveNormalMapEmpty", {"render", "--out", "{OUT}", "--save-normal-map", ""}, "--save-normal-map"},
+    {"ScreenshotEmpty", {"--screenshot", ""}, "--screenshot"},
+    {"OutIsADirectory", {"render", "--out", "{OUTDIR}"}, "not a file"},
+    {"FpsCapNotWhole", {"--fps-cap", "1.5", "--screenshot", "{OUT}"}, "whole number"},
+    {"FpsCapTooHigh", {"--fps-cap", "10001", "--screenshot", "{OUT}"}, "--fps-cap"},
+    {"ViewUnknown", {"render", "--out", "{OUT}", "--view", "foo"}, "foo"},
+    {"ViewUnknownWindow", {"--view", "foo", "--screenshot", "{OUT}"}, "foo"},
+    {"CubeSizeLetters", {"render", "--out", "{OUT}", "--cube-size", "abc"}, "abc"},
+    {"CubeSizePastTheLargest", {"render", "--out", "{OUT}", "--cube-size", "16385"}, "--cube-size"},
+    {"BenchCaptureUnknown", {"bench", "--capture", "foo"}, "foo"},
+    {"BenchOrbitNotANumber", {"bench", "--orbit", "nan"}, "nan"},
+    {"BenchNormalMapTooNarrow", {"bench", "--normal-map-size", "3"}, "--normal-map-size"},
+    {"BenchNormalMapAndItsSize", {"bench", "--normal-map", "{IN}/m.png", "--normal-map-size", "64"}, "excludes"},
+    {"BenchCratersWithoutTheBall", {"bench", "--no-ball", "--craters", "2"}, "excludes"},
+    {"BenchSceneMissing", {"bench", "--scene", "{IN}/absent.json"}, "absent.json"},
 };
 
 // Names the case in test listings instead of dumping its bytes.

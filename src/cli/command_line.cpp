@@ -17,11 +17,16 @@ namespace {
 // checked again once a context exists.
 constexpr int kMaxDimension = 16384;
 
+// Where a number was one part of a value (X,Y,Z; WxH), the whole value.
+std::string within(std::string_view part, std::string_view whole) {
+    return part == whole ? std::string() : fmt::format(" (in '{}')", whole);
+}
+
 template <typename T = float> Result<T> parseFloat(std::string_view s, const std::string& whole) {
     T value = 0;
     const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
     if (ec != std::errc() || end != s.data() + s.size() || !std::isfinite(value))
-        return Error{fmt::format("'{}' is not a finite number (in '{}')", s, whole)};
+        return Error{fmt::format("'{}' is not a finite number{}", s, within(s, whole))};
     return value;
 }
 
@@ -29,7 +34,7 @@ Result<int> parseInt(std::string_view s, const std::string& whole) {
     int value = 0;
     const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
     if (ec != std::errc() || end != s.data() + s.size())
-        return Error{fmt::format("'{}' is not a whole number (in '{}')", s, whole)};
+        return Error{fmt::format("'{}' is not a whole number{}", s, within(s, whole))};
     return value;
 }
 
@@ -39,9 +44,29 @@ template <typename T> T orThrow(Result<T> r, const std::string& option) {
     return std::move(r).value();
 }
 
+// An empty value would otherwise read as the option left out: the default
+// scene or map loaded, or nothing saved, without a word.
+const CLI::Validator kFilePath(
+    [](const std::string& s) { return s.empty() ? std::string("an empty path names no file") : std::string(); },
+    "PATH");
+
+// CLI11's own integer checks call "1.5" out of range.
+CLI::Option* addBoundedInt(CLI::App& app, const std::string& name, int& out, int min, int max,
+                           const std::string& help) {
+    return app.add_option_function<std::string>(
+        name,
+        [&out, name, min, max](const std::string& s) {
+            const int v = orThrow(parseInt(s, s), name);
+            if (v < min || v > max)
+                throw CLI::ValidationError(name, fmt::format("{} is out of range [{}..{}]", s, min, max));
+            out = v;
+        },
+        help);
+}
+
 void addSceneOptions(CLI::App& app, SceneOptions& o, bool camera) {
-    app.add_option("--scene", o.scenePath, "Scene file (JSON); the demo scene when left out");
-    app.add_option("--normal-map", o.normalMapPath, "Normal map PNG (8 or 16 bit, RGB or RGBA)");
+    app.add_option("--scene", o.scenePath, "Scene file (JSON); the demo scene when left out")->check(kFilePath);
+    app.add_option("--normal-map", o.normalMapPath, "Normal map PNG (8 or 16 bit, RGB or RGBA)")->check(kFilePath);
     app.add_option_function<std::string>(
         "--size", [&o](const std::string& s) { o.size = orThrow(parseSize(s), "--size"); },
         "Frame size WxH (1280x720)");
@@ -113,7 +138,8 @@ void addCraterOptions(CLI::App& app, CraterOptions& o) {
                     "Projectile muzzle speed in m/s (20)");
     addBoundedFloat(app, "--crater-radius", o.radius, kCraterMetres, "Crater radius in metres");
     addBoundedFloat(app, "--crater-depth", o.depth, kCraterMetres, "Crater depth in metres");
-    app.add_option("--save-normal-map", o.saveNormalMapPath, "Write the dented normal map here (16-bit PNG)");
+    app.add_option("--save-normal-map", o.saveNormalMapPath, "Write the dented normal map here (16-bit PNG)")
+        ->check(kFilePath);
 }
 
 void addCubeSizeOption(CLI::App& app, int& cubeSize) {
@@ -191,31 +217,33 @@ Result<Command> parseCommandLine(const std::vector<std::string>& args) {
 
     addSceneOptions(app, window.scene, false);
     addCraterOptions(app, window.craters);
-    app.add_option("--fps-cap", window.fpsCap, "Frame rate cap (0: uncapped)")->check(CLI::Range(0, 10000));
-    app.add_option("--frames", window.frames, "Quit after N frames")
-        ->check(CLI::Range(1, std::numeric_limits<int>::max()));
-    app.add_option("--screenshot", window.screenshotPath, "Write the last frame to this PNG on exit");
+    addBoundedInt(app, "--fps-cap", window.fpsCap, 0, 10000, "Frame rate cap (0: uncapped)");
+    addBoundedInt(app, "--frames", window.frames, 1, std::numeric_limits<int>::max(), "Quit after N frames");
+    app.add_option("--screenshot", window.screenshotPath, "Write the last frame to this PNG on exit")->check(kFilePath);
     addCubeSizeOption(app, window.cubeSize);
     addViewOption(app, window.view);
 
     CLI::App* renderCmd = app.add_subcommand("render", "Render one frame headless to a PNG");
     addSceneOptions(*renderCmd, render.scene, true);
     addCraterOptions(*renderCmd, render.craters);
-    renderCmd->add_option("--out", render.outPath, "Output PNG")->required();
+    renderCmd->add_option("--out", render.outPath, "Output PNG")->required()->check(kFilePath);
     addBoundedFloat(*renderCmd, "--time", render.timeS, {0.0f, 1.0e6f, true}, "Simulate to this time in seconds");
     addCubeSizeOption(*renderCmd, render.cubeSize);
     addViewOption(*renderCmd, render.view);
 
     CLI::App* benchCmd = app.add_subcommand("bench", "Render frames headless and print timings as JSON");
     addSceneOptions(*benchCmd, bench.scene, true);
-    benchCmd->add_option("--frames", bench.frames, "Frames to render")->check(CLI::Range(1, 1000000));
+    addBoundedInt(*benchCmd, "--frames", bench.frames, 1, 1000000, "Frames to render");
     addCubeSizeOption(*benchCmd, bench.cubeSize);
-    benchCmd->add_flag("--no-ball", bench.noBall, "The same scene without the ball and its capture");
-    benchCmd->add_option("--craters", bench.craters, "Stamp N craters across the run")->check(CLI::Range(0, 1000000));
+    CLI::Option* noBall =
+        benchCmd->add_flag("--no-ball", bench.noBall, "The same scene without the ball and its capture");
+    // Craters on a ball that is not there would time work no frame shows.
+    addBoundedInt(*benchCmd, "--craters", bench.craters, 0, 1000000, "Stamp N craters across the run")
+        ->excludes(noBall);
     addBoundedFloat(*benchCmd, "--crater-radius", bench.craterRadius, kCraterMetres,
                     "Radius of those craters in metres (0.15)");
-    benchCmd->add_option("--normal-map-size", bench.normalMapWidth, "A flat normal map this wide")
-        ->check(CLI::Range(4, kMaxDimension));
+    addBoundedInt(*benchCmd, "--normal-map-size", bench.normalMapWidth, 4, kMaxDimension, "A flat normal map this wide")
+        ->excludes("--normal-map");
     benchCmd->add_option_function<std::string>(
         "--capture",
         [&bench](const std::string& s) {

@@ -1,6 +1,7 @@
 #include "core/read_file.h"
 
 #include <fcntl.h>
+#include <poll.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -9,8 +10,11 @@
 
 namespace dimple {
 
-Result<std::vector<std::uint8_t>> readWholeFile(const std::string& path, std::uint64_t maxBytes) {
-    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+Result<std::vector<std::uint8_t>> readWholeFile(const std::string& path, std::uint64_t maxBytes,
+                                                std::chrono::milliseconds pipeWait) {
+    // Opening a FIFO blocks until a writer comes, which may be never: it is
+    // opened without blocking, then waited on for a bounded time below.
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
     if (fd < 0) return Error{path + ": cannot read: " + std::generic_category().message(errno)};
     struct FdGuard {
         int fd;
@@ -18,6 +22,19 @@ Result<std::vector<std::uint8_t>> readWholeFile(const std::string& path, std::ui
     } guard{fd};
     struct stat st {};
     if (::fstat(fd, &st) == 0 && S_ISDIR(st.st_mode)) return Error{path + ": cannot read: it is a directory"};
+    // /dev/zero would be read up to the limit before it was refused.
+    if (S_ISCHR(st.st_mode) || S_ISBLK(st.st_mode)) return Error{path + ": cannot read: it is a device, not a file"};
+    if (S_ISFIFO(st.st_mode)) {
+        pollfd ready{fd, POLLIN, 0};
+        const int waitMs = int(std::chrono::duration_cast<std::chrono::milliseconds>(pipeWait).count());
+        int n;
+        while ((n = ::poll(&ready, 1, waitMs)) < 0 && errno == EINTR) {
+        }
+        if (n == 0)
+            return Error{path + ": cannot read: nothing came through this pipe in " + std::to_string(waitMs) + " ms"};
+    }
+    // Reads block again: a pipe being written is read to its end.
+    if (const int flags = ::fcntl(fd, F_GETFL); flags >= 0) ::fcntl(fd, F_SETFL, flags & ~O_NONBLOCK);
 
     std::vector<std::uint8_t> bytes;
     if (S_ISREG(st.st_mode) && static_cast<std::uint64_t>(st.st_size) <= maxBytes)

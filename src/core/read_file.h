@@ -6,6 +6,7 @@
 
 #include "core/result.h"
 
+#include <chrono>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -13,7 +14,10 @@
 namespace dimple {
 
 // Errors read "PATH: cannot read: <reason>" or "PATH: file is larger than
-// the N bytes allowed".
-Result<std::vector<std::uint8_t>> readWholeFile(const std::string& path, std::uint64_t maxBytes);
+// the N bytes allowed". Devices are refused unread. A FIFO (a named pipe, or
+// a shell's <(command)) is read to its end once something comes through it;
+// one nothing comes through within pipeWait is refused rather than waited on.
+Result<std::vector<std::uint8_t>> readWholeFile(const std::string& path, std::uint64_t maxBytes,
+                                                std::chrono::milliseconds pipeWait = std::chrono::seconds(10));
 
 } // namespace dimple
