@@ -34,7 +34,7 @@ struct WindowCommand {
     int fpsCap = 100; // 0: uncapped
     int frames = 0;   // 0: until closed
     std::string screenshotPath;
-    int cubeSize = 0; // 0: auto
+    int cubeSize = 0;                                     // 0: auto
     render::MirrorView view = render::MirrorView::Shaded; // N toggles it
     // Given on the command line, so they win over the window's stored settings.
     bool sizeGiven = false;
