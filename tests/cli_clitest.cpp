@@ -3,6 +3,7 @@
 // asked for; with no display the bare command renders the demo to a file.
 
 #include "cli/cli_fixture.h"
+#include "core/pass_timer.h"
 #include "support/temp_dir.h"
 
 #include <nlohmann/json.hpp>
@@ -249,17 +250,22 @@ TEST(Cli, BenchPrintsOneJsonObject) {
     EXPECT_GT(out["pass_timer_check"]["fenced_ms"].value("main", 0.0), 0.0);
 }
 
-// At a size where the passes do real work, llvmpipe's unfenced timer queries
-// put one pass's work in another's query (the main pass reads a few percent
-// of its fenced time), so the bench keeps to fences there.
-TEST(Cli, BenchTimesLlvmpipeWithFences) {
+// The bench takes its timer queries only where they agree with fences pass
+// by pass (core/pass_timer.h, tested with figures of its own): what it
+// printed follows from the figures it printed beside it.
+TEST(Cli, BenchTimesWithQueriesOnlyWhereTheyAgreeWithFences) {
     const ProcessResult r = runDimple({"bench", "--frames", "2", "--size", "640x360"});
     ASSERT_EQ(r.status, 0) << r.err;
     const nlohmann::json out = nlohmann::json::parse(r.out, nullptr, false);
     ASSERT_TRUE(out.is_object()) << r.out;
-    if (out.value("gl_renderer", std::string{}).find("llvmpipe") == std::string::npos)
-        GTEST_SKIP() << "not llvmpipe: its queries may well be right";
-    EXPECT_EQ(out.value("pass_timer", std::string{}), "glfinish") << out["pass_timer_check"].dump();
+    std::vector<double> fenced, queried;
+    for (const char* pass : {"capture", "main", "mirror", "present"}) {
+        fenced.push_back(out["pass_timer_check"]["fenced_ms"][pass].get<double>());
+        queried.push_back(out["pass_timer_check"]["queried_ms"][pass].get<double>());
+    }
+    EXPECT_EQ(out.value("pass_timer", std::string{}),
+              timerQueriesBelievable(queried, fenced) ? "timer_query" : "glfinish")
+        << out["pass_timer_check"].dump();
 }
 
 // --craters: each frame's share of craters is timed and measured in texels,

@@ -70,7 +70,7 @@ TEST_F(CraterCommand, SavedMapRendersTheSameBallAgain) {
 }
 
 TEST_F(CraterCommand, WindowPressesTheSameCratersBeforeItsFirstFrame) {
-    if (!onPath("xvfb-run")) GTEST_SKIP() << "xvfb-run is not installed (scripts/deps.txt lists xvfb)";
+    ASSERT_TRUE(onPath("xvfb-run")) << "xvfb-run is not installed: scripts/setup installs it (scripts/deps.txt)";
     const std::string shot = dir.file("shot.png"), still = dir.file("still.png");
     const std::vector<std::string> crater = {"--crater", "0,0,1", "--crater-radius", "0.4", "--size", "320x200"};
     // Settings from the developer's own ~/.config would change what shows.

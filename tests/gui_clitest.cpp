@@ -20,7 +20,7 @@ namespace {
 class Gui : public ::testing::Test {
 protected:
     void SetUp() override {
-        if (!onPath("xvfb-run")) GTEST_SKIP() << "xvfb-run is not installed (scripts/deps.txt lists xvfb)";
+        ASSERT_TRUE(onPath("xvfb-run")) << "xvfb-run is not installed: scripts/setup installs it (scripts/deps.txt)";
     }
 
     // Settings live in dir/config, never in the developer's own home.

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <cmath>
+#include <map>
 
 namespace dimple {
 namespace {
@@ -26,12 +28,48 @@ TEST(MeshLod, CoarserLevelsHaveFewerTrianglesOnTheSameVertices) {
     }
 }
 
-TEST(MeshLod, SimplifiedSphereStaysClosedAndRound) {
+// The coarse sphere stands in for distant spheres in the capture: a hole
+// would show the sky through it, a flipped face would be culled away.
+TEST(MeshLod, SimplifiedSphereStaysClosedOrientedAndRound) {
     const LodMesh lod = buildLods(makeUvSphere(48, 24), std::array<float, 1>{0.06f});
-    // Every kept vertex is an original one, so it lies on the unit sphere.
+    ASSERT_EQ(lod.lods.size(), 2u);
     const IndexRange r = lod.lods[1];
-    for (std::uint32_t k = 0; k < r.count; ++k)
-        EXPECT_NEAR(glm::length(lod.mesh.vertices[lod.mesh.indices[r.first + k]].position), 1.0f, 1e-5f);
+    ASSERT_GT(r.count, 0u);
+    // The UV sphere repeats positions along its seam and at its poles (one
+    // vertex per UV); welded by position, those are one corner.
+    std::map<std::array<long, 3>, int> welded;
+    std::vector<int> corner(lod.mesh.vertices.size());
+    for (std::size_t i = 0; i < corner.size(); ++i) {
+        const glm::vec3 p = lod.mesh.vertices[i].position * 1e5f;
+        corner[i] =
+            welded
+                .emplace(std::array<long, 3>{std::lround(p.x), std::lround(p.y), std::lround(p.z)}, int(welded.size()))
+                .first->second;
+    }
+    std::map<std::pair<int, int>, int> directedEdges;
+    double volume = 0.0;
+    int faces = 0;
+    for (std::uint32_t t = 0; t < r.count; t += 3) {
+        const std::uint32_t* tri = &lod.mesh.indices[r.first + t];
+        const int a = corner[tri[0]], b = corner[tri[1]], c = corner[tri[2]];
+        if (a == b || b == c || c == a) continue; // collapsed at a pole: draws nothing
+        ++faces;
+        for (const auto& edge : {std::pair{a, b}, std::pair{b, c}, std::pair{c, a}}) ++directedEdges[edge];
+        const glm::vec3 pa = lod.mesh.vertices[tri[0]].position, pb = lod.mesh.vertices[tri[1]].position,
+                        pc = lod.mesh.vertices[tri[2]].position;
+        volume += glm::dot(pa, glm::cross(pb, pc)) / 6.0;
+    }
+    ASSERT_GE(faces, 8);
+    // Closed and consistently wound: each edge is walked once each way.
+    for (const auto& [edge, n] : directedEdges) {
+        EXPECT_EQ(n, 1) << "edge " << edge.first << "-" << edge.second << " walked " << n << " times one way";
+        EXPECT_EQ(directedEdges.count({edge.second, edge.first}), 1u)
+            << "edge " << edge.first << "-" << edge.second << " has one side only: a hole";
+    }
+    // Outward (positive volume), and no cruder than the octahedron inscribed
+    // in the same sphere (volume 4/3, against the sphere's 4.19).
+    EXPECT_GT(volume, 4.0 / 3.0);
+    EXPECT_LT(volume, 4.0 / 3.0 * 3.14159266) << "inscribed: never more than the sphere";
 }
 
 } // namespace

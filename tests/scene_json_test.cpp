@@ -28,10 +28,11 @@ std::string oneObject(const std::string& fields) { return R"({"objects": [{)" + 
 std::vector<BadScene> badScenes() {
     return {
         // Broken JSON: LINE:COL is where the parser stopped.
-        {"EmptyText", "", "scene.json:1:1: syntax error while parsing value - unexpected end of input"},
+        // The words after "syntax error" are the JSON library's, and may change with it.
+        {"EmptyText", "", "scene.json:1:1: syntax error"},
         {"TrailingComma", R"({"camera": {"fov_y_deg": 60,}})", "scene.json:1:29: syntax error"},
         {"MissingCommaOnLineThree", "{\n  \"sky\": {\n    \"top\": [0.1 0.2, 0.3]\n  }\n}",
-         "scene.json:3:19: syntax error while parsing array - unexpected number literal; expected ']'"},
+         "scene.json:3:19: syntax error"},
         {"TextAfterTheScene", "{} x", "scene.json:1:4: syntax error"},
         {"NewlineInsideAString", "{\"x\": \"a\nb\"}", "scene.json:1:9: syntax error"},
         {"IllFormedUtf8", "{\"ball\": {\"normal_map\": \"\xff\"}}", "scene.json:1:26: syntax error"},
@@ -205,31 +206,46 @@ TEST(SceneJson, FullExampleGivesTheValuesWritten) {
     EXPECT_FLOAT_EQ(sphere.orbit->periodS, 12);
 }
 
-TEST(SceneJson, EmptySceneTakesTheDemoSettingsAndHasNoObjects) {
+// The defaults are the README's table, written out here: compared with the
+// code's own initialisers, a changed default would agree with itself.
+TEST(SceneJson, EmptySceneTakesTheDocumentedDefaultsAndHasNoObjects) {
     const Scene scene = parseOk("{}");
-    const Scene demo = demoScene();
-    expectVec(scene.camera.position, demo.camera.position);
-    expectVec(scene.camera.target, demo.camera.target);
-    EXPECT_FLOAT_EQ(scene.camera.fovYDeg, demo.camera.fovYDeg);
-    expectVec(scene.sky.top, demo.sky.top);
-    expectVec(scene.sky.bottom, demo.sky.bottom);
-    expectVec(scene.light.direction, demo.light.direction);
-    EXPECT_FLOAT_EQ(scene.light.ambient, demo.light.ambient);
-    expectVec(scene.ball.center, demo.ball.center);
-    EXPECT_FLOAT_EQ(scene.ball.radius, demo.ball.radius);
+    expectVec(scene.camera.position, {0, 1.6f, 6});
+    expectVec(scene.camera.target, {0, 1, 0});
+    EXPECT_FLOAT_EQ(scene.camera.fovYDeg, 60);
+    expectVec(scene.sky.top, {0.35f, 0.55f, 0.9f});
+    expectVec(scene.sky.bottom, {0.9f, 0.9f, 0.85f});
+    expectVec(scene.light.direction, {-0.4f, -1, -0.3f});
+    expectVec(scene.light.color, {1, 1, 1});
+    EXPECT_FLOAT_EQ(scene.light.ambient, 0.25f);
+    expectVec(scene.ball.center, {0, 1, 0});
+    EXPECT_FLOAT_EQ(scene.ball.radius, 1);
+    EXPECT_FLOAT_EQ(scene.ball.reflectance, 1);
+    EXPECT_FLOAT_EQ(scene.ball.tint, 1);
     EXPECT_EQ(scene.ball.normalMap, "");
     EXPECT_EQ(scene.ball.reflections, ReflectionMode::Corrected);
     EXPECT_TRUE(scene.objects.empty()); // missing "objects" means none, not the demo's
 }
 
+// And the demo scene is the empty scene's settings with objects added.
+TEST(SceneJson, TheDemoSceneHasTheDocumentedSettings) {
+    const Scene demo = demoScene(), empty = parseOk("{}");
+    expectVec(demo.camera.position, empty.camera.position);
+    expectVec(demo.camera.target, empty.camera.target);
+    expectVec(demo.sky.top, empty.sky.top);
+    expectVec(demo.ball.center, empty.ball.center);
+    EXPECT_FLOAT_EQ(demo.ball.radius, empty.ball.radius);
+    EXPECT_FALSE(demo.objects.empty());
+}
+
 TEST(SceneJson, MissingKeysInsideASectionKeepTheirDefaults) {
     const Scene scene = parseOk(R"({"camera": {"fov_y_deg": 45}, "ball": {"radius": 2}})");
     EXPECT_FLOAT_EQ(scene.camera.fovYDeg, 45);
-    expectVec(scene.camera.position, Camera{}.position);
-    expectVec(scene.camera.target, Camera{}.target);
+    expectVec(scene.camera.position, {0, 1.6f, 6});
+    expectVec(scene.camera.target, {0, 1, 0});
     EXPECT_FLOAT_EQ(scene.ball.radius, 2);
-    expectVec(scene.ball.center, Ball{}.center);
-    EXPECT_FLOAT_EQ(scene.ball.reflectance, Ball{}.reflectance);
+    expectVec(scene.ball.center, {0, 1, 0});
+    EXPECT_FLOAT_EQ(scene.ball.reflectance, 1);
 }
 
 TEST(SceneJson, ObjectDefaultsDependOnTheShape) {

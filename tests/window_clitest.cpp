@@ -43,7 +43,7 @@ double shareWithin(const RgbImage& a, const RgbImage& b, int levels) {
 class Window : public ::testing::Test {
 protected:
     void SetUp() override {
-        if (!onPath("xvfb-run")) GTEST_SKIP() << "xvfb-run is not installed (scripts/deps.txt lists xvfb)";
+        ASSERT_TRUE(onPath("xvfb-run")) << "xvfb-run is not installed: scripts/setup installs it (scripts/deps.txt)";
     }
     TempDir dir;
 };
