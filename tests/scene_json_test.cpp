@@ -150,6 +150,52 @@ void expectVec(glm::vec3 actual, glm::vec3 expected) {
     EXPECT_FLOAT_EQ(actual.z, expected.z);
 }
 
+// Everything in a scene but its objects, as a test expects it.
+struct Settings {
+    glm::vec3 cameraPosition, cameraTarget;
+    float fovYDeg;
+    glm::vec3 skyTop, skyBottom, lightDirection, lightColor;
+    float ambient;
+    glm::vec3 ballCenter;
+    float radius, reflectance, tint;
+    std::string normalMap;
+    ReflectionMode reflections;
+};
+
+void expectSettings(const Scene& scene, const Settings& s) {
+    expectVec(scene.camera.position, s.cameraPosition);
+    expectVec(scene.camera.target, s.cameraTarget);
+    EXPECT_FLOAT_EQ(scene.camera.fovYDeg, s.fovYDeg);
+    expectVec(scene.sky.top, s.skyTop);
+    expectVec(scene.sky.bottom, s.skyBottom);
+    expectVec(scene.light.direction, s.lightDirection);
+    expectVec(scene.light.color, s.lightColor);
+    EXPECT_FLOAT_EQ(scene.light.ambient, s.ambient);
+    expectVec(scene.ball.center, s.ballCenter);
+    EXPECT_FLOAT_EQ(scene.ball.radius, s.radius);
+    EXPECT_FLOAT_EQ(scene.ball.reflectance, s.reflectance);
+    EXPECT_FLOAT_EQ(scene.ball.tint, s.tint);
+    EXPECT_EQ(scene.ball.normalMap, s.normalMap);
+    EXPECT_EQ(scene.ball.reflections, s.reflections);
+}
+
+// The README's table of defaults, written out: compared with the code's own
+// initialisers instead, a changed default would agree with itself.
+const Settings kDocumentedDefaults{.cameraPosition = {0, 1.6f, 6},
+                                   .cameraTarget = {0, 1, 0},
+                                   .fovYDeg = 60,
+                                   .skyTop = {0.35f, 0.55f, 0.9f},
+                                   .skyBottom = {0.9f, 0.9f, 0.85f},
+                                   .lightDirection = {-0.4f, -1, -0.3f},
+                                   .lightColor = {1, 1, 1},
+                                   .ambient = 0.25f,
+                                   .ballCenter = {0, 1, 0},
+                                   .radius = 1,
+                                   .reflectance = 1,
+                                   .tint = 1,
+                                   .normalMap = "",
+                                   .reflections = ReflectionMode::Corrected};
+
 TEST(SceneJson, FullExampleGivesTheValuesWritten) {
     const Scene scene = parseOk(R"({
       "camera": { "position": [0, 1.6, 6], "target": [0, 1, 0], "fov_y_deg": 50 },
@@ -165,20 +211,18 @@ TEST(SceneJson, FullExampleGivesTheValuesWritten) {
           "orbit": { "center": [0, 0.6, 0], "axis": [0, 1, 0], "period_s": 12 } }
       ]
     })");
-    expectVec(scene.camera.position, {0, 1.6f, 6});
-    expectVec(scene.camera.target, {0, 1, 0});
-    EXPECT_FLOAT_EQ(scene.camera.fovYDeg, 50);
-    expectVec(scene.sky.top, {0.35f, 0.55f, 0.9f});
-    expectVec(scene.sky.bottom, {0.9f, 0.9f, 0.85f});
-    expectVec(scene.light.direction, {-0.4f, -1, -0.3f});
-    expectVec(scene.light.color, {1, 0.9f, 0.8f});
-    EXPECT_FLOAT_EQ(scene.light.ambient, 0.3f);
-    expectVec(scene.ball.center, {0, 1.5f, 0});
-    EXPECT_FLOAT_EQ(scene.ball.radius, 1.25f);
-    EXPECT_FLOAT_EQ(scene.ball.reflectance, 0.75f);
-    EXPECT_FLOAT_EQ(scene.ball.tint, 0.5f);
-    EXPECT_EQ(scene.ball.normalMap, "dimples.png");
-    EXPECT_EQ(scene.ball.reflections, ReflectionMode::Centre);
+    // What the file says, where it differs from the defaults.
+    Settings written = kDocumentedDefaults;
+    written.fovYDeg = 50;
+    written.lightColor = {1, 0.9f, 0.8f};
+    written.ambient = 0.3f;
+    written.ballCenter = {0, 1.5f, 0};
+    written.radius = 1.25f;
+    written.reflectance = 0.75f;
+    written.tint = 0.5f;
+    written.normalMap = "dimples.png";
+    written.reflections = ReflectionMode::Centre;
+    expectSettings(scene, written);
 
     ASSERT_EQ(scene.objects.size(), 3u);
     const Object& plane = scene.objects[0];
@@ -206,24 +250,9 @@ TEST(SceneJson, FullExampleGivesTheValuesWritten) {
     EXPECT_FLOAT_EQ(sphere.orbit->periodS, 12);
 }
 
-// The defaults are the README's table, written out here: compared with the
-// code's own initialisers, a changed default would agree with itself.
 TEST(SceneJson, EmptySceneTakesTheDocumentedDefaultsAndHasNoObjects) {
     const Scene scene = parseOk("{}");
-    expectVec(scene.camera.position, {0, 1.6f, 6});
-    expectVec(scene.camera.target, {0, 1, 0});
-    EXPECT_FLOAT_EQ(scene.camera.fovYDeg, 60);
-    expectVec(scene.sky.top, {0.35f, 0.55f, 0.9f});
-    expectVec(scene.sky.bottom, {0.9f, 0.9f, 0.85f});
-    expectVec(scene.light.direction, {-0.4f, -1, -0.3f});
-    expectVec(scene.light.color, {1, 1, 1});
-    EXPECT_FLOAT_EQ(scene.light.ambient, 0.25f);
-    expectVec(scene.ball.center, {0, 1, 0});
-    EXPECT_FLOAT_EQ(scene.ball.radius, 1);
-    EXPECT_FLOAT_EQ(scene.ball.reflectance, 1);
-    EXPECT_FLOAT_EQ(scene.ball.tint, 1);
-    EXPECT_EQ(scene.ball.normalMap, "");
-    EXPECT_EQ(scene.ball.reflections, ReflectionMode::Corrected);
+    expectSettings(scene, kDocumentedDefaults);
     EXPECT_TRUE(scene.objects.empty()); // missing "objects" means none, not the demo's
 }
 
