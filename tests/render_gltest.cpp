@@ -171,15 +171,25 @@ TEST_F(Mirror, MovingObjectMovesInTheReflection) {
     EXPECT_GT(glm::distance(a.centroid, b.centroid), 3.0f);
 }
 
+// Straight up or down, the camera's up vector has to be chosen differently;
+// a bad choice shows as NaN (black) or as no mirror at all.
 TEST_F(Mirror, StraightDownAndUpCamerasRender) {
     Scene scene = emptyScene({0.3f, 0.6f, 0.3f});
+    FrameRequest normals;
+    normals.view = render::MirrorView::Normals;
     for (glm::vec3 position : {glm::vec3(0, 5, 0), glm::vec3(0, -3, 0)}) {
         scene.camera = {position, {0, 1, 0}, 60};
-        const RgbImage image = renderFrame(scene);
-        // The mirror sits in the middle of the view either way and shows the
-        // constant sky: the whole frame is that colour.
-        expectColor(image, {160, 90}, {0.3f, 0.6f, 0.3f});
-        expectColor(image, {5, 5}, {0.3f, 0.6f, 0.3f});
+        // The mirror shows the constant sky, so the whole frame is that colour.
+        const RgbImage shaded = renderFrame(scene);
+        expectColor(shaded, {160, 90}, {0.3f, 0.6f, 0.3f});
+        expectColor(shaded, {5, 5}, {0.3f, 0.6f, 0.3f});
+        // The mirror is there, in the middle, facing the camera: its centre
+        // shows the view-space normal (0, 0, 1) within two 8-bit steps, and
+        // the frame's corner, past its outline, is black.
+        const RgbImage view = renderFrame(scene, normals);
+        const glm::vec3 shown = glm::vec3(view.at(160, 90)) / 255.0f * 2.0f - 1.0f;
+        EXPECT_NEAR(glm::distance(shown, glm::vec3(0, 0, 1)), 0.0f, 0.02f) << position.y;
+        EXPECT_EQ(view.at(5, 5), glm::u8vec3(0, 0, 0)) << position.y;
     }
 }
 

@@ -40,6 +40,38 @@ double shareWithin(const RgbImage& a, const RgbImage& b, int levels) {
     return double(close) / double(a.width * a.height);
 }
 
+struct Agreement {
+    double mirror, rest; // the share of each whose pixels agree
+};
+
+// The mirror is a few percent of the frame: agreeing on the whole frame
+// would pass a black or stale one. So the pixels the mirror covers (from a
+// render of the normals view, which shows it alone on black) are compared
+// apart from the rest.
+Agreement agreementInAndOutOfTheMirror(const RgbImage& a, const RgbImage& b, const std::string& size,
+                                       const TempDir& dir, int levels) {
+    const std::string maskPath = dir.file("mirror-mask.png");
+    const ProcessResult r = runDimple({"render", "--out", maskPath, "--size", size, "--view", "normals"});
+    EXPECT_EQ(r.status, 0) << r.err;
+    const RgbImage mask = readRgbPng(maskPath);
+    std::filesystem::remove(maskPath);
+    int in = 0, inClose = 0, out = 0, outClose = 0;
+    for (int y = 0; y < a.height; ++y)
+        for (int x = 0; x < a.width; ++x) {
+            const bool close = glm::all(
+                glm::lessThanEqual(glm::abs(glm::ivec3(a.at(x, y)) - glm::ivec3(b.at(x, y))), glm::ivec3(levels)));
+            if (mask.at(x, y) != glm::u8vec3(0)) {
+                ++in;
+                inClose += close;
+            } else {
+                ++out;
+                outClose += close;
+            }
+        }
+    EXPECT_GT(in, 1000) << "the mirror covers too few pixels to judge";
+    return {double(inClose) / std::max(in, 1), double(outClose) / std::max(out, 1)};
+}
+
 class Window : public ::testing::Test {
 protected:
     void SetUp() override {
@@ -73,8 +105,11 @@ TEST_F(Window, ScreenshotShowsTheSameSceneAsTheHeadlessRender) {
     EXPECT_GT(std::abs(mirror.b - sky.b) + std::abs(mirror.r - sky.r), 30) << "the mirror shows only sky";
     // The window advances real time (a few frames, well under a second), so the
     // orbiting objects have moved a little, and it draws a crosshair; the rest
-    // of the picture must agree within a few levels of lighting and rounding.
-    EXPECT_GT(shareWithin(a, b, 8), 0.9);
+    // of the picture, the mirror and what is around it each, must agree
+    // within a few levels of lighting and rounding.
+    const Agreement m = agreementInAndOutOfTheMirror(a, b, "640x360", dir, 8);
+    EXPECT_GT(m.mirror, 0.9);
+    EXPECT_GT(m.rest, 0.9);
 }
 
 // The normals view is where craters are inspected: the window opens in it
@@ -110,7 +145,9 @@ TEST_F(Window, MinimiseFocusLossAndResizesLeaveTheSceneIntact) {
     const RgbImage a = readRgbPng(shot), b = readRgbPng(still);
     ASSERT_EQ(a.width, 640);
     ASSERT_EQ(a.height, 360);
-    EXPECT_GT(shareWithin(a, b, 8), 0.9);
+    const Agreement m = agreementInAndOutOfTheMirror(a, b, "640x360", dir, 8);
+    EXPECT_GT(m.mirror, 0.9);
+    EXPECT_GT(m.rest, 0.9);
 }
 
 TEST_F(Window, BadSceneExitsTwoWithoutAScreenshot) {
