@@ -70,7 +70,7 @@ TEST_F(SoakTest, ManyCratersAndFramesKeepGlObjectsAndMemoryFlat) {
     // The undo history (100 steps) holds a texture per patch rectangle, so
     // the count moves with where the last craters fell: compare peaks.
     int peakFirstHalf = 0, peakSecondHalf = 0;
-    double residentAtHalf = 0.0;
+    double residentAtHalf = 0.0, residentAtEnd = 0.0;
     {
         app::SurfaceEditor editor(renderer, "soak_unused.png", {});
         for (int f = 0, pressed = 0; f < frames; ++f) {
@@ -83,8 +83,10 @@ TEST_F(SoakTest, ManyCratersAndFramesKeepGlObjectsAndMemoryFlat) {
             if (2 * f + 2 == frames) residentAtHalf = residentMiB();
         }
         render::readPixels(target.target());
+        // Inside the editor's scope: its undo history is still held, as it
+        // was at half way.
+        residentAtEnd = residentMiB();
     }
-    const double residentAtEnd = residentMiB();
     std::printf("soak: %d craters, %d frames; GL objects %d before edits, peak %d / %d in each half, %d after; "
                 "resident %.1f MiB at half, %.1f MiB at end\n",
                 craters, frames, beforeEdits, peakFirstHalf, peakSecondHalf, gl::liveObjectCount(), residentAtHalf,
@@ -93,8 +95,12 @@ TEST_F(SoakTest, ManyCratersAndFramesKeepGlObjectsAndMemoryFlat) {
     // A few textures either way is where craters fell; a leak of one object
     // per crater or frame would be hundreds.
     EXPECT_LE(peakSecondHalf, peakFirstHalf + 8);
-    // Allocator and driver caches wobble by a few MiB; a leak of 1 KiB per
-    // crater or frame over the full soak is far more.
+    // Between the two samples come half the craters and frames (5,000 and
+    // 2,500 at the defaults), with the undo history already full. Allocator
+    // and driver caches wobble by a few MiB; 24 MiB over 5,000 craters is 5
+    // KiB each, less than one crater's kept texels (a 0.15 m crater on this
+    // 1024-wide map keeps about 3,000 texels of 8 bytes): a history that
+    // stopped letting go of its oldest steps would show several times over.
     if (kResidentSizeMeaningful) {
         EXPECT_LT(residentAtEnd - residentAtHalf, 24.0);
     }
