@@ -76,5 +76,40 @@ TEST(CaptureTracker, MovingMirrorOrNewSkyRepaintsEverything) {
     EXPECT_EQ(t.staleFaces(sky, objects), CaptureTracker::kAllFaces);
 }
 
+bool contains(const PixelRect& outer, const PixelRect& inner) {
+    return inner.x >= outer.x && inner.y >= outer.y && inner.x + inner.width <= outer.x + outer.width &&
+           inner.y + inner.height <= outer.y + outer.height;
+}
+
+TEST(CaptureTracker, EverythingChangedRedrawsEveryTexel) {
+    CaptureTracker t;
+    const TrackedObject objects[] = {at({3, 0, 0})};
+    t.staleFaces(kSetup, objects);
+    for (const PixelRect& r : t.staleTexels()) EXPECT_EQ(r, (PixelRect{0, 0, 256, 256}));
+    CaptureSetup bigger = kSetup;
+    bigger.cubeSize = 512;
+    t.staleFaces(bigger, objects);
+    for (const PixelRect& r : t.staleTexels()) EXPECT_EQ(r, (PixelRect{0, 0, 512, 512}));
+}
+
+// A small object moving in one face: only its old and new places there are
+// drawn again, a small part of the face; the faces it is not in, nothing.
+TEST(CaptureTracker, AMovingObjectRedrawsWhereItWasAndWhereItIs) {
+    CaptureTracker t;
+    std::vector<TrackedObject> objects = {at({0, 0, 4}), at({3, 0, 0})};
+    t.staleFaces(kSetup, objects);
+    objects[0] = at({0.4f, 0.2f, 4});
+    ASSERT_EQ(t.staleFaces(kSetup, objects), faceBit(4));
+    const glm::mat4 viewProj = cubeFaceProjection(kSetup.zNear) * cubeFaceView(kSetup.center, 4);
+    const PixelRect& r = t.staleTexels()[4];
+    EXPECT_TRUE(contains(r, pixelBounds(viewProj, {{0, 0, 4}, 0.3f}, {256, 256}))) << "where it was";
+    EXPECT_TRUE(contains(r, pixelBounds(viewProj, {{0.4f, 0.2f, 4}, 0.3f}, {256, 256}))) << "where it is";
+    // A 0.3 m sphere 4 m away spans about 20 of the face's 256 texels.
+    EXPECT_LT(r.width * r.height, 256 * 256 / 16);
+    for (int face : {0, 1, 2, 3, 5}) EXPECT_EQ(t.staleTexels()[std::size_t(face)], PixelRect{}) << face;
+    EXPECT_EQ(t.staleFaces(kSetup, objects), 0);
+    for (const PixelRect& rect : t.staleTexels()) EXPECT_EQ(rect, PixelRect{}) << "a still frame redraws nothing";
+}
+
 } // namespace
 } // namespace dimple

@@ -83,5 +83,14 @@ TEST(PixelBounds, SphereOutsideTheViewGetsNothing) {
     EXPECT_EQ(r.width * r.height, 0);
 }
 
+TEST(PixelRectUnion, HoldsBothAndAnEmptyOneAddsNothing) {
+    const PixelRect a{2, 3, 4, 5}, b{10, 1, 2, 2};
+    EXPECT_EQ(unite(a, b), (PixelRect{2, 1, 10, 7}));
+    EXPECT_EQ(unite(b, a), unite(a, b));
+    EXPECT_EQ(unite(a, PixelRect{}), a);
+    EXPECT_EQ(unite(PixelRect{}, b), b);
+    EXPECT_EQ(unite(PixelRect{50, 50, 0, 3}, a), a) << "no width: empty, wherever it is";
+}
+
 } // namespace
 } // namespace dimple

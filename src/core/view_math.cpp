@@ -81,6 +81,13 @@ bool intersects(const Frustum& frustum, const Sphere& sphere) {
     return true;
 }
 
+PixelRect unite(const PixelRect& a, const PixelRect& b) {
+    if (a.width <= 0 || a.height <= 0) return b;
+    if (b.width <= 0 || b.height <= 0) return a;
+    const int x = std::min(a.x, b.x), y = std::min(a.y, b.y);
+    return {x, y, std::max(a.x + a.width, b.x + b.width) - x, std::max(a.y + a.height, b.y + b.height) - y};
+}
+
 PixelRect pixelBounds(const glm::mat4& viewProj, const Sphere& sphere, glm::ivec2 viewport) {
     const PixelRect all{0, 0, viewport.x, viewport.y};
     // The box around the sphere holds it, and while the whole box lies in

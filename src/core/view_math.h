@@ -62,5 +62,7 @@ struct PixelRect {
 // rounding, clipped to the viewport. The whole viewport when the sphere
 // reaches behind the eye, where projecting it says nothing useful.
 PixelRect pixelBounds(const glm::mat4& viewProj, const Sphere& sphere, glm::ivec2 viewport);
+// The smallest rectangle holding both; an empty one holds nothing.
+PixelRect unite(const PixelRect& a, const PixelRect& b);
 
 } // namespace dimple

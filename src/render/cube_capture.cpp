@@ -68,10 +68,17 @@ View CubeCapture::faceView(glm::vec3 center, float mirrorRadius, int face, int s
                     kFirstViewSlot + face, size);
 }
 
-void CubeCapture::draw(glm::vec3 center, float mirrorRadius, int faceMask, CaptureMethod method, ScenePass& scene,
-                       gl::UniformSlots<ViewBlock>& views, FrameStats& stats) {
+void CubeCapture::draw(glm::vec3 center, float mirrorRadius, int faceMask, const std::array<PixelRect, 6>& texels,
+                       CaptureMethod method, ScenePass& scene, gl::UniformSlots<ViewBlock>& views, FrameStats& stats) {
     glViewport(0, 0, size_, size_);
-    glDisable(GL_SCISSOR_TEST);
+    glEnable(GL_SCISSOR_TEST);
+    PixelRect all;
+    for (int face = 0; face < 6; ++face)
+        if (faceMask & (1 << face)) all = unite(all, texels[std::size_t(face)]);
+    const auto scissor = [&](int face) {
+        const PixelRect& r = method == CaptureMethod::Layered ? all : texels[std::size_t(face)];
+        glScissor(r.x, r.y, r.width, r.height);
+    };
     const GLfloat clearColor[4] = {0, 0, 0, 1};
     static constexpr GLfloat kClearDistance = SKY_DISTANCE;
     static constexpr GLfloat kFarDepth = 1.0f;
@@ -85,13 +92,18 @@ void CubeCapture::draw(glm::vec3 center, float mirrorRadius, int faceMask, Captu
         drawnFace[count] = face;
         drawn[count++] = view;
         // Faces are cleared one by one either way: a layered clear would
-        // also wipe the faces that are not drawn again.
+        // also wipe the faces that are not drawn again. Clears keep to the
+        // scissor, as draws do.
+        scissor(face);
         const GLuint fb = faces_[std::size_t(face)].id();
         glClearNamedFramebufferfv(fb, GL_COLOR, 0, clearColor);
         glClearNamedFramebufferfv(fb, GL_COLOR, 1, &kClearDistance);
         glClearNamedFramebufferfv(fb, GL_DEPTH, 0, &kFarDepth);
     }
-    if (count == 0) return;
+    if (count == 0) {
+        glDisable(GL_SCISSOR_TEST);
+        return;
+    }
     stats.captureFaces += int(count);
     const std::span<const View> faces(drawn.data(), count);
     if (method == CaptureMethod::Layered) {
@@ -105,15 +117,18 @@ void CubeCapture::draw(glm::vec3 center, float mirrorRadius, int faceMask, Captu
         glNamedBufferSubData(faceBlock_.id(), 0, sizeof(block), &block);
         glBindBufferBase(GL_UNIFORM_BUFFER, UBO_CUBE_FACES, faceBlock_.id());
         glBindFramebuffer(GL_FRAMEBUFFER, layered_.id());
+        glScissor(all.x, all.y, all.width, all.height);
         scene.drawLayered(faces, views, stats);
     }
     for (std::size_t i = 0; i < count; ++i) {
         glBindFramebuffer(GL_FRAMEBUFFER, faces_[std::size_t(drawnFace[i])].id());
+        scissor(drawnFace[i]);
         if (method == CaptureMethod::Layered)
             scene.drawSky(drawn[i], views, stats);
         else
             scene.draw(drawn[i], views, stats);
     }
+    glDisable(GL_SCISSOR_TEST);
 }
 
 } // namespace dimple::render

@@ -27,12 +27,15 @@ public:
     // taps a third cheaper on llvmpipe. Written by the same draws.
     GLuint distanceTexture() const { return distance_.id(); }
 
-    // Renders the faces whose bit is set in faceMask (bit i = GL face i):
-    // one pass per face, or their objects in one layered pass, whose copies
-    // gl_Layer sends to each face (GL_ARB_shader_viewport_layer_array).
-    // Both give the same texels.
-    void draw(glm::vec3 center, float mirrorRadius, int faceMask, CaptureMethod method, ScenePass& scene,
-              gl::UniformSlots<ViewBlock>& views, FrameStats& stats);
+    // Renders the faces whose bit is set in faceMask (bit i = GL face i),
+    // each only within its rectangle of texels (CaptureTracker::staleTexels):
+    // the rest of the face keeps what it holds. One pass per face, or their
+    // objects in one layered pass, whose copies gl_Layer sends to each face
+    // (GL_ARB_shader_viewport_layer_array); a layered draw has one scissor
+    // for every face, so it redraws the rectangles' union in each. Both give
+    // the same texels.
+    void draw(glm::vec3 center, float mirrorRadius, int faceMask, const std::array<PixelRect, 6>& texels,
+              CaptureMethod method, ScenePass& scene, gl::UniformSlots<ViewBlock>& views, FrameStats& stats);
 
     static View faceView(glm::vec3 center, float mirrorRadius, int face, int size);
     // Anything nearer the centre than radius/sqrt(3) along a face axis is

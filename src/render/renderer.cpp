@@ -160,7 +160,10 @@ void Renderer::render(const FrameContext& frame, const RenderTarget& target) {
             const bool measure = captureMethod_.measuring();
             const double ms = timed(
                 kCapture,
-                [&] { capture_->draw(mirror.captureCenter, mirror.radius, stale, method, scene_, views_, stats_); },
+                [&] {
+                    capture_->draw(mirror.captureCenter, mirror.radius, stale, tracker_.staleTexels(), method, scene_,
+                                   views_, stats_);
+                },
                 measure);
             if (measure) captureMethod_.record(method, ms / stats_.captureFaces);
             stats_.captureMethod = method;
