@@ -21,9 +21,14 @@ TEST(CubeSize, FarMirrorGetsASmallCubeAndNearOneALargeOne) {
     EXPECT_EQ(autoCubeSize(5.0f, 0), kMinAutoCubeSize);
     EXPECT_EQ(autoCubeSize(2000.0f, 0), kMaxAutoCubeSize);
     const int third = autoCubeSize(120.0f, 0); // a mirror a third of 720 px tall
-    EXPECT_GE(third, 2.0f * glm::quarter_pi<float>() * 120.0f);
-    EXPECT_LT(third, 2 * 2.0f * glm::quarter_pi<float>() * 120.0f);
+    const float need = kAutoCubeTexelsPerPixel * glm::quarter_pi<float>() * 120.0f;
+    EXPECT_GE(third, need);
+    EXPECT_LT(third, 2 * need);
 }
+
+// The reflection-accuracy scenes' mirror, 86 pixels in radius at 640x360,
+// is where two texels a pixel fell short (reflection_accuracy_gltest).
+TEST(CubeSize, TheAccuracyScenesMirrorGets512) { EXPECT_EQ(autoCubeSize(86.0f, 0), 512); }
 
 TEST(CubeSize, SizesArePowersOfTwo) {
     for (float r = 1.0f; r < 3000.0f; r *= 1.3f) {
@@ -33,8 +38,8 @@ TEST(CubeSize, SizesArePowersOfTwo) {
 }
 
 TEST(CubeSize, HysteresisHoldsTheSizeNearABoundary) {
-    // Need of 256 texels sits at r = 256 / (2 pi/4) = 163 px.
-    const float boundary = 256.0f / (2.0f * glm::quarter_pi<float>());
+    // A need of 256 texels sits at r = 256 / (texels per pixel * pi/4).
+    const float boundary = 256.0f / (kAutoCubeTexelsPerPixel * glm::quarter_pi<float>());
     const int up = autoCubeSize(boundary * 1.05f, 0);
     EXPECT_EQ(up, 512);
     // Shrinking back a little does not drop to 256 ...

@@ -18,8 +18,9 @@
 namespace dimple::test {
 namespace {
 
-// The measuring conditions.
-constexpr int kWidth = 640, kHeight = 360, kCubeSize = 512;
+// The measuring conditions: 640x360 and the default cube size,
+// auto, which follows the mirror's size on screen.
+constexpr int kWidth = 640, kHeight = 360, kCubeSize = 0;
 // Silhouettes: GPU (single precision) and tracer (double) may disagree on
 // which side of an edge a pixel centre falls.
 constexpr int kSilhouetteBand = 2;

@@ -15,9 +15,8 @@ float projectedRadiusPx(glm::vec3 eye, glm::vec3 center, float radius, float fov
 }
 
 int autoCubeSize(float mirrorRadiusPx, int current) {
-    constexpr float kTexelsPerPixel = 2.0f;
     constexpr float kHysteresis = 1.25f;
-    const float need = kTexelsPerPixel * glm::quarter_pi<float>() * mirrorRadiusPx;
+    const float need = kAutoCubeTexelsPerPixel * glm::quarter_pi<float>() * mirrorRadiusPx;
     auto clampSize = [](int n) { return std::clamp(n, kMinAutoCubeSize, kMaxAutoCubeSize); };
     int chosen = kMinAutoCubeSize;
     while (chosen < kMaxAutoCubeSize && float(chosen) < need) chosen *= 2;
