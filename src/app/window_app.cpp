@@ -29,9 +29,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// What the window command assumes too; a larger map fails to upload.
-constexpr int kMaxTextureSize = 16384;
-
 MoveInput moveInput(const Window& w) {
     MoveInput m;
     auto axis = [&w](int plus, int minus) { return float(w.keyDown(plus)) - float(w.keyDown(minus)); };
@@ -136,7 +133,7 @@ Status App::start() {
     // After the command line's craters: the autosave is the whole map as it
     // was left, those craters included.
     editor_->takeAsStart();
-    if (const auto note = editor_->restoreAutosave(kMaxTextureSize)) report(note->text, note->error);
+    if (const auto note = editor_->restoreAutosave(kWindowMaxTextureSize)) report(note->text, note->error);
     if (const char* events = std::getenv("DIMPLE_TEST_EVENTS")) {
         auto parsed = parseTestEvents(events);
         if (!parsed) return parsed.error();
@@ -267,7 +264,7 @@ void App::apply(const Command& command) {
 }
 
 void App::loadNormalMap(const std::string& path) {
-    auto map = dimple::loadNormalMap(path, kMaxTextureSize);
+    auto map = dimple::loadNormalMap(path, kWindowMaxTextureSize);
     if (!map) return report(map.error().message, true);
     if (!keepEdits(path)) return;
     renderer_.normalMap().upload(*map);
@@ -278,7 +275,7 @@ void App::loadNormalMap(const std::string& path) {
 void App::loadScene(const std::string& path) {
     SceneOptions options;
     options.scenePath = path;
-    auto loaded = loadSession(options, kMaxTextureSize);
+    auto loaded = loadSession(options, kWindowMaxTextureSize);
     if (!loaded) return report(loaded.error().message, true);
     if (!keepEdits(path)) return;
     session_ = std::move(loaded).value();
@@ -299,7 +296,7 @@ void App::resetEditor(const std::string& mapPath) {
     editor_.emplace(renderer_, editSavePath(settings_.saveNormalMapPath, mapPath), values_.craterSize);
     if (!mapPath.empty()) stored_.lastNormalMap = mapPath;
     panel_.setPaths(stored_.lastNormalMap, stored_.lastScene);
-    if (const auto note = editor_->restoreAutosave(kMaxTextureSize)) report(note->text, note->error);
+    if (const auto note = editor_->restoreAutosave(kWindowMaxTextureSize)) report(note->text, note->error);
 }
 
 // Before another map replaces this one: its unsaved edits go to its

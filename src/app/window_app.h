@@ -29,6 +29,11 @@ struct WindowSettings {
     std::vector<glm::vec3> shootAt;
 };
 
+// The largest normal map side the window loads. Its scene and map load
+// before the window opens, with no GL to ask, so this is fixed: the largest
+// any GL 4.5 implementation is likely to take; a larger map fails to upload.
+inline constexpr int kWindowMaxTextureSize = 16384;
+
 // Returns the process exit status. Reads settings.json (see settings.h)
 // before opening and writes it on the way out.
 int runWindowApp(Session session, const WindowSettings& settings);

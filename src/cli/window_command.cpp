@@ -35,7 +35,7 @@ int runWindow(const WindowCommand& command) {
         if (!out.empty())
             if (auto ok = checkOutputPath(out); !ok) return fail(ok.error());
     // Limits need a context; the window's own is checked when it opens.
-    auto session = app::loadSession(command.scene, 16384);
+    auto session = app::loadSession(command.scene, app::kWindowMaxTextureSize);
     if (!session) return fail(session.error());
     if (auto aimed = checkShootAt(session->scene.camera.position, command.craters.shootAt); !aimed)
         return fail(aimed.error());

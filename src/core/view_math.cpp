@@ -81,6 +81,12 @@ bool intersects(const Frustum& frustum, const Sphere& sphere) {
     return true;
 }
 
+glm::vec3 anyPerpendicular(glm::vec3 n) {
+    // Crossed with the axis it is least aligned with, so never near zero.
+    const glm::vec3 axis = std::abs(n.x) < 0.9f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0);
+    return glm::normalize(glm::cross(n, axis));
+}
+
 PixelRect unite(const PixelRect& a, const PixelRect& b) {
     if (a.width <= 0 || a.height <= 0) return b;
     if (b.width <= 0 || b.height <= 0) return a;

@@ -52,6 +52,9 @@ struct Frustum {
 Frustum frustumOf(const glm::mat4& viewProj);
 bool intersects(const Frustum& frustum, const Sphere& sphere);
 
+// A unit vector at right angles to the unit vector n, any one.
+glm::vec3 anyPerpendicular(glm::vec3 n);
+
 // Pixels, lower-left origin as the GL counts them.
 struct PixelRect {
     int x = 0, y = 0, width = 0, height = 0;

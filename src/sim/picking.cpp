@@ -1,5 +1,7 @@
 #include "sim/picking.h"
 
+#include "core/view_math.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -41,8 +43,7 @@ std::optional<MirrorHit> pickFromCentre(const MeshBvh& bvh, glm::vec3 direction,
 Crater craterAt(const MirrorHit& hit, float radiusM, float depthM, float metresPerUnit) {
     Crater crater{hit.position, hit.normal, radiusM / metresPerUnit, depthM / metresPerUnit};
     // Any unit vector in the tangent plane: a round crater never reads it.
-    const glm::vec3 helper = std::abs(hit.normal.x) < 0.9f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0);
-    crater.along = glm::normalize(glm::cross(hit.normal, helper));
+    crater.along = anyPerpendicular(hit.normal);
     return crater;
 }
 

@@ -1,5 +1,6 @@
 #include "sim/projectiles.h"
 
+#include "core/view_math.h"
 #include "sim/collide.h"
 
 #include <algorithm>
@@ -17,11 +18,6 @@ double stepsIn(double timeS) {
 }
 
 bool isFinite(glm::vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
-
-glm::vec3 anyPerpendicular(glm::vec3 n) {
-    const glm::vec3 axis = std::abs(n.x) < 0.9f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0);
-    return glm::normalize(glm::cross(n, axis));
-}
 
 } // namespace
 
