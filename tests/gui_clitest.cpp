@@ -116,7 +116,8 @@ TEST_F(Gui, ACorruptSettingsFileIsIgnoredWithAWarning) {
     ASSERT_EQ(r.status, 0) << r.err;
     const std::vector<std::string> lines = r.errLines();
     ASSERT_EQ(lines.size(), 1u) << r.err;
-    EXPECT_TRUE(lines[0].starts_with("dimple: warning: " + settingsPath())) << lines[0];
+    EXPECT_TRUE(lines[0].starts_with("dimple: warning: " + settingsPath() + ": not valid settings: ")) << lines[0];
+    EXPECT_EQ(lines[0].find("json.exception"), std::string::npos) << "the library's own tag: " << lines[0];
     EXPECT_LT(panelShare(readRgbPng(shot)), 0.05) << "the defaults: no panel";
     EXPECT_TRUE(storedSettings().is_object()) << "replaced by good settings on exit";
 }

@@ -69,7 +69,7 @@ std::vector<BadScene> badScenes() {
         {"LongStringIsShortened", R"({"camera": {"fov_y_deg": "abcdefghijklmnopqrstuvwxyz0123456789"}})",
          R"(got "abcdefghijklmnopqrstuvwxyz012345...")"},
         {"FiniteButTooLargeForAFloat", R"({"ball": {"radius": 1e300}})",
-         "ball.radius: must be a finite number, got 1e+300"},
+         "ball.radius: 1e+300 is past the largest number a scene holds"},
 
         // Camera, sky, light, ball.
         {"FovZero", R"({"camera": {"fov_y_deg": 0}})", "camera.fov_y_deg: must be in (0, 180), got 0"},

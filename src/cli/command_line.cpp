@@ -270,6 +270,11 @@ Result<Command> parseCommandLine(const std::vector<std::string>& args) {
         return Command{HelpText{app.help()}};
     } catch (const CLI::CallForAllHelp&) {
         return Command{HelpText{app.help("", CLI::AppFormatMode::All)}};
+    } catch (const CLI::ExtrasError&) {
+        // CLI11's own message lists them last first.
+        std::string extras;
+        for (const std::string& a : app.remaining(true)) extras += (extras.empty() ? "" : " ") + a;
+        return Error{"not expected: " + extras + " (an unknown option, or a value no option takes)"};
     } catch (const CLI::ParseError& e) {
         return Error{e.what()};
     }

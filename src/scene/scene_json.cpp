@@ -218,8 +218,10 @@ float readNumber(const json& v, const std::string& path, NumberRule rule) {
     if (!v.is_number()) fail(path, "expected a number, got " + describe(v));
     const double x = v.get<double>();
     // A finite double can still overflow the float the scene stores.
-    if (!std::isfinite(x) || std::abs(x) > std::numeric_limits<float>::max())
-        fail(path, fmt::format("must be a finite number, got {}", x));
+    if (!std::isfinite(x)) fail(path, fmt::format("must be a finite number, got {}", x));
+    if (std::abs(x) > std::numeric_limits<float>::max())
+        fail(path, fmt::format("{} is past the largest number a scene holds ({:g})", x,
+                               double(std::numeric_limits<float>::max())));
     const auto f = static_cast<float>(x);
     if (const char* wrong = rule(f)) fail(path, fmt::format("{}, got {}", wrong, x));
     return f;
