@@ -3,6 +3,7 @@
 // quiet" takes no time; the map is a small flat one.
 
 #include "app/autosave.h"
+#include "support/map_compare.h"
 #include "support/temp_dir.h"
 
 #include <gtest/gtest.h>
@@ -18,13 +19,24 @@ using namespace std::chrono_literals;
 
 class AutosaveTest : public ::testing::Test {
 protected:
+    // Flat but for one texel, so that what is written can be told apart.
+    static NormalMapImage edited() {
+        NormalMapImage map = flatNormalMap(8, 4);
+        map.texels[3].w = 0.25f;
+        return map;
+    }
     Autosave::Download download() {
         return [this] {
             ++downloads;
-            return flatNormalMap(8, 4);
+            return edited();
         };
     }
-    bool written() const { return std::filesystem::exists(path); }
+    // The file is there and holds the edits, to 16-bit rounding.
+    bool written() const {
+        if (!std::filesystem::exists(path)) return false;
+        const Result<NormalMapImage> kept = loadNormalMap(path, 64);
+        return kept && kept->width == 8 && largestTexelDifference(*kept, edited()) < 1e-3f;
+    }
 
     TempDir dir;
     const std::string path = dir.file("map.autosave.png");

@@ -7,6 +7,8 @@
 #include "scene/normal_map_file.h"
 #include "support/temp_dir.h"
 
+#include <filesystem>
+
 namespace dimple::test {
 namespace {
 
@@ -92,6 +94,9 @@ TEST_F(CraterCommand, WindowPressesTheSameCratersBeforeItsFirstFrame) {
     const MiddleAgreement m = compareMiddle(a, b, &plain);
     EXPECT_GT(m.agree, m.compared * 9 / 10);
     EXPECT_LT(m.likePlain, m.compared / 4);
+    // The same command line presses them again: they are the start, not
+    // unsaved work, so quitting keeps no autosave of them.
+    EXPECT_FALSE(std::filesystem::exists(dir.file("normal_map.autosave.png")));
 }
 
 // The render and the map it was rendered with are written together or not

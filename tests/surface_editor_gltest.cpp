@@ -73,6 +73,22 @@ TEST_F(SurfaceEditorTest, SaveWritesTheEditedMap) {
     EXPECT_NEAR(deepest, -0.04f, 2e-3f);
 }
 
+// Save as into a place that cannot be written: the edits stay unsaved, and
+// the next plain save still goes where it went before.
+TEST_F(SurfaceEditorTest, AFailedSaveAsKeepsTheSavePathItHad) {
+    ASSERT_TRUE(editor.pressAtCrosshair(scene, atBall));
+    const Status failed = editor.saveAs(dir.file("missing/elsewhere.png"));
+    ASSERT_FALSE(failed);
+    EXPECT_NE(failed.error().message.find("missing"), std::string::npos) << failed.error().message;
+    EXPECT_EQ(editor.savePath(), dir.file("saved.png"));
+    EXPECT_TRUE(editor.unsaved());
+    ASSERT_TRUE(editor.save());
+    EXPECT_TRUE(std::filesystem::exists(dir.file("saved.png")));
+    EXPECT_FALSE(editor.unsaved());
+    ASSERT_TRUE(editor.saveAs(dir.file("other.png")));
+    EXPECT_EQ(editor.savePath(), dir.file("other.png")) << "a save as that worked moves later saves there";
+}
+
 TEST_F(SurfaceEditorTest, ScalingTheCraterScalesTheNextOneAndKeepsItsShape) {
     const NormalMapImage flat = map();
     ASSERT_TRUE(editor.pressAtCrosshair(scene, atBall));
