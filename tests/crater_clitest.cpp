@@ -47,7 +47,10 @@ TEST_F(CraterCommand, DentsTheBallWhereTheDirectionLeavesIt) {
     ASSERT_TRUE(saved) << saved.error().message;
     ASSERT_EQ(saved->width, 1024);
     ASSERT_EQ(saved->height, 512);
-    EXPECT_NEAR(saved->texels[std::size_t(256) * 1024 + 512].w, -0.05f, 2e-3f);
+    // That texel's centre is half a texel (0.003 m) from the crater's in u
+    // and in v; the profile, -depth (1 - 8 (d/r)^2) near its bottom, is
+    // 1e-4 m short of the full depth there, and 16-bit steps add 1.5e-5.
+    EXPECT_NEAR(saved->texels[std::size_t(256) * 1024 + 512].w, -0.05f, 3e-4f);
     // The back of the ball (-Z, the seam) is untouched: flat, to a 16-bit step.
     const glm::vec4 back = saved->texels[std::size_t(256) * 1024];
     EXPECT_NEAR(back.z, 1.0f, 1e-4f);

@@ -100,6 +100,9 @@ TEST(CraterFootprint, AcrossTheSeamIsARectangleOnEachSide) {
     const TexelRect west = fp.rects[0], east = fp.rects[1];
     EXPECT_EQ(west.x, 0);
     EXPECT_EQ(east.x + east.width, 1024);
+    // The crater reaches 0.15 radians each way, 24 texels of this map's
+    // 1024 around; the bounds add their triangles' slack, but a half of the
+    // wrap must not grow toward the whole map.
     EXPECT_LT(west.width, 60);
     EXPECT_LT(east.width, 60);
 }

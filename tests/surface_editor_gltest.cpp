@@ -8,7 +8,10 @@
 #include "support/map_compare.h"
 #include "support/temp_dir.h"
 
+#include <glm/gtc/constants.hpp>
+
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 
 namespace dimple::test {
@@ -34,17 +37,22 @@ TEST_F(SurfaceEditorTest, ACraterLandsWhereTheCrosshairLooksAndAMissDoesNothing)
     EXPECT_TRUE(editor.pressAtCrosshair(scene, atBall));
     const NormalMapImage dented = map();
     EXPECT_GT(changedTexels(flat, dented), 500);
-    // The ray meets the ball facing the camera: +Z and a little up and right,
-    // which is u a little above 0.5, v a little above 0.5.
+    // The crosshair looks at the ball's centre, so it meets the surface where
+    // the normal points back at the camera. In the map's layout (README: u
+    // east from the seam at -Z, v north from the south pole) that is this
+    // texel; the deepest texel is the one whose centre is nearest.
+    const glm::vec3 n = glm::normalize(atBall.position - scene.ball.center);
+    const glm::vec2 uv{0.5f + std::atan2(n.x, n.z) / glm::two_pi<float>(), 0.5f + std::asin(n.y) / glm::pi<float>()};
     float deepest = 0.0f;
     int at = 0;
     for (int i = 0; i < int(dented.texels.size()); ++i)
         if (dented.texels[i].w < deepest) deepest = dented.texels[i].w, at = i;
-    EXPECT_NEAR(deepest, -0.04f, 2e-3f);
-    EXPECT_GT(at % 512, 256);
-    EXPECT_LT(at % 512, 300);
-    EXPECT_GT(at / 512, 128);
-    EXPECT_LT(at / 512, 150);
+    EXPECT_NEAR(float(at % 512) + 0.5f, uv.x * 512.0f, 1.0f);
+    EXPECT_NEAR(float(at / 512) + 0.5f, uv.y * 256.0f, 1.0f);
+    // That centre is within half a texel's diagonal (0.009 m here) of the
+    // crater's; there the profile, -depth (1 - 8 (d/r)^2) near its bottom,
+    // is 6e-4 m short of the full depth.
+    EXPECT_NEAR(deepest, -0.04f, 1e-3f);
 }
 
 TEST_F(SurfaceEditorTest, UndoRedoAndResetPutBackWhatWasThere) {
@@ -70,7 +78,8 @@ TEST_F(SurfaceEditorTest, SaveWritesTheEditedMap) {
     ASSERT_TRUE(saved) << saved.error().message;
     float deepest = 0.0f;
     for (const glm::vec4& t : saved->texels) deepest = std::min(deepest, t.w);
-    EXPECT_NEAR(deepest, -0.04f, 2e-3f);
+    // As the crater above, and 16-bit steps (1.5e-5) on top.
+    EXPECT_NEAR(deepest, -0.04f, 1e-3f);
 }
 
 // Save as into a place that cannot be written: the edits stay unsaved, and
