@@ -175,6 +175,9 @@ void GuiPanel::drawNote(double nowS) const {
 void drawHelp() {
     const ImVec2 size = ImGui::GetIO().DisplaySize;
     ImGui::SetNextWindowPos({size.x * 0.5f, size.y * 0.5f}, ImGuiCond_Always, {0.5f, 0.5f});
+    // In a small window it fits, and scrolls, rather than run off the edges.
+    ImGui::SetNextWindowSizeConstraints({0.0f, 0.0f},
+                                        {std::max(size.x - 20.0f, 100.0f), std::max(size.y - 20.0f, 60.0f)});
     ImGui::SetNextWindowBgAlpha(0.85f);
     const ImGuiWindowFlags flags = ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoCollapse |
                                    ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing;
