@@ -13,6 +13,40 @@ namespace {
 
 class IncrementalCapture : public GlTest {};
 
+// Every texel of a cube, as stored: half floats, bit for bit.
+std::vector<std::uint16_t> cubeTexels(GLuint texture, GLenum format, int channels, int size) {
+    std::vector<std::uint16_t> texels(std::size_t(size) * std::size_t(size) * 6 * std::size_t(channels));
+    glGetTextureImage(texture, 0, format, GL_HALF_FLOAT, GLsizei(texels.size() * sizeof(std::uint16_t)), texels.data());
+    return texels;
+}
+
+bool sameCube(const render::Renderer& a, const render::Renderer& b, int size) {
+    return cubeTexels(a.capture().texture(), GL_RGBA, 4, size) == cubeTexels(b.capture().texture(), GL_RGBA, 4, size) &&
+           cubeTexels(a.capture().distanceTexture(), GL_RED, 1, size) ==
+               cubeTexels(b.capture().distanceTexture(), GL_RED, 1, size);
+}
+
+// A cube made again holds nothing, even at a size the tracker last saw: here
+// it grows and shrinks back while the normals view skips the capture.
+TEST_F(IncrementalCapture, ACubeMadeAgainIsCapturedWhole) {
+    const Scene scene = demoScene();
+    render::Renderer tracking({128}, flatNormalMap(64, 32));
+    FrameRequest request{{160, 90}};
+    request.cubeSize = 128;
+    renderFrame(tracking, scene, request);
+    FrameRequest normals = request;
+    normals.view = render::MirrorView::Normals;
+    normals.cubeSize = 256;
+    renderFrame(tracking, scene, normals);
+    normals.cubeSize = 128;
+    renderFrame(tracking, scene, normals);
+    request.timeS = 0.1;
+    renderFrame(tracking, scene, request);
+    render::Renderer fresh({128}, flatNormalMap(64, 32));
+    renderFrame(fresh, scene, request);
+    EXPECT_TRUE(sameCube(tracking, fresh, 128));
+}
+
 TEST_F(IncrementalCapture, MovingSceneMatchesAFreshCaptureEveryFrame) {
     const Scene scene = demoScene();
     render::Renderer tracking({256}, flatNormalMap(64, 32));
@@ -26,7 +60,11 @@ TEST_F(IncrementalCapture, MovingSceneMatchesAFreshCaptureEveryFrame) {
         }
         // Both renderers run the same passes on the same data: any byte
         // that differs is a face that was not re-rendered but should have been.
-        EXPECT_EQ(differingBytes(incremental, renderFrame(scene, request)), 0u) << "frame " << frame;
+        render::Renderer fresh({256}, flatNormalMap(64, 32));
+        EXPECT_EQ(differingBytes(incremental, renderFrame(fresh, scene, request)), 0u) << "frame " << frame;
+        // And the cube itself: the mirror samples only some of its texels,
+        // and a rectangle a texel short could hide between them.
+        EXPECT_TRUE(sameCube(tracking, fresh, 256)) << "frame " << frame;
     }
 }
 
@@ -54,13 +92,6 @@ TEST_F(IncrementalCapture, MovingTheMirrorRecapturesEveryFace) {
     const RgbImage moved = renderFrame(tracking, scene, request);
     EXPECT_EQ(tracking.lastStats().captureFaces, 6);
     EXPECT_EQ(differingBytes(moved, renderFrame(scene, request)), 0u);
-}
-
-// Every texel of a cube, as stored: half floats, bit for bit.
-std::vector<std::uint16_t> cubeTexels(GLuint texture, GLenum format, int channels, int size) {
-    std::vector<std::uint16_t> texels(std::size_t(size) * std::size_t(size) * 6 * std::size_t(channels));
-    glGetTextureImage(texture, 0, format, GL_HALF_FLOAT, GLsizei(texels.size() * sizeof(std::uint16_t)), texels.data());
-    return texels;
 }
 
 // One layered pass per capture must write the texels one pass per face does,

@@ -80,7 +80,8 @@ const BadInputCase kBadInputCases[] = {
     {"BenchOrbitNotANumber", {"bench", "--orbit", "nan"}, "nan"},
     {"BenchNormalMapTooNarrow", {"bench", "--normal-map-size", "3"}, "--normal-map-size"},
     {"BenchNormalMapAndItsSize", {"bench", "--normal-map", "{IN}/m.png", "--normal-map-size", "64"}, "excludes"},
-    {"BenchCratersWithoutTheBall", {"bench", "--no-ball", "--craters", "2"}, "excludes"},
+    {"BenchCratersWithoutTheBall", {"bench", "--no-ball", "--craters", "2"}, "no ball"},
+    {"FramesPastAnInt", {"--frames", "99999999999", "--screenshot", "{OUT}"}, "out of range"},
     {"BenchSceneMissing", {"bench", "--scene", "{IN}/absent.json"}, "absent.json"},
 };
 

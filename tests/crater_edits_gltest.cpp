@@ -86,10 +86,9 @@ TEST_F(SurfaceEditsTest, PressesAreTimedOnlyWhenFenced) {
     ASSERT_TRUE(edits.press(bench.toward(kPlaces[1])));
     ASSERT_TRUE(edits.lastPressMs());
     EXPECT_GT(*edits.lastPressMs(), 0.0);
-    const double timed = *edits.lastPressMs();
     edits.setFenced(false);
     ASSERT_TRUE(edits.press(bench.toward(kPlaces[2])));
-    EXPECT_EQ(edits.lastPressMs(), timed) << "the last timed press stays on show";
+    EXPECT_FALSE(edits.lastPressMs()) << "an older crater's time would pass for this one's";
 }
 
 TEST_F(SurfaceEditsTest, ResetRestoresTheLoadedMapAndCanBeUndone) {

@@ -9,6 +9,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <csignal>
 #include <fstream>
 #include <thread>
 
@@ -62,6 +63,9 @@ TEST(ReadWholeFile, AFifoBeingWrittenIsReadWhole) {
     const TempDir dir;
     const std::string fifo = dir.file("fifo");
     ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+    // A read that gave up early would leave the writer to die of SIGPIPE,
+    // taking the test binary with it, rather than fail the test.
+    std::signal(SIGPIPE, SIG_IGN);
     std::thread writer([&] {
         std::ofstream out(fifo);
         for (int i = 0; i < 1000; ++i) out << "0123456789";

@@ -89,7 +89,7 @@ void GuiPanel::drawStats(const PanelReadout& r) {
     if (r.lastCraterMs)
         ImGui::Text("present %.2f ms  last crater %.2f ms", t.present, *r.lastCraterMs);
     else
-        ImGui::Text("present %.2f ms  (no crater timed yet)", t.present);
+        ImGui::Text("present %.2f ms  (last crater untimed)", t.present);
     const char* how = r.stats.captureFaces == 0                         ? ""
                       : r.stats.captureMethod == CaptureMethod::Layered ? " (layered)"
                                                                         : " (a pass each)";

@@ -136,7 +136,7 @@ int runBench(const BenchCommand& command) {
     std::array<double, 4> fencedMs{}, queriedMs{};
     bool queries = false;
     std::vector<double> frameMs, captureMs, mainMs, mirrorMs, presentMs, craterMs;
-    std::vector<double> faces, drawCalls;
+    std::vector<double> faces, faceTexels, drawCalls;
     int mirrorReused = 0;
     for (int i = -kWarmupFrames; i < command.frames; ++i) {
         if (i == kFirstQueryFrame) renderer.setTiming(render::Timing::Queries);
@@ -171,6 +171,7 @@ int runBench(const BenchCommand& command) {
         mirrorMs.push_back(s.ms.mirror);
         presentMs.push_back(s.ms.present);
         faces.push_back(s.captureFaces);
+        faceTexels.push_back(double(s.captureTexels));
         mirrorReused += s.mirrorReused;
         drawCalls.push_back(s.drawCalls);
     }
@@ -199,6 +200,7 @@ int runBench(const BenchCommand& command) {
         out["normal_map_size"] = fmt::format("{}x{}", renderer.normalMap().width(), renderer.normalMap().height());
     }
     out["capture_faces_per_frame"] = mean(faces);
+    out["capture_texels_per_frame"] = mean(faceTexels);
     // What the capture settled on, and what `auto` measured to choose it;
     // a scene that captured too few times to tell is "undecided".
     const auto method = renderer.captureMethod().chosen();

@@ -33,6 +33,8 @@ template <typename T = float> Result<T> parseFloat(std::string_view s, const std
 Result<int> parseInt(std::string_view s, const std::string& whole) {
     int value = 0;
     const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
+    if (ec == std::errc::result_out_of_range && end == s.data() + s.size())
+        return Error{fmt::format("'{}' is out of range{}", s, within(s, whole))};
     if (ec != std::errc() || end != s.data() + s.size())
         return Error{fmt::format("'{}' is not a whole number{}", s, within(s, whole))};
     return value;
@@ -53,15 +55,17 @@ const CLI::Validator kFilePath(
 // CLI11's own integer checks call "1.5" out of range.
 CLI::Option* addBoundedInt(CLI::App& app, const std::string& name, int& out, int min, int max,
                            const std::string& help) {
-    return app.add_option_function<std::string>(
-        name,
-        [&out, name, min, max](const std::string& s) {
-            const int v = orThrow(parseInt(s, s), name);
-            if (v < min || v > max)
-                throw CLI::ValidationError(name, fmt::format("{} is out of range [{}..{}]", s, min, max));
-            out = v;
-        },
-        help);
+    return app
+        .add_option_function<std::string>(
+            name,
+            [&out, name, min, max](const std::string& s) {
+                const int v = orThrow(parseInt(s, s), name);
+                if (v < min || v > max)
+                    throw CLI::ValidationError(name, fmt::format("{} is out of range [{}..{}]", s, min, max));
+                out = v;
+            },
+            help)
+        ->type_name(fmt::format("INT:[{}..{}]", min, max));
 }
 
 void addSceneOptions(CLI::App& app, SceneOptions& o, bool camera) {
@@ -235,11 +239,8 @@ Result<Command> parseCommandLine(const std::vector<std::string>& args) {
     addSceneOptions(*benchCmd, bench.scene, true);
     addBoundedInt(*benchCmd, "--frames", bench.frames, 1, 1000000, "Frames to render");
     addCubeSizeOption(*benchCmd, bench.cubeSize);
-    CLI::Option* noBall =
-        benchCmd->add_flag("--no-ball", bench.noBall, "The same scene without the ball and its capture");
-    // Craters on a ball that is not there would time work no frame shows.
-    addBoundedInt(*benchCmd, "--craters", bench.craters, 0, 1000000, "Stamp N craters across the run")
-        ->excludes(noBall);
+    benchCmd->add_flag("--no-ball", bench.noBall, "The same scene without the ball and its capture");
+    addBoundedInt(*benchCmd, "--craters", bench.craters, 0, 1000000, "Stamp N craters across the run");
     addBoundedFloat(*benchCmd, "--crater-radius", bench.craterRadius, kCraterMetres,
                     "Radius of those craters in metres (0.15)");
     addBoundedInt(*benchCmd, "--normal-map-size", bench.normalMapWidth, 4, kMaxDimension, "A flat normal map this wide")
@@ -279,7 +280,11 @@ Result<Command> parseCommandLine(const std::vector<std::string>& args) {
         return Error{e.what()};
     }
     if (renderCmd->parsed()) return Command{render};
-    if (benchCmd->parsed()) return Command{bench};
+    if (benchCmd->parsed()) {
+        // Craters on a ball that is not there would time work no frame shows.
+        if (bench.noBall && bench.craters > 0) return Error{"--craters: there is no ball to dent with --no-ball"};
+        return Command{bench};
+    }
     window.sizeGiven = app.count("--size") > 0;
     window.craterRadiusGiven = app.count("--crater-radius") > 0;
     window.craterDepthGiven = app.count("--crater-depth") > 0;

@@ -133,15 +133,12 @@ Result<StagedFile> stage(const FileBytes& file) {
     return StagedFile{path, dir, std::move(temp)};
 }
 
-Status commit(StagedFile& staged) {
+Status rename(StagedFile& staged) {
     if (::rename(staged.temp.path().c_str(), staged.path.c_str()) != 0) {
         const int error = errno;
         return cannotSave(staged.path, error == EISDIR ? "it is a directory" : describe(error));
     }
     staged.temp.markRenamed();
-    if (const int error = syncDirectory(staged.dir))
-        return cannotSave(staged.path, "the file was replaced, but directory '" + staged.dir +
-                                           "' cannot be flushed: " + describe(error));
     return Ok{};
 }
 
@@ -163,7 +160,13 @@ Status writeFilesAtomic(std::span<const FileBytes> files) {
         staged.push_back(std::move(s).value());
     }
     for (StagedFile& s : staged)
-        if (Status done = commit(s); !done) return done;
+        if (Status done = rename(s); !done) return done;
+    // Only once every file is in place: a directory that cannot be flushed
+    // must not stop the next file's rename.
+    for (const StagedFile& s : staged)
+        if (const int error = syncDirectory(s.dir))
+            return cannotSave(s.path, "the file was replaced, but directory '" + s.dir +
+                                          "' cannot be flushed: " + describe(error));
     return Ok{};
 }
 

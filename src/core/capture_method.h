@@ -34,8 +34,8 @@ public:
     CaptureMethod next() const;
     // Whether the next capture is timed for the choice.
     bool measuring() const { return !chosen_; }
-    // A measured capture: milliseconds per face it drew, as captures draw
-    // varying numbers of faces.
+    // A measured capture: milliseconds per whole face's worth of texels it
+    // drew, as captures draw varying numbers of faces and parts of faces.
     void record(CaptureMethod method, double msPerFace);
     // Decided, by measurement or by being told.
     std::optional<CaptureMethod> chosen() const { return chosen_; }

@@ -12,6 +12,13 @@ namespace dimple {
 
 Result<std::vector<std::uint8_t>> readWholeFile(const std::string& path, std::uint64_t maxBytes,
                                                 std::chrono::milliseconds pipeWait) {
+    // A device is refused unopened: opening one can have effects of its own
+    // (a tape rewinds, a line hangs up), and /dev/zero would be read up to
+    // the limit first. fstat below catches a device swapped in meanwhile.
+    const auto isDevice = [](mode_t mode) { return S_ISCHR(mode) || S_ISBLK(mode); };
+    const Error device{path + ": cannot read: it is a device, not a file"};
+    struct stat named {};
+    if (::stat(path.c_str(), &named) == 0 && isDevice(named.st_mode)) return device;
     // Opening a FIFO blocks until a writer comes, which may be never: it is
     // opened without blocking, then waited on for a bounded time below.
     const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
@@ -22,14 +29,14 @@ Result<std::vector<std::uint8_t>> readWholeFile(const std::string& path, std::ui
     } guard{fd};
     struct stat st {};
     if (::fstat(fd, &st) == 0 && S_ISDIR(st.st_mode)) return Error{path + ": cannot read: it is a directory"};
-    // /dev/zero would be read up to the limit before it was refused.
-    if (S_ISCHR(st.st_mode) || S_ISBLK(st.st_mode)) return Error{path + ": cannot read: it is a device, not a file"};
+    if (isDevice(st.st_mode)) return device;
     if (S_ISFIFO(st.st_mode)) {
         pollfd ready{fd, POLLIN, 0};
         const int waitMs = int(std::chrono::duration_cast<std::chrono::milliseconds>(pipeWait).count());
         int n;
         while ((n = ::poll(&ready, 1, waitMs)) < 0 && errno == EINTR) {
         }
+        if (n < 0) return Error{path + ": cannot read: " + std::generic_category().message(errno)};
         if (n == 0)
             return Error{path + ": cannot read: nothing came through this pipe in " + std::to_string(waitMs) + " ms"};
     }

@@ -29,7 +29,9 @@ Status checkCubeSize(int size, const Limits& l) {
         return Error{fmt::format("--cube-size {} is larger than this OpenGL allows ({})", size, l.maxCubeMapSize)};
     // The largest size is per side; memory can run out first (llvmpipe makes
     // no texture over 1 GiB: a 8192 cube of RGBA16F is 3 GiB). A proxy asks
-    // the driver without allocating; it answers 0 wide for a cube it cannot make.
+    // the driver without allocating; it answers 0 wide for a cube it cannot
+    // make. Drivers that check only the sides (NVIDIA's) say yes to anything
+    // within them, and a card short of memory still fails when it allocates.
     glTexImage2D(GL_PROXY_TEXTURE_CUBE_MAP, 0, GL_RGBA16F, size, size, 0, GL_RGBA, GL_HALF_FLOAT, nullptr);
     GLint width = 0;
     glGetTexLevelParameteriv(GL_PROXY_TEXTURE_CUBE_MAP, 0, GL_TEXTURE_WIDTH, &width);

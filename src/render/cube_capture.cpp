@@ -75,8 +75,11 @@ void CubeCapture::draw(glm::vec3 center, float mirrorRadius, int faceMask, const
     PixelRect all;
     for (int face = 0; face < 6; ++face)
         if (faceMask & (1 << face)) all = unite(all, texels[std::size_t(face)]);
+    const auto drawnTexels = [&](int face) -> const PixelRect& {
+        return method == CaptureMethod::Layered ? all : texels[std::size_t(face)];
+    };
     const auto scissor = [&](int face) {
-        const PixelRect& r = method == CaptureMethod::Layered ? all : texels[std::size_t(face)];
+        const PixelRect& r = drawnTexels(face);
         glScissor(r.x, r.y, r.width, r.height);
     };
     const GLfloat clearColor[4] = {0, 0, 0, 1};
@@ -95,6 +98,8 @@ void CubeCapture::draw(glm::vec3 center, float mirrorRadius, int faceMask, const
         // also wipe the faces that are not drawn again. Clears keep to the
         // scissor, as draws do.
         scissor(face);
+        const PixelRect& r = drawnTexels(face);
+        stats.captureTexels += static_cast<long long>(r.width) * r.height;
         const GLuint fb = faces_[std::size_t(face)].id();
         glClearNamedFramebufferfv(fb, GL_COLOR, 0, clearColor);
         glClearNamedFramebufferfv(fb, GL_COLOR, 1, &kClearDistance);

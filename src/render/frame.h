@@ -58,6 +58,8 @@ struct FrameStats {
     PassTimes ms;
     int drawCalls = 0;
     int captureFaces = 0;
+    // Of those faces, the texels cleared and drawn again (CaptureTracker::staleTexels).
+    long long captureTexels = 0;
     int cubeSize = 0;
     CaptureMethod captureMethod = CaptureMethod::Faces; // of the faces captured, if any
     bool mirrorReused = false;                          // the mirror's pixels were last frame's (render/mirror_reuse.h)

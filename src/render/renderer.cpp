@@ -78,6 +78,10 @@ void Renderer::setCubeSize(int size) {
 void Renderer::replaceCapture(int size) {
     capture_ = std::make_unique<CubeCapture>(size);
     ++environmentRevision_;
+    // A new cube holds nothing yet. The tracker would see the size change at
+    // the next capture, but not a size that went and came back in between
+    // (auto sizing while the normals view skips the capture).
+    tracker_.invalidate();
 }
 
 void Renderer::chooseCubeSize(const FrameContext& frame) {
@@ -165,7 +169,18 @@ void Renderer::render(const FrameContext& frame, const RenderTarget& target) {
                                    views_, stats_);
                 },
                 measure);
-            if (measure) captureMethod_.record(method, ms / stats_.captureFaces);
+            // A face costs the texels that changed in it, which differ from
+            // frame to frame: compare per whole face's worth of them. Those the
+            // tracker asked for, not those drawn: layered draws more, and that
+            // is its cost, not more work done.
+            long long asked = 0;
+            for (int f = 0; f < 6; ++f)
+                if (stale & (1 << f)) {
+                    const PixelRect& r = tracker_.staleTexels()[std::size_t(f)];
+                    asked += static_cast<long long>(r.width) * r.height;
+                }
+            const double wholeFaces = double(asked) / (double(capture_->size()) * capture_->size());
+            if (measure && wholeFaces > 0.0) captureMethod_.record(method, ms / wholeFaces);
             stats_.captureMethod = method;
             ++environmentRevision_;
         }

@@ -16,6 +16,7 @@ bool SurfaceEdits::press(const Crater& crater) {
     if (fenced_) glFinish();
     const auto start = std::chrono::steady_clock::now();
     TexelPatch before = stamp_.press(map_, crater);
+    lastPressMs_.reset();
     if (fenced_) {
         glFinish();
         lastPressMs_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

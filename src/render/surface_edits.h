@@ -35,7 +35,7 @@ public:
     // False when the crater touched nothing (nothing to undo either).
     bool press(const Crater& crater);
     // Fenced, each press is timed (the panel shows it); unfenced, presses
-    // do not stall the pipeline and lastPressMs() keeps its last value.
+    // do not stall the pipeline, and the last press has no time.
     void setFenced(bool fenced) { fenced_ = fenced; }
     std::optional<double> lastPressMs() const { return lastPressMs_; }
     // Each returns false when there was nothing to undo / redo.
