@@ -124,7 +124,12 @@ TEST(Ballistics, WithGravityLandsWhereTheArcMeetsTheSphere) {
         const float tolerance = kChordalError * scene.ball.radius / cosIncidence + 2e-5f;
         EXPECT_LT(glm::distance(impacts[0].worldPoint, expected), tolerance) << speed;
         EXPECT_NEAR(impacts[0].timeS, t, tolerance / speed) << speed;
-        EXPECT_LT(glm::distance(impacts[0].velocity, glm::vec3(v) - glm::vec3(0, 9.81 * t, 0)), 1e-2f) << speed;
+        // The velocity at the arrival time found: the time is off by at most
+        // tolerance / speed (above), and gravity turns that into g times as
+        // many m/s; float rounding of a 40 m/s velocity adds 1e-5.
+        const float velocityTolerance = 9.81f * tolerance / speed + 1e-4f;
+        EXPECT_LT(glm::distance(impacts[0].velocity, glm::vec3(v) - glm::vec3(0, 9.81 * t, 0)), velocityTolerance)
+            << speed;
     }
 }
 

@@ -27,6 +27,7 @@ constexpr int kSilhouetteBand = 2;
 // Fewer ball pixels than this would make one pixel worth more than 0.05%.
 constexpr int kMinBallPixels = 2000;
 
+// The accuracy issue's own targets (issue 4), not figures from a run.
 constexpr double kCorrectedMin = 0.97;
 constexpr double kOutsideMin = 0.98;
 // Where near objects matter, the centre approximation is expected to be far
