@@ -44,16 +44,19 @@ View cameraView(const CameraPose& camera, glm::ivec2 size) {
                     perspectiveInfinite(glm::radians(camera.fovYDeg), aspect, kMainNearPlane), 0, size.y);
 }
 
+Renderer::Mirror::Mirror(int cubeSize, const NormalMapImage& normalMap)
+    : mesh(makeUvSphere(kMirrorSegments, kMirrorRings)), bvh(mesh), normalMap(normalMap),
+      capture(std::make_unique<CubeCapture>(cubeSize)) {}
+
 Renderer::Renderer(const RendererOptions& options, const NormalMapImage& normalMap)
-    : mirrorMesh_(makeUvSphere(kMirrorSegments, kMirrorRings)), mirrorBvh_(mirrorMesh_),
+    : mirror_(options.cubeSize > 0 ? options.cubeSize : kMinAutoCubeSize, normalMap),
       views_("view uniforms", ScenePass::kMaxViews), sceneUniforms_(gl::Buffer::create("scene uniforms")),
       scene_(options.capture != CaptureMethod::Faces && layeredDrawSupported()),
-      capture_(std::make_unique<CubeCapture>(options.cubeSize > 0 ? options.cubeSize : kMinAutoCubeSize)),
-      captureMethod_(chooserFor(options.capture, layeredDrawSupported())), autoCubeSize_(options.cubeSize <= 0),
-      normalMap_(normalMap), queries_{gl::Query::create(GL_TIME_ELAPSED, "capture time"),
-                                      gl::Query::create(GL_TIME_ELAPSED, "main time"),
-                                      gl::Query::create(GL_TIME_ELAPSED, "mirror time"),
-                                      gl::Query::create(GL_TIME_ELAPSED, "present time")} {
+      captureMethod_(chooserFor(options.capture, layeredDrawSupported())),
+      autoCubeSize_(options.cubeSize <= 0), queries_{gl::Query::create(GL_TIME_ELAPSED, "capture time"),
+                                                     gl::Query::create(GL_TIME_ELAPSED, "main time"),
+                                                     gl::Query::create(GL_TIME_ELAPSED, "mirror time"),
+                                                     gl::Query::create(GL_TIME_ELAPSED, "present time")} {
     // Bilinear taps across a face edge must read the neighbouring face, or
     // every cube seam shows in the mirror.
     glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
@@ -72,16 +75,16 @@ MirrorParams Renderer::mirrorParams(const Scene& scene) {
 
 void Renderer::setCubeSize(int size) {
     autoCubeSize_ = size <= 0;
-    if (size > 0 && size != capture_->size()) replaceCapture(size);
+    if (size > 0 && size != mirror_.capture->size()) replaceCapture(size);
 }
 
 void Renderer::replaceCapture(int size) {
-    capture_ = std::make_unique<CubeCapture>(size);
-    ++environmentRevision_;
+    mirror_.capture = std::make_unique<CubeCapture>(size);
+    ++mirror_.environmentRevision;
     // A new cube holds nothing yet. The tracker would see the size change at
     // the next capture, but not a size that went and came back in between
     // (auto sizing while the normals view skips the capture).
-    tracker_.invalidate();
+    mirror_.tracker.invalidate();
 }
 
 void Renderer::chooseCubeSize(const FrameContext& frame) {
@@ -89,8 +92,8 @@ void Renderer::chooseCubeSize(const FrameContext& frame) {
     const Ball& ball = frame.scene.ball;
     const float radiusPx = projectedRadiusPx(frame.camera.position, ball.center, ball.radius,
                                              glm::radians(frame.camera.fovYDeg), frame.size.y);
-    const int size = autoCubeSize(radiusPx, capture_->size());
-    if (size != capture_->size()) replaceCapture(size);
+    const int size = autoCubeSize(radiusPx, mirror_.capture->size());
+    if (size != mirror_.capture->size()) replaceCapture(size);
 }
 
 void Renderer::ensureMainTarget(int width, int height) {
@@ -145,7 +148,7 @@ void Renderer::render(const FrameContext& frame, const RenderTarget& target) {
     stats_ = {};
     queried_.fill(false);
     chooseCubeSize(frame);
-    stats_.cubeSize = capture_->size();
+    stats_.cubeSize = mirror_.capture->size();
     const Scene& scene = frame.scene;
     const SceneBlock block = sceneBlock(scene);
     glNamedBufferSubData(sceneUniforms_.id(), 0, sizeof(block), &block);
@@ -155,9 +158,9 @@ void Renderer::render(const FrameContext& frame, const RenderTarget& target) {
     const bool shaded = frame.mirrorView == MirrorView::Shaded;
     const MirrorParams mirror = mirrorParams(scene);
     if (frame.drawBall && shaded) {
-        const CaptureSetup setup{mirror.captureCenter, CubeCapture::nearPlane(mirror.radius), capture_->size(),
+        const CaptureSetup setup{mirror.captureCenter, CubeCapture::nearPlane(mirror.radius), mirror_.capture->size(),
                                  hashBytes(&block, sizeof(block))};
-        const int stale = tracker_.staleFaces(setup, scene_.tracked());
+        const int stale = mirror_.tracker.staleFaces(setup, scene_.tracked());
         if (stale != 0) {
             const CaptureMethod method = captureMethod_.next();
             // Fenced while the choice is open, whatever the timing mode: a few frames at the start.
@@ -165,8 +168,8 @@ void Renderer::render(const FrameContext& frame, const RenderTarget& target) {
             const double ms = timed(
                 kCapture,
                 [&] {
-                    capture_->draw(mirror.captureCenter, mirror.radius, stale, tracker_.staleTexels(), method, scene_,
-                                   views_, stats_);
+                    mirror_.capture->draw(mirror.captureCenter, mirror.radius, stale, mirror_.tracker.staleTexels(),
+                                          method, scene_, views_, stats_);
                 },
                 measure);
             // A face costs the texels that changed in it, which differ from
@@ -176,13 +179,13 @@ void Renderer::render(const FrameContext& frame, const RenderTarget& target) {
             long long asked = 0;
             for (int f = 0; f < 6; ++f)
                 if (stale & (1 << f)) {
-                    const PixelRect& r = tracker_.staleTexels()[std::size_t(f)];
+                    const PixelRect& r = mirror_.tracker.staleTexels()[std::size_t(f)];
                     asked += static_cast<long long>(r.width) * r.height;
                 }
-            const double wholeFaces = double(asked) / (double(capture_->size()) * capture_->size());
+            const double wholeFaces = double(asked) / (double(mirror_.capture->size()) * mirror_.capture->size());
             if (measure && wholeFaces > 0.0) captureMethod_.record(method, ms / wholeFaces);
             stats_.captureMethod = method;
-            ++environmentRevision_;
+            ++mirror_.environmentRevision;
         }
     }
 
@@ -202,14 +205,15 @@ void Renderer::render(const FrameContext& frame, const RenderTarget& target) {
     if (frame.drawBall)
         timed(kMirror, [&] {
             const MirrorInputs inputs{cameraBlock, mirrorBlock(mirror, frame.reflections, frame.mirrorView), frame.size,
-                                      environmentRevision_, normalMap_.revision()};
-            stats_.mirrorReused = mirrorReuse_.restore(inputs, mainColor_.id(), mainDepth_.id());
+                                      mirror_.environmentRevision, mirror_.normalMap.revision()};
+            stats_.mirrorReused = mirror_.reuse.restore(inputs, mainColor_.id(), mainDepth_.id());
             if (stats_.mirrorReused) return;
-            const bool drawn = mirror_.draw(camera, views_, inputs.mirror, capture_->texture(),
-                                            capture_->distanceTexture(), normalMap_.texture(), stats_);
+            const bool drawn =
+                mirrorPass_.draw(camera, views_, inputs.mirror, mirror_.capture->texture(),
+                                 mirror_.capture->distanceTexture(), mirror_.normalMap.texture(), stats_);
             const PixelRect rect =
                 drawn ? pixelBounds(camera.viewProj, {mirror.captureCenter, mirror.radius}, frame.size) : PixelRect{};
-            mirrorReuse_.keep(inputs, rect, mainColor_.id(), mainDepth_.id());
+            mirror_.reuse.keep(inputs, rect, mainColor_.id(), mainDepth_.id());
         });
     // The normals view shows the mirror alone, on black.
     if (shaded) timed(kMain, [&] { scene_.draw(camera, views_, stats_); });

@@ -49,20 +49,20 @@ public:
 
     void render(const FrameContext& frame, const RenderTarget& target);
 
-    NormalMap& normalMap() { return normalMap_; }
+    NormalMap& normalMap() { return mirror_.normalMap; }
     // The mirror's mesh, through its BVH (mirrorBvh().mesh()), built once:
     // picking, projectiles and the crater stamp all query it.
-    const MeshBvh& mirrorBvh() const { return mirrorBvh_; }
+    const MeshBvh& mirrorBvh() const { return mirror_.bvh; }
     const FrameStats& lastStats() const { return stats_; }
     const CaptureMethodChooser& captureMethod() const { return captureMethod_; }
     void setTiming(Timing timing) { timing_ = timing; }
     // 0: auto. A fixed size otherwise.
     void setCubeSize(int size);
-    int cubeSize() const { return capture_->size(); }
+    int cubeSize() const { return mirror_.capture->size(); }
     // What the mirror reflects, as last captured.
-    const CubeCapture& capture() const { return *capture_; }
+    const CubeCapture& capture() const { return *mirror_.capture; }
     // Every face is captured again next frame (after edits the tracker cannot see).
-    void invalidateCapture() { tracker_.invalidate(); }
+    void invalidateCapture() { mirror_.tracker.invalidate(); }
 
     // The mirror's placement in the frame's scene.
     static MirrorParams mirrorParams(const Scene& scene);
@@ -76,20 +76,29 @@ private:
     template <typename F> double timed(Pass pass, F&& draw, bool alwaysFence = false);
     void readQueries();
 
-    Mesh mirrorMesh_;
-    MeshBvh mirrorBvh_;
+    // What one mirror owns: its surface (mesh, BVH, normal map), the
+    // environment captured around it and what decides when to capture it
+    // again, and its shaded pixels kept for reuse. The passes and the frame
+    // are shared; a scene of several mirrors would hold one of these each.
+    struct Mirror {
+        Mirror(int cubeSize, const NormalMapImage& normalMap);
+        Mesh mesh;
+        MeshBvh bvh;
+        NormalMap normalMap;
+        std::unique_ptr<CubeCapture> capture;
+        CaptureTracker tracker;
+        std::uint64_t environmentRevision = 0; // bumped by every capture and new cube
+        MirrorReuse reuse;
+    };
+
+    Mirror mirror_;
     gl::UniformSlots<ViewBlock> views_;
     gl::Buffer sceneUniforms_;
     ScenePass scene_;
-    std::unique_ptr<CubeCapture> capture_;
-    CaptureTracker tracker_;
     CaptureMethodChooser captureMethod_;
-    std::uint64_t environmentRevision_ = 0; // bumped by every capture and new cube
     bool autoCubeSize_ = false;
-    MirrorPass mirror_;
-    MirrorReuse mirrorReuse_;
+    MirrorPass mirrorPass_;
     PresentPass present_;
-    NormalMap normalMap_;
 
     glm::ivec2 mainSize_{0, 0};
     gl::Texture mainColor_;
