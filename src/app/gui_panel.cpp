@@ -66,7 +66,7 @@ std::vector<Command> GuiPanel::draw(PanelValues& values, const PanelReadout& rea
     drawNote(nowS);
     if (!panelOpen) return out;
     ImGui::SetNextWindowPos({10, 10}, ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize({340, 0}, ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize({370, 0}, ImGuiCond_FirstUseEver);
     if (ImGui::Begin("dimple", &panelOpen)) {
         ImGui::TextDisabled("Tab hides this, F1 lists the keys");
         drawStats(readout);
@@ -89,7 +89,7 @@ void GuiPanel::drawStats(const PanelReadout& r) {
     if (r.lastCraterMs)
         ImGui::Text("present %.2f ms  last crater %.2f ms", t.present, *r.lastCraterMs);
     else
-        ImGui::Text("present %.2f ms  (last crater untimed)", t.present);
+        ImGui::Text("present %.2f ms  (no crater timed)", t.present);
     const char* how = r.stats.captureFaces == 0                         ? ""
                       : r.stats.captureMethod == CaptureMethod::Layered ? " (layered)"
                                                                         : " (a pass each)";
