@@ -65,7 +65,7 @@ double darkShare(const RgbImage& image, int x0, int y0, int x1, int y1) {
 // The panel opens at the top left; the help is centred. Both boxes are sky
 // in the default view.
 double panelShare(const RgbImage& image) { return darkShare(image, 20, 30, 300, 100); }
-double helpShare(const RgbImage& image) { return darkShare(image, 360, 30, 560, 100); }
+double helpShare(const RgbImage& image) { return darkShare(image, 400, 30, 540, 100); }
 
 TEST_F(Gui, TabShowsThePanelAndF1TheHelp) {
     const std::vector<std::string> size = {"--size", "640x360"};
