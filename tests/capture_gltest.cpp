@@ -83,6 +83,23 @@ TEST_F(IncrementalCapture, StaticSceneCapturesNothingAfterTheFirstFrame) {
     }
 }
 
+// The panel's update policy: everything, every frame, for comparison. It
+// costs more and shows the same.
+TEST_F(IncrementalCapture, RecapturingEverythingDrawsEveryTexelAndShowsTheSame) {
+    const Scene scene = stillDemoScene();
+    render::Renderer everything({256}, flatNormalMap(64, 32)), changed({256}, flatNormalMap(64, 32));
+    everything.setRecaptureEverything(true);
+    FrameRequest request = kSmall;
+    for (int frame = 0; frame < 3; ++frame) {
+        request.timeS = frame;
+        const RgbImage a = renderFrame(everything, scene, request), b = renderFrame(changed, scene, request);
+        EXPECT_EQ(everything.lastStats().captureFaces, 6);
+        EXPECT_EQ(everything.lastStats().captureTexels, 6LL * 256 * 256);
+        EXPECT_EQ(differingBytes(a, b), 0u) << "frame " << frame;
+    }
+    EXPECT_EQ(changed.lastStats().captureFaces, 0) << "the still scene, captured only as it changes";
+}
+
 TEST_F(IncrementalCapture, MovingTheMirrorRecapturesEveryFace) {
     Scene scene = stillDemoScene();
     render::Renderer tracking({256}, flatNormalMap(64, 32));

@@ -113,6 +113,9 @@ void GuiPanel::drawView(PanelValues& v, const render::FrameStats& stats) {
     ImGui::SameLine();
     ImGui::Text("now %d", stats.cubeSize);
     if (!v.autoCubeSize) ImGui::SliderInt("cube size", &v.fixedCubeSize, 16, 2048);
+    // The cube's update policy: off, only the texels that changed are drawn
+    // again; on, all six faces every frame, to see what that saves.
+    ImGui::Checkbox("recapture every face each frame", &v.recaptureEverything);
 }
 
 void GuiPanel::drawEdits(PanelValues& v, const PanelReadout& r, std::vector<Command>& out) {

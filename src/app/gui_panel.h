@@ -21,6 +21,7 @@ struct PanelValues {
     ReflectionMode reflections = ReflectionMode::Corrected;
     float tint = 1.0f;
     bool autoCubeSize = true;
+    bool recaptureEverything = false; // the cube's update policy: off, only what changed
     int fixedCubeSize = 256;
     CraterSize craterSize;
     float projectileSpeed = 20.0f;

@@ -349,6 +349,7 @@ void App::applyPanelValues() {
     session_.scene.ball.tint = values_.tint;
     const int cubeSize = values_.autoCubeSize ? 0 : values_.fixedCubeSize;
     if (cubeSize != appliedCubeSize_) renderer_.setCubeSize(appliedCubeSize_ = cubeSize);
+    renderer_.setRecaptureEverything(values_.recaptureEverything);
     const ProjectileSettings& shots = gun_.settings();
     if (shots.speed != values_.projectileSpeed || shots.gravity != values_.gravity) {
         ProjectileSettings changed = shots;

@@ -160,6 +160,7 @@ void Renderer::render(const FrameContext& frame, const RenderTarget& target) {
     if (frame.drawBall && shaded) {
         const CaptureSetup setup{mirror.captureCenter, CubeCapture::nearPlane(mirror.radius), mirror_.capture->size(),
                                  hashBytes(&block, sizeof(block))};
+        if (recaptureEverything_) mirror_.tracker.invalidate();
         const int stale = mirror_.tracker.staleFaces(setup, scene_.tracked());
         if (stale != 0) {
             const CaptureMethod method = captureMethod_.next();

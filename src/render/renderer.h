@@ -63,6 +63,9 @@ public:
     const CubeCapture& capture() const { return *mirror_.capture; }
     // Every face is captured again next frame (after edits the tracker cannot see).
     void invalidateCapture() { mirror_.tracker.invalidate(); }
+    // Every face, every texel, every frame: the cost that capturing only
+    // what changed saves, for a person to compare in the panel.
+    void setRecaptureEverything(bool everything) { recaptureEverything_ = everything; }
 
     // The mirror's placement in the frame's scene.
     static MirrorParams mirrorParams(const Scene& scene);
@@ -97,6 +100,7 @@ private:
     ScenePass scene_;
     CaptureMethodChooser captureMethod_;
     bool autoCubeSize_ = false;
+    bool recaptureEverything_ = false;
     MirrorPass mirrorPass_;
     PresentPass present_;
 
