@@ -4,6 +4,7 @@
 #include "core/pass_timer.h"
 #include "core/stats.h"
 #include "gl/debug.h"
+#include "gl/fenced_time.h"
 #include "render/crater_stamp.h"
 #include "render/renderer.h"
 #include "sim/picking.h"
@@ -15,7 +16,6 @@
 
 #include <algorithm>
 #include <array>
-#include <chrono>
 #include <cstdio>
 #include <random>
 
@@ -58,19 +58,17 @@ public:
         if (!measured || total_ == 0) return 0.0;
         const int due = int((long long)(frame + 1) * total_ / frames_);
         if (due <= stamped_) return 0.0;
-        glFinish();
-        const auto start = std::chrono::steady_clock::now();
-        for (; stamped_ < due; ++stamped_) {
-            const glm::vec3 d{normal_(rng_), normal_(rng_), normal_(rng_)};
-            // Depth follows the radius, as the window's +/- keep the shape.
-            if (const auto hit = pickFromCentre(renderer_.mirrorBvh(), d, model_)) {
-                const render::TexelPatch patch = stamp_.press(
-                    renderer_.normalMap(), craterAt(*hit, radiusM_, radiusM_ * kDepthPerRadius, metresPerUnit_));
-                texels_.push_back(double(patchTexels(patch)));
+        return gl::fencedMs([&] {
+            for (; stamped_ < due; ++stamped_) {
+                const glm::vec3 d{normal_(rng_), normal_(rng_), normal_(rng_)};
+                // Depth follows the radius, as the window's +/- keep the shape.
+                if (const auto hit = pickFromCentre(renderer_.mirrorBvh(), d, model_)) {
+                    const render::TexelPatch patch = stamp_.press(
+                        renderer_.normalMap(), craterAt(*hit, radiusM_, radiusM_ * kDepthPerRadius, metresPerUnit_));
+                    texels_.push_back(double(patchTexels(patch)));
+                }
             }
-        }
-        glFinish();
-        return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+        });
     }
     int stamped() const { return stamped_; }
     // Texels each crater rewrote: what its cost follows.
@@ -150,11 +148,7 @@ int runBench(const BenchCommand& command) {
         // frame time includes those fences, which on llvmpipe cost little
         // because its passes run to completion anyway.
         const double stampMs = rain.stampForFrame(std::max(i, 0), i >= 0);
-        glFinish();
-        const auto start = std::chrono::steady_clock::now();
-        renderer.render(frame, target.target());
-        glFinish();
-        const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+        const double ms = gl::fencedMs([&] { renderer.render(frame, target.target()); });
         const render::FrameStats& s = renderer.lastStats();
         if (i < 0) {
             if (i > -kWarmupFrames) {

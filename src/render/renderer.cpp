@@ -4,10 +4,10 @@
 #include "core/color.h"
 #include "core/cube_size.h"
 #include "core/hash.h"
+#include "gl/fenced_time.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include <chrono>
 #include <stdexcept>
 
 namespace dimple::render {
@@ -119,17 +119,18 @@ double& passTime(PassTimes& times, int pass) {
 } // namespace
 
 template <typename F> double Renderer::timed(Pass pass, F&& draw, bool alwaysFence) {
-    const bool fence = timing_ == Timing::Finish || alwaysFence;
     const bool query = timing_ == Timing::Queries;
-    if (fence) glFinish();
-    const auto start = std::chrono::steady_clock::now();
-    if (query) glBeginQuery(GL_TIME_ELAPSED, queries_[pass].id());
-    draw();
-    if (query) glEndQuery(GL_TIME_ELAPSED);
     queried_[pass] = query;
-    if (!fence) return 0.0;
-    glFinish();
-    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    const auto queried = [&] {
+        if (query) glBeginQuery(GL_TIME_ELAPSED, queries_[pass].id());
+        draw();
+        if (query) glEndQuery(GL_TIME_ELAPSED);
+    };
+    if (timing_ != Timing::Finish && !alwaysFence) {
+        queried();
+        return 0.0;
+    }
+    const double ms = gl::fencedMs(queried);
     if (timing_ == Timing::Finish) passTime(stats_.ms, pass) = ms;
     return ms;
 }

@@ -1,6 +1,7 @@
 #include "render/surface_edits.h"
 
-#include <chrono>
+#include "gl/fenced_time.h"
+
 #include <stdexcept>
 
 namespace dimple::render {
@@ -13,14 +14,13 @@ SurfaceEdits::SurfaceEdits(NormalMap& map, const MeshBvh& mirror, EditLimits lim
     : map_(map), stamp_(mirror), limits_(limits), loaded_(map, {wholeMap(map)}) {}
 
 bool SurfaceEdits::press(const Crater& crater) {
-    if (fenced_) glFinish();
-    const auto start = std::chrono::steady_clock::now();
-    TexelPatch before = stamp_.press(map_, crater);
+    TexelPatch before;
+    const auto stamp = [&] { before = stamp_.press(map_, crater); };
     lastPressMs_.reset();
-    if (fenced_) {
-        glFinish();
-        lastPressMs_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    }
+    if (fenced_)
+        lastPressMs_ = gl::fencedMs(stamp);
+    else
+        stamp();
     if (before.rects().empty()) return false;
     record(std::move(before));
     return true;
