@@ -58,6 +58,7 @@ glm::vec3 anyPerpendicular(glm::vec3 n);
 // Pixels, lower-left origin as the GL counts them.
 struct PixelRect {
     int x = 0, y = 0, width = 0, height = 0;
+    long long pixels() const { return static_cast<long long>(width) * height; }
     bool operator==(const PixelRect&) const = default;
 };
 

@@ -72,15 +72,13 @@ void CubeCapture::draw(glm::vec3 center, float mirrorRadius, int faceMask, const
                        CaptureMethod method, ScenePass& scene, gl::UniformSlots<ViewBlock>& views, FrameStats& stats) {
     glViewport(0, 0, size_, size_);
     glEnable(GL_SCISSOR_TEST);
+    // A layered draw has one scissor for every face: the rectangles' union.
     PixelRect all;
-    for (int face = 0; face < 6; ++face)
-        if (faceMask & (1 << face)) all = unite(all, texels[std::size_t(face)]);
+    if (method == CaptureMethod::Layered)
+        for (int face = 0; face < 6; ++face)
+            if (faceMask & (1 << face)) all = unite(all, texels[std::size_t(face)]);
     const auto drawnTexels = [&](int face) -> const PixelRect& {
         return method == CaptureMethod::Layered ? all : texels[std::size_t(face)];
-    };
-    const auto scissor = [&](int face) {
-        const PixelRect& r = drawnTexels(face);
-        glScissor(r.x, r.y, r.width, r.height);
     };
     const GLfloat clearColor[4] = {0, 0, 0, 1};
     static constexpr GLfloat kClearDistance = SKY_DISTANCE;
@@ -97,9 +95,9 @@ void CubeCapture::draw(glm::vec3 center, float mirrorRadius, int faceMask, const
         // Faces are cleared one by one either way: a layered clear would
         // also wipe the faces that are not drawn again. Clears keep to the
         // scissor, as draws do.
-        scissor(face);
         const PixelRect& r = drawnTexels(face);
-        stats.captureTexels += static_cast<long long>(r.width) * r.height;
+        glScissor(r.x, r.y, r.width, r.height);
+        stats.captureTexels += r.pixels();
         const GLuint fb = faces_[std::size_t(face)].id();
         glClearNamedFramebufferfv(fb, GL_COLOR, 0, clearColor);
         glClearNamedFramebufferfv(fb, GL_COLOR, 1, &kClearDistance);
@@ -121,17 +119,19 @@ void CubeCapture::draw(glm::vec3 center, float mirrorRadius, int faceMask, const
         block.count.x = int(count);
         glNamedBufferSubData(faceBlock_.id(), 0, sizeof(block), &block);
         glBindBufferBase(GL_UNIFORM_BUFFER, UBO_CUBE_FACES, faceBlock_.id());
+        // The clears left the scissor at the union, which the draws share.
         glBindFramebuffer(GL_FRAMEBUFFER, layered_.id());
-        glScissor(all.x, all.y, all.width, all.height);
         scene.drawLayered(faces, views, stats);
     }
     for (std::size_t i = 0; i < count; ++i) {
         glBindFramebuffer(GL_FRAMEBUFFER, faces_[std::size_t(drawnFace[i])].id());
-        scissor(drawnFace[i]);
-        if (method == CaptureMethod::Layered)
+        if (method == CaptureMethod::Layered) {
             scene.drawSky(drawn[i], views, stats);
-        else
+        } else {
+            const PixelRect& r = texels[std::size_t(drawnFace[i])];
+            glScissor(r.x, r.y, r.width, r.height);
             scene.draw(drawn[i], views, stats);
+        }
     }
     glDisable(GL_SCISSOR_TEST);
 }

@@ -174,18 +174,16 @@ void Renderer::render(const FrameContext& frame, const RenderTarget& target) {
                                           method, scene_, views_, stats_);
                 },
                 measure);
-            // A face costs the texels that changed in it, which differ from
-            // frame to frame: compare per whole face's worth of them. Those the
-            // tracker asked for, not those drawn: layered draws more, and that
-            // is its cost, not more work done.
-            long long asked = 0;
-            for (int f = 0; f < 6; ++f)
-                if (stale & (1 << f)) {
-                    const PixelRect& r = mirror_.tracker.staleTexels()[std::size_t(f)];
-                    asked += static_cast<long long>(r.width) * r.height;
-                }
-            const double wholeFaces = double(asked) / (double(mirror_.capture->size()) * mirror_.capture->size());
-            if (measure && wholeFaces > 0.0) captureMethod_.record(method, ms / wholeFaces);
+            if (measure) {
+                // A face costs the texels that changed in it, which differ from
+                // frame to frame: compare per whole face's worth of them. Those
+                // the tracker asked for (empty for faces it did not), not those
+                // drawn: layered draws more, and that is its cost, not more work.
+                long long asked = 0;
+                for (const PixelRect& r : mirror_.tracker.staleTexels()) asked += r.pixels();
+                const double wholeFaces = double(asked) / (double(mirror_.capture->size()) * mirror_.capture->size());
+                if (wholeFaces > 0.0) captureMethod_.record(method, ms / wholeFaces);
+            }
             stats_.captureMethod = method;
             ++mirror_.environmentRevision;
         }

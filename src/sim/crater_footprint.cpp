@@ -121,8 +121,8 @@ CraterFootprint craterFootprint(const MeshBvh& bvh, const Crater& crater, glm::i
         glm::vec2 q[3];
         Bounds drawn;
         for (int i = 0; i < 3; ++i) {
-            if (padded) q[i] = weights[i].x * texel[0] + weights[i].y * texel[1] + weights[i].z * texel[2];
-            drawn.grow(padded ? q[i] : texel[i]);
+            q[i] = padded ? weights[i].x * texel[0] + weights[i].y * texel[1] + weights[i].z * texel[2] : texel[i];
+            drawn.grow(q[i]);
         }
         // On a fine map a triangle spans many crater widths, and the stamp
         // writes only the texels within reach: only those need bounding.
