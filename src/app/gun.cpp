@@ -2,14 +2,6 @@
 
 namespace dimple::app {
 
-namespace {
-
-void pressShotCrater(SurfaceEditor& editor, CraterSize size, const Impact& impact) {
-    editor.press(craterFromImpact(impact, {.radius = size.radiusM, .depth = size.depthM}));
-}
-
-} // namespace
-
 Gun::Gun(const ProjectileSettings& settings, const std::vector<glm::vec3>& shootAt, const MeshBvh& mirror,
          const render::CameraPose& start)
     : projectiles_(settings), bvh_(mirror) {
@@ -21,7 +13,10 @@ std::span<const Object> Gun::update(bool held, const render::CameraPose& camera,
     if (trigger_.fires(held, timeS)) projectiles_.fire({camera.position, camera.forward}, timeS);
     impacts_.clear();
     projectiles_.advanceTo(timeS, scene, {bvh_, render::Renderer::mirrorParams(scene).model}, impacts_);
-    for (const Impact& impact : impacts_) pressShotCrater(editor, editor.craterSize(), impact);
+    // Shots dent with the size Space presses.
+    const CraterSize size = editor.craterSize();
+    for (const Impact& impact : impacts_)
+        editor.press(craterFromImpact(impact, {.radius = size.radiusM, .depth = size.depthM}));
     drawn_.clear();
     projectiles_.appendObjects(scene, timeS, drawn_);
     return drawn_;

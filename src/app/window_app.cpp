@@ -396,6 +396,12 @@ StoredSettings App::remembered() const {
     return s;
 }
 
+// A usage error: one line, and exit status 2.
+int fail(const Error& error) {
+    std::fprintf(stderr, "dimple: error: %s\n", error.message.c_str());
+    return 2;
+}
+
 StoredSettings readStoredSettings(const std::string& path) {
     if (path.empty()) return {};
     auto stored = readSettings(path);
@@ -411,28 +417,17 @@ int runWindowApp(Session session, const WindowSettings& settings) {
     const StoredSettings stored = readStoredSettings(settingsPath);
     const glm::ivec2 size = settings.sizeGiven || !stored.windowSize ? settings.size : *stored.windowSize;
     auto opened = Window::open(size, "dimple", true);
-    if (!opened) {
-        std::fprintf(stderr, "dimple: error: %s\n", opened.error().message.c_str());
-        return 2;
-    }
+    if (!opened) return fail(opened.error());
     Window& window = **opened;
-    // As render checks them, now that there is a context to ask.
-    const gl::Limits limits = gl::queryLimits();
-    if (settings.cubeSize > 0)
-        if (auto ok = gl::checkCubeSize(settings.cubeSize, limits); !ok) {
-            std::fprintf(stderr, "dimple: error: %s\n", ok.error().message.c_str());
-            return 2;
-        }
+    // As render checks it, now that there is a context to ask.
+    if (auto ok = gl::checkCubeSize(settings.cubeSize, gl::queryLimits()); !ok) return fail(ok.error());
     if (stored.windowPos) window.setPosition(*stored.windowPos);
     gl::installDebugOutput();
     // The cap paces frames itself; vsync would fight it.
     window.setSwapInterval(0);
 
     App app(window, std::move(session), settings, stored);
-    if (auto started = app.start(); !started) {
-        std::fprintf(stderr, "dimple: error: %s\n", started.error().message.c_str());
-        return 2;
-    }
+    if (auto started = app.start(); !started) return fail(started.error());
     const int status = app.run();
     if (settingsPath.empty()) return status;
     if (auto saved = writeSettings(settingsPath, app.remembered()); !saved)

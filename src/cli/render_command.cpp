@@ -56,8 +56,7 @@ Result<Headless> startHeadless(const SceneOptions& scene, int cubeSize) {
     gl::installDebugOutput();
     const gl::Limits limits = gl::queryLimits();
     if (auto ok = gl::checkFrameSize(scene.size, limits); !ok) return ok.error();
-    if (cubeSize > 0)
-        if (auto ok = gl::checkCubeSize(cubeSize, limits); !ok) return ok.error();
+    if (auto ok = gl::checkCubeSize(cubeSize, limits); !ok) return ok.error();
     auto session = loadSession(scene, limits.maxTextureSize);
     if (!session) return session.error();
     return Headless{std::move(context).value(), std::move(session).value()};

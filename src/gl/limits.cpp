@@ -25,6 +25,7 @@ Status checkFrameSize(glm::ivec2 size, const Limits& l) {
 }
 
 Status checkCubeSize(int size, const Limits& l) {
+    if (size == 0) return Ok{};
     if (size > l.maxCubeMapSize)
         return Error{fmt::format("--cube-size {} is larger than this OpenGL allows ({})", size, l.maxCubeMapSize)};
     // The largest size is per side; memory can run out first (llvmpipe makes

@@ -18,6 +18,7 @@ struct Limits {
 
 Limits queryLimits(); // needs a current context
 Status checkFrameSize(glm::ivec2 size, const Limits& limits);
+// 0 is auto, which chooses only sizes every GL can make.
 Status checkCubeSize(int size, const Limits& limits);
 
 } // namespace dimple::gl
