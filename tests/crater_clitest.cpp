@@ -75,18 +75,10 @@ TEST_F(CraterCommand, SavedMapRendersTheSameBallAgain) {
 }
 
 TEST_F(CraterCommand, WindowPressesTheSameCratersBeforeItsFirstFrame) {
-    ASSERT_TRUE(onPath("xvfb-run")) << "xvfb-run is not installed: scripts/setup installs it (scripts/deps.txt)";
+    ASSERT_TRUE(onPath("xvfb-run")) << kNoXvfb;
     const std::string shot = dir.file("shot.png"), still = dir.file("still.png");
     const std::vector<std::string> crater = {"--crater", "0,0,1", "--crater-radius", "0.4", "--size", "320x200"};
-    // Settings from the developer's own ~/.config would change what shows.
-    std::vector<std::string> argv = {"env",      "XDG_CONFIG_HOME=" + dir.file("config"),
-                                     "xvfb-run", "-a",
-                                     "-s",       "-screen 0 1280x800x24",
-                                     DIMPLE_BIN, "--frames",
-                                     "2",        "--screenshot",
-                                     shot};
-    argv.insert(argv.end(), crater.begin(), crater.end());
-    const ProcessResult window = runProcess(argv, {dir.path(), kDisplayVariables});
+    const ProcessResult window = runInWindow(with({"--frames", "2", "--screenshot", shot}, crater), dir.path());
     ASSERT_EQ(window.status, 0) << window.err;
     ASSERT_EQ(runDimple(with({"render", "--out", still}, crater)).status, 0);
     ASSERT_EQ(runDimple(with({"render", "--out", dir.file("plain.png"), "--size", "320x200"}, {})).status, 0);

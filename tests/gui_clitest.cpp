@@ -19,26 +19,13 @@ namespace {
 
 class Gui : public ::testing::Test {
 protected:
-    void SetUp() override {
-        ASSERT_TRUE(onPath("xvfb-run")) << "xvfb-run is not installed: scripts/setup installs it (scripts/deps.txt)";
-    }
+    void SetUp() override { ASSERT_TRUE(onPath("xvfb-run")) << kNoXvfb; }
 
     // Settings live in dir/config, never in the developer's own home.
     ProcessResult run(const std::vector<std::string>& args, const std::string& events = {}) {
-        std::vector<std::string> argv = {"env",
-                                         "XDG_CONFIG_HOME=" + dir.file("config"),
-                                         "DIMPLE_TEST_EVENTS=" + events,
-                                         "xvfb-run",
-                                         "-a",
-                                         "-s",
-                                         "-screen 0 1280x800x24",
-                                         DIMPLE_BIN,
-                                         "--frames",
-                                         "6",
-                                         "--screenshot",
-                                         shot};
+        std::vector<std::string> argv = {"--frames", "6", "--screenshot", shot};
         argv.insert(argv.end(), args.begin(), args.end());
-        return runProcess(argv, {dir.path(), kDisplayVariables});
+        return runInWindow(argv, dir.path(), events);
     }
 
     std::string settingsPath() const { return dir.file("config/dimple/settings.json"); }

@@ -11,24 +11,6 @@
 namespace dimple::test {
 namespace {
 
-// Runs dimple on a fresh Xvfb. -a picks a free display number and, on
-// Debian's xvfb-run, tries the next one when another Xvfb takes it first, so
-// parallel tests do not collide.
-ProcessResult runInWindow(const std::vector<std::string>& args, const std::string& workingDir,
-                          const std::string& events = {}) {
-    // Settings from the developer's own ~/.config would change what shows.
-    std::vector<std::string> argv = {"env",
-                                     "XDG_CONFIG_HOME=" + workingDir + "/config",
-                                     "DIMPLE_TEST_EVENTS=" + events,
-                                     "xvfb-run",
-                                     "-a",
-                                     "-s",
-                                     "-screen 0 1280x800x24",
-                                     DIMPLE_BIN};
-    argv.insert(argv.end(), args.begin(), args.end());
-    return runProcess(argv, {workingDir, kDisplayVariables});
-}
-
 // The share of pixels whose channels all lie within `levels` of the other image's.
 double shareWithin(const RgbImage& a, const RgbImage& b, int levels) {
     int close = 0;
@@ -74,9 +56,7 @@ Agreement agreementInAndOutOfTheMirror(const RgbImage& a, const RgbImage& b, con
 
 class Window : public ::testing::Test {
 protected:
-    void SetUp() override {
-        ASSERT_TRUE(onPath("xvfb-run")) << "xvfb-run is not installed: scripts/setup installs it (scripts/deps.txt)";
-    }
+    void SetUp() override { ASSERT_TRUE(onPath("xvfb-run")) << kNoXvfb; }
     TempDir dir;
 };
 

@@ -24,6 +24,26 @@ inline ProcessResult runDimple(const std::vector<std::string>& args, const std::
     return runProcess(argv, {workingDir, kDisplayVariables});
 }
 
+// Runs dimple on a fresh Xvfb, in workingDir, with its settings in
+// workingDir/config (the developer's own would change what shows) and
+// DIMPLE_TEST_EVENTS set to `events`. -a picks a free display number and, on
+// Debian's xvfb-run, tries the next one when another Xvfb takes it first, so
+// parallel tests do not collide.
+inline ProcessResult runInWindow(const std::vector<std::string>& args, const std::string& workingDir,
+                                 const std::string& events = {}) {
+    std::vector<std::string> argv = {"env",
+                                     "XDG_CONFIG_HOME=" + workingDir + "/config",
+                                     "DIMPLE_TEST_EVENTS=" + events,
+                                     "xvfb-run",
+                                     "-a",
+                                     "-s",
+                                     "-screen 0 1280x800x24",
+                                     DIMPLE_BIN};
+    argv.insert(argv.end(), args.begin(), args.end());
+    return runProcess(argv, {workingDir, kDisplayVariables});
+}
+inline constexpr const char* kNoXvfb = "xvfb-run is not installed: scripts/setup installs it (scripts/deps.txt)";
+
 // An 8-bit RGB PNG as dimple writes them; empty (width 0) after a test failure
 // when the file is missing or not such a PNG.
 inline RgbImage readRgbPng(const std::string& path) {
