@@ -60,14 +60,12 @@ Result<StoredSettings> readSettings(const std::string& path) {
     if (!bytes) return bytes.error();
     try {
         return fromJson(json::parse(bytes->begin(), bytes->end()));
-    } catch (const json::exception& e) {
-        // The library's text leads with its own "[json.exception...]" tag.
+    } catch (const std::exception& e) {
+        // The JSON library's texts lead with their own "[json.exception...]" tag.
         const std::string_view what = e.what();
         const auto tag = what.find("] ");
         return Error{fmt::format("{}: not valid settings: {}", path,
                                  tag == std::string_view::npos ? what : what.substr(tag + 2))};
-    } catch (const std::exception& e) {
-        return Error{fmt::format("{}: not valid settings: {}", path, e.what())};
     }
 }
 
