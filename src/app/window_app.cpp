@@ -1,18 +1,10 @@
 #include "app/window_app.h"
 
-#include "app/fly_camera.h"
-#include "app/gui.h"
-#include "app/gui_panel.h"
-#include "app/gun.h"
 #include "app/key_bindings.h"
 #include "app/screenshot.h"
-#include "app/settings.h"
-#include "app/test_events.h"
-#include "app/window.h"
+#include "app/window_state.h"
 #include "gl/debug.h"
 #include "gl/limits.h"
-#include "render/overlay_pass.h"
-#include "render/renderer.h"
 
 #include <GLFW/glfw3.h>
 #include <fmt/format.h>
@@ -37,9 +29,6 @@ MoveInput moveInput(const Window& w) {
     return m;
 }
 
-// Each +/- press; five presses about triple the radius.
-constexpr float kCraterScaleStep = 1.25f;
-
 Clock::duration frameBudget(int fpsCap) {
     if (fpsCap <= 0) return Clock::duration::zero();
     return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / fpsCap));
@@ -63,49 +52,9 @@ private:
     int frames_ = 0;
 };
 
-class App {
-public:
-    App(Window& window, Session session, const WindowSettings& settings, const StoredSettings& stored);
+} // namespace
 
-    // Presses the command line's craters; fails naming the one that misses.
-    Status start();
-    // Returns the exit status.
-    int run();
-    StoredSettings remembered() const;
-
-private:
-    void handleInput(const InputState& input, float dtS);
-    void apply(const Command& command);
-    void loadNormalMap(const std::string& path);
-    void loadScene(const std::string& path);
-    void resetEditor(const std::string& mapPath);
-    bool keepEdits(const std::string& incoming);
-    bool mayClose(int& status);
-    void report(const std::string& text, bool error);
-    void applyPanelValues();
-    void drawGui(const render::FrameStats& stats);
-    bool takeScreenshot(const render::RenderTarget& target, bool lastFrame);
-
-    Window& window_;
-    Session session_;
-    const WindowSettings& settings_;
-    StoredSettings stored_;
-    render::Renderer renderer_;
-    render::OverlayPass overlay_;
-    Gui gui_;
-    GuiPanel panel_;
-    PanelValues values_;
-    std::optional<SurfaceEditor> editor_;
-    FlyCamera camera_;
-    Gun gun_;
-    std::vector<ScriptedEvent> script_;
-    double simTimeS_ = 0.0;
-    bool screenshotRequested_ = false;
-    bool closeWarned_ = false;
-    int appliedCubeSize_; // 0: auto
-};
-
-App::App(Window& window, Session session, const WindowSettings& settings, const StoredSettings& stored)
+WindowApp::WindowApp(Window& window, Session session, const WindowSettings& settings, const StoredSettings& stored)
     : window_(window), session_(std::move(session)), settings_(settings), stored_(stored),
       renderer_({settings.cubeSize}, session_.normalMap), gui_(window.handle()), camera_(initialCamera(session_.scene)),
       gun_(settings.projectiles, settings.shootAt, renderer_.mirrorBvh(), camera_.pose()),
@@ -127,7 +76,7 @@ App::App(Window& window, Session session, const WindowSettings& settings, const 
     editor_.emplace(renderer_, editSavePath(settings.saveNormalMapPath, session_.normalMapPath), values_.craterSize);
 }
 
-Status App::start() {
+Status WindowApp::start() {
     for (const glm::vec3& direction : settings_.craterDirections)
         if (auto pressed = editor_->pressFromCentre(session_.scene, direction); !pressed) return pressed;
     // After the command line's craters: the autosave is the whole map as it
@@ -142,7 +91,7 @@ Status App::start() {
     return Ok{};
 }
 
-int App::run() {
+int WindowApp::run() {
     const Clock::duration budget = frameBudget(settings_.fpsCap);
     auto last = Clock::now();
     int frame = 0;
@@ -191,7 +140,7 @@ int App::run() {
     return status;
 }
 
-void App::handleInput(const InputState& input, float dtS) {
+void WindowApp::handleInput(const InputState& input, float dtS) {
     // While a text field has the keyboard, letters are typing, not commands.
     const bool typing = !window_.cursorCaptured() && gui_.typing();
     // Whatever the cursor did while another window had the focus, the jump
@@ -207,144 +156,7 @@ void App::handleInput(const InputState& input, float dtS) {
     if (!typing) camera_.move(moveInput(window_), dtS);
 }
 
-void App::apply(const Command& command) {
-    switch (command.action) {
-    case Action::Quit: window_.requestClose(); break;
-    case Action::Screenshot: screenshotRequested_ = true; break;
-    case Action::ToggleNormals:
-        values_.mirrorView =
-            values_.mirrorView == render::MirrorView::Shaded ? render::MirrorView::Normals : render::MirrorView::Shaded;
-        break;
-    case Action::ToggleReflections:
-        values_.reflections =
-            values_.reflections == ReflectionMode::Centre ? ReflectionMode::Corrected : ReflectionMode::Centre;
-        break;
-    case Action::TogglePanel:
-        panel_.panelOpen = !panel_.panelOpen;
-        // The panel is for the mouse: opening it frees the cursor, closing it recaptures.
-        window_.setCursorCaptured(!panel_.panelOpen);
-        break;
-    case Action::ToggleHelp: panel_.helpOpen = !panel_.helpOpen; break;
-    case Action::ToggleCursor: window_.setCursorCaptured(!window_.cursorCaptured()); break;
-    case Action::Crater: editor_->pressAtCrosshair(session_.scene, camera_.pose()); break;
-    case Action::GrowCrater:
-    case Action::ShrinkCrater:
-        editor_->scaleCrater(command.action == Action::GrowCrater ? kCraterScaleStep : 1.0f / kCraterScaleStep);
-        values_.craterSize = editor_->craterSize();
-        report(fmt::format("crater radius {:.3f} m, depth {:.3f} m", values_.craterSize.radiusM,
-                           values_.craterSize.depthM),
-               false);
-        break;
-    case Action::Undo: editor_->undo(); break;
-    case Action::Redo: editor_->redo(); break;
-    case Action::Reset: editor_->reset(); break;
-    case Action::Save:
-        if (auto saved = editor_->save(); !saved)
-            panel_.note(saved.error().message, true, simTimeS_);
-        else
-            panel_.note("saved the normal map to " + editor_->savePath(), false, simTimeS_);
-        break;
-    case Action::SaveAs:
-        if (auto saved = editor_->saveAs(command.path); !saved)
-            panel_.note(saved.error().message, true, simTimeS_);
-        else
-            panel_.note("saved the normal map to " + command.path, false, simTimeS_);
-        break;
-    case Action::LoadNormalMap: loadNormalMap(command.path); break;
-    case Action::LoadScene: loadScene(command.path); break;
-    case Action::LoadDropped:
-        if (command.path.ends_with(".png"))
-            loadNormalMap(command.path);
-        else if (command.path.ends_with(".json"))
-            loadScene(command.path);
-        else
-            report(command.path + ": drop a .png normal map or a .json scene", true);
-        break;
-    }
-}
-
-void App::loadNormalMap(const std::string& path) {
-    auto map = dimple::loadNormalMap(path, kWindowMaxTextureSize);
-    if (!map) return report(map.error().message, true);
-    if (!keepEdits(path)) return;
-    renderer_.normalMap().upload(*map);
-    resetEditor(path);
-    report("loaded the normal map " + path, false);
-}
-
-void App::loadScene(const std::string& path) {
-    SceneOptions options;
-    options.scenePath = path;
-    auto loaded = loadSession(options, kWindowMaxTextureSize);
-    if (!loaded) return report(loaded.error().message, true);
-    if (!keepEdits(path)) return;
-    session_ = std::move(loaded).value();
-    renderer_.normalMap().upload(session_.normalMap);
-    resetEditor(session_.normalMapPath);
-    camera_ = FlyCamera(initialCamera(session_.scene));
-    values_.reflections = session_.scene.ball.reflections;
-    values_.tint = session_.scene.ball.tint;
-    // Shots resting on the old scene's objects would point at the wrong ones.
-    gun_.setSettings(gun_.settings());
-    renderer_.invalidateCapture();
-    stored_.lastScene = path;
-    report("loaded the scene " + path, false);
-}
-
-// A new map starts a new history: the old steps hold texels of the old map.
-void App::resetEditor(const std::string& mapPath) {
-    editor_.emplace(renderer_, editSavePath(settings_.saveNormalMapPath, mapPath), values_.craterSize);
-    if (!mapPath.empty()) stored_.lastNormalMap = mapPath;
-    panel_.setPaths(stored_.lastNormalMap, stored_.lastScene);
-    if (const auto note = editor_->restoreAutosave(kWindowMaxTextureSize)) report(note->text, note->error);
-}
-
-// Before another map replaces this one: its unsaved edits go to its
-// autosave, or the new file is not loaded.
-bool App::keepEdits(const std::string& incoming) {
-    const auto kept = editor_->keepUnsaved();
-    if (!kept) {
-        report(fmt::format("{}: not loaded, so that the unsaved edits are not lost: {}; save them first", incoming,
-                           kept.error().message),
-               true);
-        return false;
-    }
-    if (*kept) report("unsaved edits kept in " + editor_->autosavePath(), false);
-    return true;
-}
-
-// Closing keeps unsaved edits in the autosave. Where that fails, the first
-// close only warns, so the person can save them elsewhere; a second quits.
-// A run with --frames has nobody to ask: it quits with status 2.
-bool App::mayClose(int& status) {
-    const auto kept = editor_->keepUnsaved();
-    if (kept) {
-        if (*kept) report("unsaved edits kept in " + editor_->autosavePath() + "; the next start restores them", false);
-        return true;
-    }
-    const bool scripted = settings_.frames > 0;
-    if (scripted || closeWarned_) {
-        report("unsaved edits dropped: " + kept.error().message, true);
-        if (scripted) status = 2;
-        return true;
-    }
-    report("unsaved edits cannot be kept: " + kept.error().message +
-               "; save them (Ctrl+S, or save as in the panel), or quit again to drop them",
-           true);
-    closeWarned_ = true;
-    window_.cancelClose();
-    return false;
-}
-
-void App::report(const std::string& text, bool error) {
-    if (error)
-        std::fprintf(stderr, "dimple: error: %s\n", text.c_str());
-    else
-        std::printf("%s\n", text.c_str());
-    panel_.note(text, error, simTimeS_);
-}
-
-void App::applyPanelValues() {
+void WindowApp::applyPanelValues() {
     editor_->setCraterSize(values_.craterSize);
     session_.scene.ball.tint = values_.tint;
     const int cubeSize = values_.autoCubeSize ? 0 : values_.fixedCubeSize;
@@ -359,7 +171,7 @@ void App::applyPanelValues() {
     }
 }
 
-void App::drawGui(const render::FrameStats& stats) {
+void WindowApp::drawGui(const render::FrameStats& stats) {
     gui_.beginFrame(!window_.cursorCaptured());
     const std::vector<Command> commands =
         panel_.draw(values_,
@@ -372,7 +184,7 @@ void App::drawGui(const render::FrameStats& stats) {
 }
 
 // Returns false when a screenshot failed.
-bool App::takeScreenshot(const render::RenderTarget& target, bool lastFrame) {
+bool WindowApp::takeScreenshot(const render::RenderTarget& target, bool lastFrame) {
     const bool onExit = lastFrame && !settings_.screenshotPath.empty();
     if (!screenshotRequested_ && !onExit) return true;
     screenshotRequested_ = false;
@@ -387,7 +199,7 @@ bool App::takeScreenshot(const render::RenderTarget& target, bool lastFrame) {
     return true;
 }
 
-StoredSettings App::remembered() const {
+StoredSettings WindowApp::remembered() const {
     StoredSettings s = stored_;
     s.panelOpen = panel_.panelOpen;
     s.craterSize = values_.craterSize;
@@ -395,6 +207,8 @@ StoredSettings App::remembered() const {
     s.windowPos = window_.position();
     return s;
 }
+
+namespace {
 
 // A usage error: one line, and exit status 2.
 int fail(const Error& error) {
@@ -426,7 +240,7 @@ int runWindowApp(Session session, const WindowSettings& settings) {
     // The cap paces frames itself; vsync would fight it.
     window.setSwapInterval(0);
 
-    App app(window, std::move(session), settings, stored);
+    WindowApp app(window, std::move(session), settings, stored);
     if (auto started = app.start(); !started) return fail(started.error());
     const int status = app.run();
     if (settingsPath.empty()) return status;

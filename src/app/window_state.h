@@ -1,0 +1,64 @@
+#pragma once
+// The window's running state: the scene, renderer, editor, camera and gun,
+// and what the person's commands do to them. window_app.cpp runs the frame
+// loop; window_commands.cpp applies the commands.
+
+#include "app/fly_camera.h"
+#include "app/gui.h"
+#include "app/gui_panel.h"
+#include "app/gun.h"
+#include "app/settings.h"
+#include "app/test_events.h"
+#include "app/window.h"
+#include "app/window_app.h"
+#include "render/overlay_pass.h"
+#include "render/renderer.h"
+
+#include <optional>
+#include <vector>
+
+namespace dimple::app {
+
+class WindowApp {
+public:
+    WindowApp(Window& window, Session session, const WindowSettings& settings, const StoredSettings& stored);
+
+    // Presses the command line's craters; fails naming the one that misses.
+    Status start();
+    // Returns the exit status.
+    int run();
+    StoredSettings remembered() const;
+
+private:
+    void handleInput(const InputState& input, float dtS);
+    void apply(const Command& command);
+    void loadNormalMap(const std::string& path);
+    void loadScene(const std::string& path);
+    void resetEditor(const std::string& mapPath);
+    bool keepEdits(const std::string& incoming);
+    bool mayClose(int& status);
+    void report(const std::string& text, bool error);
+    void applyPanelValues();
+    void drawGui(const render::FrameStats& stats);
+    bool takeScreenshot(const render::RenderTarget& target, bool lastFrame);
+
+    Window& window_;
+    Session session_;
+    const WindowSettings& settings_;
+    StoredSettings stored_;
+    render::Renderer renderer_;
+    render::OverlayPass overlay_;
+    Gui gui_;
+    GuiPanel panel_;
+    PanelValues values_;
+    std::optional<SurfaceEditor> editor_;
+    FlyCamera camera_;
+    Gun gun_;
+    std::vector<ScriptedEvent> script_;
+    double simTimeS_ = 0.0;
+    bool screenshotRequested_ = false;
+    bool closeWarned_ = false;
+    int appliedCubeSize_; // 0: auto
+};
+
+} // namespace dimple::app
