@@ -19,9 +19,10 @@ endfunction()
 
 dimple_fuzzer(scene_fuzz)
 dimple_fuzzer(png_fuzz)
+dimple_fuzzer(gltf_fuzz)
 # The parser alone: it only names render and app types, so the fuzzer need
 # not build (or instrument) the GL layers.
 dimple_fuzzer(cli_fuzz ${PROJECT_SOURCE_DIR}/src/cli/command_line.cpp)
 target_link_libraries(cli_fuzz PRIVATE CLI11::CLI11 PkgConfig::EPOXY)
 
-add_custom_target(dimple_fuzzers DEPENDS scene_fuzz png_fuzz cli_fuzz)
+add_custom_target(dimple_fuzzers DEPENDS scene_fuzz png_fuzz gltf_fuzz cli_fuzz)

@@ -46,7 +46,8 @@ TEST(GltfFile, HierarchyComposesParentTrsWithChildMatrix) {
     // Child: a column-major matrix translating by +1 in x.
     const int child = b.addNode({{"mesh", mesh}, {"matrix", {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 1, 0, 0, 1}}});
     const float h = std::sqrt(0.5f); // quaternion of 90 degrees about +Y: (0, sin 45, 0, cos 45)
-    b.addRootNode({{"translation", {1, 2, 3}}, {"rotation", {0, h, 0, h}}, {"scale", {2, 2, 2}}, {"children", {child}}});
+    b.addRootNode(
+        {{"translation", {1, 2, 3}}, {"rotation", {0, h, 0, h}}, {"scale", {2, 2, 2}}, {"children", {child}}});
     const GltfAsset asset = load(b);
     ASSERT_EQ(asset.instances.size(), 1u);
     const glm::mat4& world = asset.instances[0].world;
@@ -77,7 +78,8 @@ TEST(GltfFile, OneMeshManyNodesIsLoadedOnce) {
 std::vector<float> windings(const GltfPrimitive& p) {
     std::vector<float> out;
     for (std::size_t t = 0; t + 2 < p.indices.size(); t += 3) {
-        const glm::vec3 a = p.positions[p.indices[t]], b = p.positions[p.indices[t + 1]], c = p.positions[p.indices[t + 2]];
+        const glm::vec3 a = p.positions[p.indices[t]], b = p.positions[p.indices[t + 1]],
+                        c = p.positions[p.indices[t + 2]];
         out.push_back(glm::cross(b - a, c - a).z);
     }
     return out;
@@ -88,11 +90,11 @@ TEST(GltfFile, StripsAndFansTriangulateCounterClockwise) {
     GltfBuilder b;
     const int normals = b.addAccessor(std::vector<float>(15, 0.0f), "VEC3", kGlFloat);
     // A zigzag strip along +x, top row 0,2,4 and bottom row 1,3: its first triangle is counter-clockwise.
-    const int strip =
-        b.addMesh({{"POSITION", b.addPositions({0, 1, 0, 0, 0, 0, 1, 1, 0, 1, 0, 0, 2, 1, 0})}, {"NORMAL", normals}}, -1, 5);
+    const int strip = b.addMesh(
+        {{"POSITION", b.addPositions({0, 1, 0, 0, 0, 0, 1, 1, 0, 1, 0, 0, 2, 1, 0})}, {"NORMAL", normals}}, -1, 5);
     // A fan around the origin, its rim counter-clockwise.
-    const int fan =
-        b.addMesh({{"POSITION", b.addPositions({0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0, -1, 1, 0})}, {"NORMAL", normals}}, -1, 6);
+    const int fan = b.addMesh(
+        {{"POSITION", b.addPositions({0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0, -1, 1, 0})}, {"NORMAL", normals}}, -1, 6);
     b.addRootNode({{"mesh", strip}});
     b.addRootNode({{"mesh", fan}});
     const GltfAsset asset = load(b);
@@ -112,9 +114,9 @@ TEST(GltfFile, EveryIndexTypeGivesTheSameTriangles) {
     const std::vector<std::uint8_t> u8 = {0, 1, 2, 0, 2, 3};
     const std::vector<std::uint16_t> u16(u8.begin(), u8.end());
     const std::vector<std::uint32_t> u32(u8.begin(), u8.end());
-    for (const int indices : {b.addAccessor(u8, "SCALAR", test::kGlUnsignedByte),
-                              b.addAccessor(u16, "SCALAR", test::kGlUnsignedShort),
-                              b.addAccessor(u32, "SCALAR", test::kGlUnsignedInt)})
+    for (const int indices :
+         {b.addAccessor(u8, "SCALAR", test::kGlUnsignedByte), b.addAccessor(u16, "SCALAR", test::kGlUnsignedShort),
+          b.addAccessor(u32, "SCALAR", test::kGlUnsignedInt)})
         b.addRootNode({{"mesh", b.addMesh({{"POSITION", positions}, {"NORMAL", normals}}, indices)}});
     const GltfAsset asset = load(b);
     ASSERT_EQ(asset.meshes.size(), 3u);
@@ -123,8 +125,8 @@ TEST(GltfFile, EveryIndexTypeGivesTheSameTriangles) {
 
 TEST(GltfFile, NormalizedIntegersDecodeToUnitRange) {
     GltfBuilder b;
-    const std::vector<std::uint8_t> uv8 = {0, 255, 51, 255, 255, 0};        // TEXCOORD_0: (0,1) (0.2,1) (1,0)
-    const std::vector<std::uint16_t> uv16 = {0, 65535, 13107, 65535, 65535, 0}; // TEXCOORD_1: the same
+    const std::vector<std::uint8_t> uv8 = {0, 255, 51, 255, 255, 0};             // TEXCOORD_0: (0,1) (0.2,1) (1,0)
+    const std::vector<std::uint16_t> uv16 = {0, 65535, 13107, 65535, 65535, 0};  // TEXCOORD_1: the same
     const std::vector<std::int8_t> normals = {0, 0, 127, 0, 0, 127, 0, 0, -128}; // -128 clamps to -1
     b.addRootNode({{"mesh", b.addMesh({{"POSITION", b.addPositions(kTriangle)},
                                        {"TEXCOORD_0", b.addAccessor(uv8, "VEC2", test::kGlUnsignedByte, true)},
@@ -255,7 +257,8 @@ TEST(GltfFile, MaterialsKeepFactorsModesAndTransforms) {
            {"baseColorTexture",
             {{"index", 0},
              {"extensions",
-              {{"KHR_texture_transform", {{"offset", {0.5, 0}}, {"rotation", 0.25}, {"scale", {2, 3}}, {"texCoord", 1}}}}}}}}},
+              {{"KHR_texture_transform",
+                {{"offset", {0.5, 0}}, {"rotation", 0.25}, {"scale", {2, 3}}, {"texCoord", 1}}}}}}}}},
          {"emissiveFactor", {1, 0.5, 0}},
          {"alphaMode", "MASK"},
          {"alphaCutoff", 0.3},
@@ -289,8 +292,9 @@ TEST(GltfFile, MaterialsKeepFactorsModesAndTransforms) {
 
 TEST(GltfFile, FirstPerspectiveCameraIsFoundAndOrthographicSkipped) {
     GltfBuilder b;
-    b.json["cameras"] = {{{"type", "orthographic"}, {"orthographic", {{"xmag", 1}, {"ymag", 1}, {"znear", 0.1}, {"zfar", 10}}}},
-                         {{"type", "perspective"}, {"perspective", {{"yfov", 0.9}, {"znear", 0.05}}}}};
+    b.json["cameras"] = {
+        {{"type", "orthographic"}, {"orthographic", {{"xmag", 1}, {"ymag", 1}, {"znear", 0.1}, {"zfar", 10}}}},
+        {{"type", "perspective"}, {"perspective", {{"yfov", 0.9}, {"znear", 0.05}}}}};
     b.addRootNode({{"camera", 0}});
     b.addRootNode({{"children", {b.addNode({{"camera", 1}, {"translation", {0, 1, 5}}})}}, {"translation", {2, 0, 0}}});
     const GltfAsset asset = load(b);

@@ -88,7 +88,8 @@ template <typename Store> Status decode(const GltfAccessorData& a, const std::st
     if (!a.sparse) return Ok{};
     const GltfSparse& s = *a.sparse;
     if (s.count > a.count)
-        return Error{fmt::format("{}.sparse.count: {} is more than the accessor's {} elements", where, s.count, a.count)};
+        return Error{
+            fmt::format("{}.sparse.count: {} is more than the accessor's {} elements", where, s.count, a.count)};
     if (!isUnsignedIndex(s.indexComponent))
         return Error{where + ".sparse.indices.componentType: must be UNSIGNED_BYTE, UNSIGNED_SHORT or UNSIGNED_INT"};
     const std::size_t indexBytes = componentBytes(s.indexComponent);
@@ -99,8 +100,7 @@ template <typename Store> Status decode(const GltfAccessorData& a, const std::st
     for (std::size_t i = 0; i < s.count; ++i) {
         const std::uint32_t e = loadUnsigned(s.indicesView.data() + s.indicesOffset + i * indexBytes, s.indexComponent);
         const bool increasing =
-            i == 0 ||
-            e > loadUnsigned(s.indicesView.data() + s.indicesOffset + (i - 1) * indexBytes, s.indexComponent);
+            i == 0 || e > loadUnsigned(s.indicesView.data() + s.indicesOffset + (i - 1) * indexBytes, s.indexComponent);
         if (e >= a.count || !increasing)
             return Error{fmt::format("{}.sparse.indices: element {} is {}; they must increase and stay below {}", where,
                                      i, e, a.count)};

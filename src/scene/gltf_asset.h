@@ -25,9 +25,9 @@ struct GltfPrimitive {
     std::vector<glm::vec3> normals;
     std::vector<glm::vec4> tangents; // xyz, w = handedness; empty when the file has none or gave no normals
     std::vector<glm::vec2> texcoords0, texcoords1;
-    std::vector<glm::vec4> colors;       // COLOR_0, linear RGBA (RGB files get alpha 1)
-    std::vector<std::uint32_t> indices;  // counter-clockwise triangles, each index < positions.size()
-    int material = -1;                   // index into GltfAsset::materials; -1: glTF's default material
+    std::vector<glm::vec4> colors;              // COLOR_0, linear RGBA (RGB files get alpha 1)
+    std::vector<std::uint32_t> indices;         // counter-clockwise triangles, each index < positions.size()
+    int material = -1;                          // index into GltfAsset::materials; -1: glTF's default material
     glm::vec3 boundsMin{0.0f}, boundsMax{0.0f}; // of the positions, in the mesh's own frame
 };
 
@@ -67,7 +67,14 @@ struct GltfMaterial {
 };
 
 enum class GltfWrap { Repeat, ClampToEdge, MirroredRepeat };
-enum class GltfFilter { Nearest, Linear, NearestMipmapNearest, LinearMipmapNearest, NearestMipmapLinear, LinearMipmapLinear };
+enum class GltfFilter {
+    Nearest,
+    Linear,
+    NearestMipmapNearest,
+    LinearMipmapNearest,
+    NearestMipmapLinear,
+    LinearMipmapLinear
+};
 
 // Where the file leaves a filter out the spec lets the viewer choose:
 // trilinear minification and linear magnification, the usual choice.
@@ -118,9 +125,9 @@ enum class GltfLightType { Directional, Point, Spot };
 struct GltfLight {
     int light = -1, node = -1;
     GltfLightType type = GltfLightType::Point;
-    glm::vec3 color{1.0f}; // linear
-    float intensity = 1.0f; // lux for directional, candela otherwise
-    float range = 0.0f;     // 0: infinite
+    glm::vec3 color{1.0f};                                    // linear
+    float intensity = 1.0f;                                   // lux for directional, candela otherwise
+    float range = 0.0f;                                       // 0: infinite
     float innerConeAngle = 0.0f, outerConeAngle = 0.7853982f; // radians, spot only
     glm::vec3 position{0.0f};
     glm::vec3 direction{0.0f, 0.0f, -1.0f}; // unit, the way the light travels

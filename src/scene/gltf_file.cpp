@@ -128,7 +128,8 @@ private:
         const tinygltf::Accessor& a = model_.accessors[std::size_t(index)];
         const std::string self = fmt::format("accessors[{}]", index);
         if (a.count > limits_.maxAccessorElements)
-            fail(self + ".count", fmt::format("{} elements; the most allowed is {}", a.count, limits_.maxAccessorElements));
+            fail(self + ".count",
+                 fmt::format("{} elements; the most allowed is {}", a.count, limits_.maxAccessorElements));
         GltfAccessorData data;
         if (a.bufferView >= 0) {
             data.view = viewBytes(a.bufferView, self + ".bufferView");
@@ -146,7 +147,8 @@ private:
                 fail(self + ".sparse", "counts and offsets must not be negative");
             data.sparse = GltfSparse{std::size_t(s.count),
                                      viewBytes(s.indices.bufferView, self + ".sparse.indices.bufferView"),
-                                     std::size_t(s.indices.byteOffset), s.indices.componentType,
+                                     std::size_t(s.indices.byteOffset),
+                                     s.indices.componentType,
                                      viewBytes(s.values.bufferView, self + ".sparse.values.bufferView"),
                                      std::size_t(s.values.byteOffset)};
         }
@@ -154,7 +156,8 @@ private:
     }
 
     std::vector<float> floats(int index, const std::string& where) const {
-        Result<std::vector<float>> values = readAccessorFloats(accessorData(index, where), fmt::format("accessors[{}]", index));
+        Result<std::vector<float>> values =
+            readAccessorFloats(accessorData(index, where), fmt::format("accessors[{}]", index));
         if (!values) fail(where, values.error().message);
         return std::move(*values);
     }
@@ -261,10 +264,12 @@ private:
         if (mode == -1) return unset;
         if (mode == TINYGLTF_TEXTURE_FILTER_NEAREST) return GltfFilter::Nearest;
         if (mode == TINYGLTF_TEXTURE_FILTER_LINEAR) return GltfFilter::Linear;
-        if (mode < TINYGLTF_TEXTURE_FILTER_NEAREST_MIPMAP_NEAREST || mode > TINYGLTF_TEXTURE_FILTER_LINEAR_MIPMAP_LINEAR)
+        if (mode < TINYGLTF_TEXTURE_FILTER_NEAREST_MIPMAP_NEAREST ||
+            mode > TINYGLTF_TEXTURE_FILTER_LINEAR_MIPMAP_LINEAR)
             fail(where, fmt::format("{} is not a glTF filter", mode));
         // The four mipmap filters are consecutive in GL's enum and in ours.
-        return GltfFilter(int(GltfFilter::NearestMipmapNearest) + mode - TINYGLTF_TEXTURE_FILTER_NEAREST_MIPMAP_NEAREST);
+        return GltfFilter(int(GltfFilter::NearestMipmapNearest) + mode -
+                          TINYGLTF_TEXTURE_FILTER_NEAREST_MIPMAP_NEAREST);
     }
 
     GltfTexture texture(int index) const {
@@ -314,8 +319,8 @@ private:
             if (t.Get("texCoord").IsInt()) ref.texCoord = t.Get("texCoord").GetNumberAsInt();
         }
         if (ref.texCoord != 0 && ref.texCoord != 1) {
-            asset_.warnings.push_back(fmt::format("{}.texCoord: TEXCOORD_{} is not read; TEXCOORD_0 is used instead",
-                                                  where, ref.texCoord));
+            asset_.warnings.push_back(
+                fmt::format("{}.texCoord: TEXCOORD_{} is not read; TEXCOORD_0 is used instead", where, ref.texCoord));
             ref.texCoord = 0;
         }
         noteImageUse(model_.textures[std::size_t(index)].source, color);
@@ -345,9 +350,9 @@ private:
         GltfMaterial out;
         out.name = m.name;
         out.baseColorFactor = factor<4>(pbr.baseColorFactor, out.baseColorFactor);
-        out.baseColorTexture = textureRef(pbr.baseColorTexture.index, pbr.baseColorTexture.texCoord,
-                                          pbr.baseColorTexture.extensions, true,
-                                          where + ".pbrMetallicRoughness.baseColorTexture");
+        out.baseColorTexture =
+            textureRef(pbr.baseColorTexture.index, pbr.baseColorTexture.texCoord, pbr.baseColorTexture.extensions, true,
+                       where + ".pbrMetallicRoughness.baseColorTexture");
         out.metallicFactor = float(pbr.metallicFactor);
         out.roughnessFactor = float(pbr.roughnessFactor);
         out.metallicRoughnessTexture = textureRef(
@@ -468,8 +473,8 @@ private:
         const tinygltf::Camera& c = model_.cameras[std::size_t(camera)];
         const std::string at = fmt::format("cameras[{}]", camera);
         if (c.type != "perspective") {
-            asset_.warnings.push_back(fmt::format("{} (nodes[{}]): only perspective cameras are used; this '{}' one is skipped",
-                                                  at, node, c.type));
+            asset_.warnings.push_back(fmt::format(
+                "{} (nodes[{}]): only perspective cameras are used; this '{}' one is skipped", at, node, c.type));
             return;
         }
         const auto& p = c.perspective;
@@ -567,7 +572,8 @@ Result<GltfAsset> loadGltf(const std::string& path, const GltfLimits& limits) {
     Result<std::vector<std::uint8_t>> bytes = readWholeFile(path, limits.maxBytes);
     if (!bytes) return bytes.error();
     std::string extension = std::filesystem::path(path).extension().string();
-    std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return std::tolower(c); });
+    std::transform(extension.begin(), extension.end(), extension.begin(),
+                   [](unsigned char c) { return std::tolower(c); });
     const GltfFormat format = extension == ".glb" ? GltfFormat::Binary : GltfFormat::Json;
     const std::string folder = std::filesystem::path(path).parent_path().string();
     return decodeGltf(*bytes, format, path, folder.empty() ? "." : folder, limits);

@@ -95,7 +95,8 @@ std::string decodePercents(const std::string& uri, const std::string& where) {
         if (uri[i] == '+') {
             out += ' ';
         } else if (uri[i] == '%') {
-            if (i + 2 >= uri.size() || !std::isxdigit(static_cast<unsigned char>(uri[i + 1])) || !std::isxdigit(static_cast<unsigned char>(uri[i + 2])))
+            if (i + 2 >= uri.size() || !std::isxdigit(static_cast<unsigned char>(uri[i + 1])) ||
+                !std::isxdigit(static_cast<unsigned char>(uri[i + 2])))
                 fail(where, "a '%' that is not followed by two hex digits");
             out += char(std::stoi(uri.substr(i + 1, 2), nullptr, 16));
             i += 2;

@@ -20,8 +20,8 @@ int GltfBuilder::addView(const void* data, std::size_t bytes, std::size_t byteSt
     return int(json["bufferViews"].size()) - 1;
 }
 
-int GltfBuilder::addAccessorOn(int view, std::size_t byteOffset, std::size_t count, const char* type,
-                               int componentType, bool normalized) {
+int GltfBuilder::addAccessorOn(int view, std::size_t byteOffset, std::size_t count, const char* type, int componentType,
+                               bool normalized) {
     nlohmann::json accessor = {{"componentType", componentType}, {"count", count}, {"type", type}};
     if (view >= 0) accessor["bufferView"] = view;
     if (byteOffset != 0) accessor["byteOffset"] = byteOffset;
