@@ -46,9 +46,22 @@ std::vector<BadScene> badScenes() {
         {"UnknownCameraKey", R"({"camera": {"fov": 50}})", R"(scene.json: camera: unknown key "fov")"},
         {"UnknownOrbitKey", oneObject(R"("type": "box", "orbit": {"speed": 1})"),
          R"(objects[0].orbit: unknown key "speed")"},
+        // A misspelt key is named with the key it is nearest to.
+        {"MisspeltBallKey", R"({"ball": {"raduis": 1}})",
+         R"(scene.json: ball: unknown key "raduis" (did you mean "radius"?))"},
+        {"MisspeltSection", R"({"cameras": {}})", R"(unknown key "cameras" (did you mean "camera"?))"},
+        {"MisspeltObjectKey", oneObject(R"("type": "sphere", "colour": [1, 1, 1])"),
+         R"(objects[0]: unknown key "colour" for a sphere (did you mean "color"?))"},
+        // A key written twice is a syntax error too: LINE:COL is where the second one opens.
         {"KeyWrittenTwice", oneObject(R"("type": "sphere", "radius": 1, "radius": 2)"),
-         R"(scene.json: objects[0]: duplicate key "radius")"},
-        {"SectionWrittenTwice", R"({"sky": {}, "sky": {}})", R"(scene.json: duplicate key "sky")"},
+         R"(scene.json:1:46: objects[0]: duplicate key "radius")"},
+        {"SectionWrittenTwice", R"({"sky": {}, "sky": {}})", R"(scene.json:1:13: duplicate key "sky")"},
+        {"KeyWrittenTwiceOnLineFour", "{\n  \"ball\": {\n    \"radius\": 1,\n    \"radius\" : 2\n  }\n}",
+         R"(scene.json:4:5: ball: duplicate key "radius")"},
+        // Strings that are values, and keys that hold brackets and escaped quotes, are not counted as keys.
+        {"KeyWrittenTwiceAfterTrickyStrings",
+         R"({"ball": {"normal_map": "a\": {", "reflections": "centre"}, "x\"y{": 1, "ball": {}})",
+         R"(scene.json:1:73: duplicate key "ball")"},
         {"SectionIsAnArray", R"({"sky": [1]})", "scene.json: sky: expected an object, got an array of 1"},
         {"ObjectsIsAnObject", R"({"objects": {}})", "scene.json: objects: expected an array, got an object"},
         {"ObjectIsANumber", R"({"objects": [5]})", "scene.json: objects[0]: expected an object, got 5"},
@@ -86,8 +99,10 @@ std::vector<BadScene> badScenes() {
         {"TintNegative", R"({"ball": {"tint": -1}})", "ball.tint: must be >= 0, got -1"},
         {"NormalMapNotAString", R"({"ball": {"normal_map": 5}})", "ball.normal_map: expected a file path, got 5"},
         {"NormalMapEmpty", R"({"ball": {"normal_map": ""}})", R"(ball.normal_map: expected a file path, got "")"},
-        {"ReflectionsMisspelt", R"({"ball": {"reflections": "center"}})",
-         R"(ball.reflections: expected "centre" or "corrected", got "center")"},
+        {"ReflectionsUnknown", R"({"ball": {"reflections": "middle"}})",
+         R"(ball.reflections: expected "centre" (or "center") or "corrected", got "middle")"},
+        {"ReflectionsNotAString", R"({"ball": {"reflections": 1}})",
+         R"(ball.reflections: expected "centre" (or "center") or "corrected", got 1)"},
 
         // Objects.
         {"ObjectWithoutType", oneObject(R"("radius": 1)"), R"(objects[0]: missing "type")"},
@@ -248,6 +263,25 @@ TEST(SceneJson, FullExampleGivesTheValuesWritten) {
     expectVec(sphere.orbit->center, {0, 0.6f, 0});
     expectVec(sphere.orbit->axis, {0, 1, 0});
     EXPECT_FLOAT_EQ(sphere.orbit->periodS, 12);
+}
+
+// The scene's keys say "center"; its values take that spelling as well as "centre".
+TEST(SceneJson, ReflectionsTakeBothSpellingsOfCentre) {
+    for (const char* spelling : {"centre", "center"}) {
+        SCOPED_TRACE(spelling);
+        const Scene scene = parseOk(std::string(R"({"ball": {"reflections": ")") + spelling + R"("}})");
+        EXPECT_EQ(scene.ball.reflections, ReflectionMode::Centre);
+    }
+}
+
+// Nothing near: a guess would read as the program's word for what was meant.
+TEST(SceneJson, UnknownKeyFarFromEveryKnownOneGetsNoSuggestion) {
+    for (const char* text : {R"({"camera": {"fov": 50}})", R"({"objects": [{"type": "box", "orbit": {"speed": 1}}]})",
+                             R"({"ball": {"x": 1}})"}) {
+        const Result<Scene> scene = parseScene(text, "scene.json");
+        ASSERT_FALSE(scene.ok()) << text;
+        EXPECT_EQ(scene.error().message.find("did you mean"), std::string::npos) << scene.error().message;
+    }
 }
 
 TEST(SceneJson, EmptySceneTakesTheDocumentedDefaultsAndHasNoObjects) {

@@ -7,6 +7,7 @@
 #include "scene/scene.h"
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -14,8 +15,7 @@ namespace dimple {
 
 // A scene is a few kilobytes; anything near this is a wrong file, not a scene.
 inline constexpr std::size_t kMaxSceneBytes = std::size_t{16} << 20;
-// Scenes nest five deep. The limit is checked on the raw text before parsing,
-// because destroying a very deep JSON value recurses and can overflow the stack.
+// Scenes nest five deep (scene/json_document.h says why the text is checked).
 inline constexpr int kMaxSceneNesting = 64;
 
 // Parses scene JSON text. `source` names the text in error messages, and a
@@ -26,5 +26,11 @@ Result<Scene> parseScene(std::string_view text, const std::string& source);
 // Reads and parses a scene file; one that cannot be read gives
 // "PATH: cannot read: <strerror>".
 Result<Scene> loadSceneFile(const std::string& path);
+
+// The reflection modes by the names a scene file and --reflections take:
+// "centre", or "center" as the scene's own keys spell it, and "corrected".
+std::optional<ReflectionMode> reflectionModeNamed(std::string_view name);
+// The name a report writes: "centre" or "corrected".
+const char* reflectionModeName(ReflectionMode mode);
 
 } // namespace dimple
