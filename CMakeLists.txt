@@ -60,10 +60,23 @@ file(GLOB APP_SOURCES CONFIGURE_DEPENDS src/app/*.cpp)
 add_library(dimple_app STATIC ${APP_SOURCES})
 target_link_libraries(dimple_app PUBLIC dimple_gl glfw imgui_backends)
 
+# The version, with `git describe` when built from a checkout, in one
+# generated file: rewritten only when its text changes, so a new commit
+# recompiles that file and relinks, nothing more.
+find_package(Git QUIET)
+set(DIMPLE_VERSION_CPP ${CMAKE_BINARY_DIR}/generated/version.cpp)
+add_custom_target(dimple_version_source
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DVERSION=${PROJECT_VERSION}
+    -DGIT_EXECUTABLE=${GIT_EXECUTABLE} -DOUT=${DIMPLE_VERSION_CPP} -P ${PROJECT_SOURCE_DIR}/cmake/version.cmake
+  BYPRODUCTS ${DIMPLE_VERSION_CPP} VERBATIM)
+add_library(dimple_version STATIC ${DIMPLE_VERSION_CPP})
+add_dependencies(dimple_version dimple_version_source)
+target_include_directories(dimple_version PRIVATE src)
+
 file(GLOB CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
 list(REMOVE_ITEM CLI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/main.cpp)
 add_library(dimple_cli STATIC ${CLI_SOURCES})
-target_link_libraries(dimple_cli PUBLIC dimple_app CLI11::CLI11)
+target_link_libraries(dimple_cli PUBLIC dimple_app dimple_version CLI11::CLI11)
 add_executable(dimple src/cli/main.cpp)
 target_link_libraries(dimple PRIVATE dimple_cli)
 

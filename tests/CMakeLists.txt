@@ -6,10 +6,10 @@ add_library(dimple_test_support STATIC ${SUPPORT_SOURCES})
 target_include_directories(dimple_test_support PUBLIC .)
 target_link_libraries(dimple_test_support PUBLIC dimple_core GTest::gtest)
 
-# Pure CPU logic (dimple_app for its parsers and policies; no GL is called).
+# Pure CPU logic (dimple_cli and dimple_app for their parsers and policies; no GL is called).
 file(GLOB CPU_TESTS CONFIGURE_DEPENDS *_test.cpp)
 add_executable(dimple_tests ${CPU_TESTS})
-target_link_libraries(dimple_tests PRIVATE dimple_test_support dimple_app GTest::gtest_main)
+target_link_libraries(dimple_tests PRIVATE dimple_test_support dimple_cli GTest::gtest_main)
 gtest_discover_tests(dimple_tests DISCOVERY_TIMEOUT 60)
 
 # Needs the headless EGL context (Mesa llvmpipe in CI).
@@ -25,7 +25,9 @@ file(GLOB CLI_TESTS CONFIGURE_DEPENDS *_clitest.cpp)
 if(CLI_TESTS)
   add_executable(dimple_clitests ${CLI_TESTS})
   target_link_libraries(dimple_clitests PRIVATE dimple_test_support GTest::gtest_main)
-  target_compile_definitions(dimple_clitests PRIVATE DIMPLE_BIN="$<TARGET_FILE:dimple>")
+  target_compile_definitions(dimple_clitests PRIVATE DIMPLE_BIN="$<TARGET_FILE:dimple>"
+    DIMPLE_PROJECT_VERSION="${PROJECT_VERSION}" DIMPLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    DIMPLE_CMAKE="${CMAKE_COMMAND}")
   add_dependencies(dimple_clitests dimple)
   gtest_discover_tests(dimple_clitests DISCOVERY_TIMEOUT 60)
 endif()

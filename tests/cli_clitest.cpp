@@ -83,6 +83,24 @@ const BadInputCase kBadInputCases[] = {
     {"BenchCratersWithoutTheBall", {"bench", "--no-ball", "--craters", "2"}, "no ball"},
     {"FramesPastAnInt", {"--frames", "99999999999", "--screenshot", "{OUT}"}, "out of range"},
     {"BenchSceneMissing", {"bench", "--scene", "{IN}/absent.json"}, "absent.json"},
+    // An option of another command says whose it is; a misspelt one, what it is near.
+    {"OptionOfOtherCommands",
+     {"render", "--frames", "3", "--out", "{OUT}"},
+     "--frames is an option of the window and bench, not render"},
+    {"OptionOfRenderInTheWindow", {"--out", "{OUT}"}, "--out is an option of render, not the window"},
+    {"WindowOptionBeforeRender",
+     {"--screenshot", "{OUT}", "render", "--out", "{OUT}"},
+     "--screenshot is an option of the window, not render"},
+    {"MisspeltOption", {"--framez", "3", "--screenshot", "{OUT}"}, "(did you mean --frames?)"},
+    {"MisspeltCommand", {"rendr", "--out", "{OUT}"}, "(did you mean render?)"},
+    {"SceneMisspeltKey",
+     {"render", "--out", "{OUT}", "--scene", "{SCENE}"},
+     R"(ball: unknown key "raduis" (did you mean "radius"?))",
+     R"({"ball": {"raduis": 2}})"},
+    {"SceneDuplicateKey",
+     {"render", "--out", "{OUT}", "--scene", "{SCENE}"},
+     R"(scene.json:3:5: ball: duplicate key "radius")",
+     "{\"ball\": {\n    \"radius\": 1,\n    \"radius\": 2}}"},
 };
 
 // Names the case in test listings instead of dumping its bytes.
@@ -165,6 +183,45 @@ TEST(Cli, HelpExitsZero) {
     }
 }
 
+// The help says what each option does when left out (command_line_test
+// checks each against the parser); here, that the program prints it.
+TEST(Cli, HelpShowsDefaults) {
+    const ProcessResult r = runDimple({"bench", "--help"});
+    EXPECT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.out.find("(default: 120)"), std::string::npos) << r.out;
+}
+
+// "dimple VERSION (git describe)": the project's version, and where the
+// source is a git checkout, the commit it was built from.
+TEST(Cli, VersionNamesTheProjectVersionAndTheCommit) {
+    const ProcessResult r = runDimple({"--version"});
+    EXPECT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.err, "");
+    std::smatch m;
+    ASSERT_TRUE(std::regex_match(r.out, m, std::regex(R"(dimple ([^ ]+)(?: \((.+)\))?\n)"))) << r.out;
+    EXPECT_EQ(m[1], DIMPLE_PROJECT_VERSION);
+    const ProcessResult head = runProcess({"git", "-C", DIMPLE_SOURCE_DIR, "describe", "--always", "--tags"});
+    if (head.status != 0) GTEST_SKIP() << "the source is not a git checkout here: " << head.err;
+    // Built from this tree, with --dirty's suffix when it had changes.
+    EXPECT_TRUE(m[2].str().starts_with(head.out.substr(0, head.out.find('\n')))) << r.out << " vs " << head.out;
+}
+
+// A tree without git (a release tarball) still builds, with the version alone.
+TEST(Cli, VersionWithoutGitIsTheProjectVersionAlone) {
+    const TempDir dir;
+    for (const char* git : {"git", ""}) {
+        SCOPED_TRACE(git);
+        const std::string out = dir.file("version.cpp");
+        const ProcessResult r = runProcess({DIMPLE_CMAKE, "-DSOURCE_DIR=" + dir.path(), "-DVERSION=9.8",
+                                            std::string("-DGIT_EXECUTABLE=") + git, "-DOUT=" + out, "-P",
+                                            DIMPLE_SOURCE_DIR "/cmake/version.cmake"});
+        ASSERT_EQ(r.status, 0) << r.err;
+        std::ifstream in(out);
+        const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        EXPECT_NE(text.find(R"(return "9.8";)"), std::string::npos) << text;
+    }
+}
+
 struct SizeCase {
     const char* name;
     std::vector<std::string> sizeArgs;
@@ -218,7 +275,7 @@ TEST_P(StraightDown, CameraSeesTheBallFromAbove) {
         << +floor.r << "," << +floor.g << "," << +floor.b;
 }
 
-INSTANTIATE_TEST_SUITE_P(Cli, StraightDown, ::testing::Values("centre", "corrected"),
+INSTANTIATE_TEST_SUITE_P(Cli, StraightDown, ::testing::Values("centre", "center", "corrected"),
                          [](const auto& info) { return std::string(info.param); });
 
 TEST(Cli, NoDisplayRendersTheDemoToAFileAndSaysWhere) {

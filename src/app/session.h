@@ -19,6 +19,7 @@ struct SceneOptions {
     std::optional<ReflectionMode> reflections;
     std::optional<glm::vec3> cameraPosition;
     std::optional<glm::vec3> cameraTarget;
+    bool operator==(const SceneOptions&) const = default;
 };
 
 // The built-in map's size; assets/flat_normal.png is the same map as a file

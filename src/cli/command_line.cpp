@@ -1,5 +1,8 @@
 #include "cli/command_line.h"
 
+#include "cli/unexpected_arguments.h"
+#include "cli/version.h"
+#include "scene/scene_json.h"
 #include "sim/projectiles.h"
 
 #include <CLI/CLI.hpp>
@@ -52,9 +55,19 @@ const CLI::Validator kFilePath(
     [](const std::string& s) { return s.empty() ? std::string("an empty path names no file") : std::string(); },
     "PATH");
 
-// CLI11's own integer checks call "1.5" out of range.
-CLI::Option* addBoundedInt(CLI::App& app, const std::string& name, int& out, int min, int max,
-                           const std::string& help) {
+// Every option's help ends with its default: what happens when it is left out.
+std::string withDefault(const std::string& help, std::string_view value) {
+    return fmt::format("{} (default: {})", help, value);
+}
+
+// The window's options are the top level's.
+bool isWindow(const CLI::App& app) { return app.get_parent() == nullptr; }
+
+// CLI11's own integer checks call "1.5" out of range. The default shown is
+// out's value unless `defaultText` says it in words.
+CLI::Option* addBoundedInt(CLI::App& app, const std::string& name, int& out, int min, int max, const std::string& help,
+                           std::string_view defaultText = {}) {
+    const std::string shown = defaultText.empty() ? fmt::format("{}", out) : std::string(defaultText);
     return app
         .add_option_function<std::string>(
             name,
@@ -64,35 +77,37 @@ CLI::Option* addBoundedInt(CLI::App& app, const std::string& name, int& out, int
                     throw CLI::ValidationError(name, fmt::format("{} is out of range [{}..{}]", s, min, max));
                 out = v;
             },
-            help)
+            withDefault(help, shown))
         ->type_name(fmt::format("INT:[{}..{}]", min, max));
 }
 
 void addSceneOptions(CLI::App& app, SceneOptions& o, bool camera) {
-    app.add_option("--scene", o.scenePath, "Scene file (JSON); the demo scene when left out")->check(kFilePath);
-    app.add_option("--normal-map", o.normalMapPath, "Normal map PNG (8 or 16 bit, RGB or RGBA)")->check(kFilePath);
+    app.add_option("--scene", o.scenePath, withDefault("Scene file (JSON)", "the built-in demo scene"))
+        ->check(kFilePath);
+    app.add_option("--normal-map", o.normalMapPath,
+                   withDefault("Normal map PNG (8 or 16 bit, RGB or RGBA)", "the scene's ball.normal_map, else flat"))
+        ->check(kFilePath);
+    const std::string size = fmt::format("{}x{}", o.size.x, o.size.y);
     app.add_option_function<std::string>(
         "--size", [&o](const std::string& s) { o.size = orThrow(parseSize(s), "--size"); },
-        "Frame size WxH (1280x720)");
+        withDefault("Frame size WxH", isWindow(app) ? "the window's last size, else " + size : size));
     app.add_option_function<std::string>(
         "--reflections",
         [&o](const std::string& s) {
-            if (s == "centre")
-                o.reflections = ReflectionMode::Centre;
-            else if (s == "corrected")
-                o.reflections = ReflectionMode::Corrected;
-            else
-                throw CLI::ValidationError("--reflections", fmt::format("'{}' is neither 'centre' nor 'corrected'", s));
+            o.reflections = reflectionModeNamed(s);
+            if (!o.reflections)
+                throw CLI::ValidationError("--reflections",
+                                           fmt::format("'{}' is neither 'centre' (or 'center') nor 'corrected'", s));
         },
-        "centre | corrected (default)");
+        withDefault("centre (or center) | corrected", "the scene's ball.reflections, else corrected"));
     if (!camera) return;
     app.add_option_function<std::string>(
         "--camera-position",
         [&o](const std::string& s) { o.cameraPosition = orThrow(parseVec3(s), "--camera-position"); },
-        "Camera position X,Y,Z (overrides the scene's)");
+        withDefault("Camera position X,Y,Z", "the scene's"));
     app.add_option_function<std::string>(
         "--camera-target", [&o](const std::string& s) { o.cameraTarget = orThrow(parseVec3(s), "--camera-target"); },
-        "Camera target X,Y,Z (overrides the scene's)");
+        withDefault("Camera target X,Y,Z", "the scene's"));
 }
 
 struct FloatRange {
@@ -103,7 +118,9 @@ struct FloatRange {
 // CLI11's own number checks take NaN for in range, and a double that
 // overflows the float it is stored in.
 template <typename T>
-void addBoundedFloat(CLI::App& app, const std::string& name, T& out, FloatRange range, const std::string& help) {
+void addBoundedFloat(CLI::App& app, const std::string& name, T& out, FloatRange range, const std::string& help,
+                     std::string_view defaultText = {}) {
+    const std::string shown = defaultText.empty() ? fmt::format("{}", out) : std::string(defaultText);
     app.add_option_function<std::string>(
         name,
         [&out, name, range](const std::string& s) {
@@ -113,7 +130,7 @@ void addBoundedFloat(CLI::App& app, const std::string& name, T& out, FloatRange 
                                                              range.minAllowed ? "[" : "(", range.min, range.max));
             out = v;
         },
-        help);
+        withDefault(help, shown));
 }
 
 constexpr FloatRange kCraterMetres{0.0f, 1000.0f, false};
@@ -128,21 +145,26 @@ void addCraterOptions(CLI::App& app, CraterOptions& o) {
                    o.directions.push_back(d);
                }
            },
-           "Crater direction X,Y,Z from the ball's centre (repeatable)")
+           withDefault("Crater direction X,Y,Z from the ball's centre (repeatable)", "none"))
         ->take_all();
     app.add_option_function<std::vector<std::string>>(
            "--shoot-at",
            [&o](const std::vector<std::string>& list) {
                for (const std::string& s : list) o.shootAt.push_back(orThrow(parseVec3(s), "--shoot-at"));
            },
-           "Fire a projectile at time 0 toward world point X,Y,Z (repeatable)")
+           withDefault("Fire a projectile at time 0 toward world point X,Y,Z (repeatable)", "none"))
         ->take_all();
-    addBoundedFloat(app, "--gravity", o.gravity, {0.0f, 1000.0f, true}, "Projectile gravity in m/s^2, down (9.81)");
+    addBoundedFloat(app, "--gravity", o.gravity, {0.0f, 1000.0f, true}, "Projectile gravity in m/s^2, down");
     addBoundedFloat(app, "--projectile-speed", o.projectileSpeed, {0.0f, 100000.0f, false},
-                    "Projectile muzzle speed in m/s (20)");
-    addBoundedFloat(app, "--crater-radius", o.radius, kCraterMetres, "Crater radius in metres");
-    addBoundedFloat(app, "--crater-depth", o.depth, kCraterMetres, "Crater depth in metres");
-    app.add_option("--save-normal-map", o.saveNormalMapPath, "Write the dented normal map here (16-bit PNG)")
+                    "Projectile muzzle speed in m/s");
+    // The window remembers the crater size +/- last chose.
+    const auto remembered = [&app](float metres) {
+        return isWindow(app) ? fmt::format("the window's last, else {}", metres) : std::string();
+    };
+    addBoundedFloat(app, "--crater-radius", o.radius, kCraterMetres, "Crater radius in metres", remembered(o.radius));
+    addBoundedFloat(app, "--crater-depth", o.depth, kCraterMetres, "Crater depth in metres", remembered(o.depth));
+    app.add_option("--save-normal-map", o.saveNormalMapPath,
+                   withDefault("Write the dented normal map here (16-bit PNG)", "none"))
         ->check(kFilePath);
 }
 
@@ -159,7 +181,8 @@ void addCubeSizeOption(CLI::App& app, int& cubeSize) {
                 throw CLI::ValidationError("--cube-size", fmt::format("{} is out of range (8..{})", n, kMaxDimension));
             cubeSize = n;
         },
-        "Environment cube face size, or auto (default: from the mirror's size on screen)");
+        withDefault("Environment cube face size, or auto: from the mirror's size on screen",
+                    cubeSize == 0 ? std::string("auto") : fmt::format("{}", cubeSize)));
 }
 
 void addViewOption(CLI::App& app, render::MirrorView& view) {
@@ -173,7 +196,8 @@ void addViewOption(CLI::App& app, render::MirrorView& view) {
             else
                 throw CLI::ValidationError("--view", fmt::format("'{}' is neither 'shaded' nor 'normals'", s));
         },
-        "shaded | normals (the mirror's shading normals, n * 0.5 + 0.5, on black)");
+        withDefault("shaded | normals (the mirror's shading normals, n * 0.5 + 0.5, on black)",
+                    view == render::MirrorView::Shaded ? "shaded" : "normals"));
 }
 
 } // namespace
@@ -215,6 +239,7 @@ Result<glm::vec3> parseVec3(const std::string& text) {
 Result<Command> parseCommandLine(const std::vector<std::string>& args) {
     CLI::App app{"dimple: a mirror ball in a live scene that you can dent", "dimple"};
     app.set_help_all_flag("--help-all", "Help for every command");
+    app.set_version_flag("--version", fmt::format("dimple {}", versionText()), "Print the version and exit");
     WindowCommand window;
     RenderCommand render;
     BenchCommand bench;
@@ -222,8 +247,11 @@ Result<Command> parseCommandLine(const std::vector<std::string>& args) {
     addSceneOptions(app, window.scene, false);
     addCraterOptions(app, window.craters);
     addBoundedInt(app, "--fps-cap", window.fpsCap, 0, 10000, "Frame rate cap (0: uncapped)");
-    addBoundedInt(app, "--frames", window.frames, 1, std::numeric_limits<int>::max(), "Quit after N frames");
-    app.add_option("--screenshot", window.screenshotPath, "Write the last frame to this PNG on exit")->check(kFilePath);
+    addBoundedInt(app, "--frames", window.frames, 1, std::numeric_limits<int>::max(), "Quit after N frames",
+                  "until closed");
+    app.add_option("--screenshot", window.screenshotPath,
+                   withDefault("Write the last frame to this PNG on exit", "none"))
+        ->check(kFilePath);
     addCubeSizeOption(app, window.cubeSize);
     addViewOption(app, window.view);
 
@@ -239,11 +267,13 @@ Result<Command> parseCommandLine(const std::vector<std::string>& args) {
     addSceneOptions(*benchCmd, bench.scene, true);
     addBoundedInt(*benchCmd, "--frames", bench.frames, 1, 1000000, "Frames to render");
     addCubeSizeOption(*benchCmd, bench.cubeSize);
-    benchCmd->add_flag("--no-ball", bench.noBall, "The same scene without the ball and its capture");
+    benchCmd->add_flag("--no-ball", bench.noBall,
+                       withDefault("The same scene without the ball and its capture", bench.noBall ? "on" : "off"));
     addBoundedInt(*benchCmd, "--craters", bench.craters, 0, 1000000, "Stamp N craters across the run");
     addBoundedFloat(*benchCmd, "--crater-radius", bench.craterRadius, kCraterMetres,
-                    "Radius of those craters in metres (0.15)");
-    addBoundedInt(*benchCmd, "--normal-map-size", bench.normalMapWidth, 4, kMaxDimension, "A flat normal map this wide")
+                    "Radius of those craters in metres");
+    addBoundedInt(*benchCmd, "--normal-map-size", bench.normalMapWidth, 4, kMaxDimension, "A flat normal map this wide",
+                  "the scene's map")
         ->excludes("--normal-map");
     benchCmd->add_option_function<std::string>(
         "--capture",
@@ -259,11 +289,16 @@ Result<Command> parseCommandLine(const std::vector<std::string>& args) {
                 }
             throw CLI::ValidationError("--capture", fmt::format("'{}' is not faces, layered or auto", s));
         },
-        "faces (a pass per cube face), layered (one pass, gl_Layer) or auto (default: the faster, timed)");
+        withDefault("faces (a pass per cube face), layered (one pass, gl_Layer) or auto (the faster, timed)",
+                    bench.capture ? captureMethodName(*bench.capture) : "auto"));
     addBoundedFloat(*benchCmd, "--orbit", bench.orbitDegPerS, {-36000.0f, 36000.0f, true},
-                    "Circle the camera about its target's vertical at this many degrees per second (0)");
+                    "Circle the camera about its target's vertical at this many degrees per second");
 
     app.require_subcommand(0, 1);
+    const CLI::App* const commands[] = {&app, renderCmd, benchCmd};
+    const auto active = [&]() -> const CLI::App& {
+        return renderCmd->parsed() ? *renderCmd : benchCmd->parsed() ? *benchCmd : app;
+    };
     std::vector<std::string> reversed(args.rbegin(), args.rend());
     try {
         app.parse(reversed);
@@ -271,14 +306,15 @@ Result<Command> parseCommandLine(const std::vector<std::string>& args) {
         return Command{HelpText{app.help()}};
     } catch (const CLI::CallForAllHelp&) {
         return Command{HelpText{app.help("", CLI::AppFormatMode::All)}};
+    } catch (const CLI::CallForVersion& e) {
+        return Command{HelpText{std::string(e.what()) + "\n"}};
     } catch (const CLI::ExtrasError&) {
         // CLI11's own message lists them last first.
-        std::string extras;
-        for (const std::string& a : app.remaining(true)) extras += (extras.empty() ? "" : " ") + a;
-        return Error{"not expected: " + extras + " (an unknown option, or a value no option takes)"};
+        return Error{explainUnexpected(commands, active(), app.remaining(true), args.front())};
     } catch (const CLI::ParseError& e) {
         return Error{e.what()};
     }
+    if (const auto misplaced = optionBeforeCommand(commands, active())) return Error{*misplaced};
     if (renderCmd->parsed()) return Command{render};
     if (benchCmd->parsed()) {
         // Craters on a ball that is not there would time work no frame shows.

@@ -26,6 +26,7 @@ struct CraterOptions {
     float gravity = 9.81f;             // --gravity, m/s^2 along -Y
     float projectileSpeed = 20.0f;     // --projectile-speed, m/s
     std::string saveNormalMapPath;
+    bool operator==(const CraterOptions&) const = default;
 };
 
 struct WindowCommand {
@@ -40,6 +41,7 @@ struct WindowCommand {
     bool sizeGiven = false;
     bool craterRadiusGiven = false;
     bool craterDepthGiven = false;
+    bool operator==(const WindowCommand&) const = default;
 };
 
 struct RenderCommand {
@@ -49,6 +51,7 @@ struct RenderCommand {
     double timeS = 0.0;
     int cubeSize = 0; // 0: auto
     render::MirrorView view = render::MirrorView::Shaded;
+    bool operator==(const RenderCommand&) const = default;
 };
 
 struct BenchCommand {
@@ -61,10 +64,13 @@ struct BenchCommand {
     int normalMapWidth = 0;               // 0: the scene's map
     float orbitDegPerS = 0.0f;            // the camera circles its target: every frame a new view
     std::optional<CaptureMethod> capture; // nullopt: auto
+    bool operator==(const BenchCommand&) const = default;
 };
 
+// --help and --version: text for stdout, and exit 0.
 struct HelpText {
     std::string text;
+    bool operator==(const HelpText&) const = default;
 };
 
 using Command = std::variant<WindowCommand, RenderCommand, BenchCommand, HelpText>;
