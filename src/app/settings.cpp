@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include <charconv>
 #include <cstdlib>
 #include <filesystem>
 
@@ -20,6 +21,16 @@ using nlohmann::json;
 constexpr std::uintmax_t kMaxSettingsBytes = 1 << 16;
 
 json pair(glm::ivec2 v) { return json::array({v.x, v.y}); }
+
+// The JSON library writes a float as the double it widens to, 0.04f as
+// 0.03999999910593033; the double nearest the float's shortest decimal is
+// written as that decimal, and reads back as the same float.
+double shortest(float v) {
+    const std::string text = fmt::format("{}", v);
+    double out = 0.0;
+    std::from_chars(text.data(), text.data() + text.size(), out);
+    return out;
+}
 
 std::optional<glm::ivec2> pairOf(const json& j, const char* key) {
     if (!j.contains(key)) return std::nullopt;
@@ -71,8 +82,8 @@ Result<StoredSettings> readSettings(const std::string& path) {
 
 Status writeSettings(const std::string& path, const StoredSettings& s) {
     json j = {{"panel_open", s.panelOpen},
-              {"crater_radius", s.craterSize.radiusM},
-              {"crater_depth", s.craterSize.depthM},
+              {"crater_radius", shortest(s.craterSize.radiusM)},
+              {"crater_depth", shortest(s.craterSize.depthM)},
               {"last_normal_map", s.lastNormalMap},
               {"last_scene", s.lastScene}};
     if (s.windowSize) j["window_size"] = pair(*s.windowSize);
