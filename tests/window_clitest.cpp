@@ -130,6 +130,36 @@ TEST_F(Window, MinimiseFocusLossAndResizesLeaveTheSceneIntact) {
     EXPECT_GT(m.rest, 0.9);
 }
 
+// A person watching a pipe (`dimple | tee log`) sees F12's line when F12 is
+// pressed: the script reads it while the window still runs, then ends it.
+TEST_F(Window, AScreenshotsLineReachesAPipeWhileTheWindowRuns) {
+    const ProcessResult r = runScriptOnXvfb(R"(
+        mkfifo out
+        "$DIMPLE" --size 160x100 --frames 1000000 > out &
+        pid=$!
+        exec 3< out
+        if read -r -t 30 line <&3 && kill -0 $pid; then echo "read while running: $line"; fi
+        kill $pid
+        wait $pid
+        true)",
+                                            dir.path(), "F12@2");
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_TRUE(r.out.starts_with("read while running: dimple-")) << r.out;
+    EXPECT_TRUE(r.out.ends_with(".png\n")) << r.out;
+}
+
+// DISPLAY names a server that is not there: one line that says so and
+// points at what works without one.
+TEST_F(Window, ADisplayThatCannotBeOpenedSuggestsRender) {
+    const ProcessResult r =
+        runProcess({"env", "DISPLAY=:99999", "XDG_CONFIG_HOME=" + dir.file("config"), DIMPLE_BIN, "--frames", "2"},
+                   {dir.path(), kDisplayVariables});
+    expectUsageError(r);
+    EXPECT_NE(r.err.find(":99999"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("dimple render"), std::string::npos) << r.err;
+    EXPECT_EQ(dir.entries(), std::vector<std::string>{});
+}
+
 TEST_F(Window, BadSceneExitsTwoWithoutAScreenshot) {
     const ProcessResult r = runInWindow(
         {"--frames", "2", "--screenshot", dir.file("shot.png"), "--scene", dir.file("absent.json")}, dir.path());

@@ -20,7 +20,10 @@ std::string glfwError() {
 } // namespace
 
 Result<std::unique_ptr<Window>> Window::open(glm::ivec2 size, const std::string& title, bool debugContext) {
-    if (!glfwInit()) return Error{"cannot open a window: " + glfwError()};
+    // The display named is not there (a remote session gone, a mistyped
+    // DISPLAY): render draws the same frame without one.
+    if (!glfwInit())
+        return Error{"cannot open a window: " + glfwError() + "; `dimple render --out FILE.png` needs no display"};
     glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 4);
     glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 5);
     glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);

@@ -17,6 +17,9 @@ bool haveDisplay() {
 } // namespace
 
 int runWindow(const WindowCommand& command) {
+    // The window prints as it goes (screenshots, saves, loads); into a pipe
+    // stdout would otherwise hold those lines until the window quits.
+    std::setvbuf(stdout, nullptr, _IOLBF, BUFSIZ);
     if (!haveDisplay()) {
         // No display to open a window on: show what the window would, as a file.
         RenderCommand render;

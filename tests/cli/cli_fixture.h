@@ -29,17 +29,30 @@ inline ProcessResult runDimple(const std::vector<std::string>& args, const std::
 // DIMPLE_TEST_EVENTS set to `events`. -a picks a free display number and, on
 // Debian's xvfb-run, tries the next one when another Xvfb takes it first, so
 // parallel tests do not collide.
+inline std::vector<std::string> onXvfb(const std::string& workingDir, const std::string& events) {
+    return {"env",
+            "XDG_CONFIG_HOME=" + workingDir + "/config",
+            "DIMPLE_TEST_EVENTS=" + events,
+            "DIMPLE=" DIMPLE_BIN,
+            "xvfb-run",
+            "-a",
+            "-s",
+            "-screen 0 1280x800x24"};
+}
 inline ProcessResult runInWindow(const std::vector<std::string>& args, const std::string& workingDir,
                                  const std::string& events = {}) {
-    std::vector<std::string> argv = {"env",
-                                     "XDG_CONFIG_HOME=" + workingDir + "/config",
-                                     "DIMPLE_TEST_EVENTS=" + events,
-                                     "xvfb-run",
-                                     "-a",
-                                     "-s",
-                                     "-screen 0 1280x800x24",
-                                     DIMPLE_BIN};
+    std::vector<std::string> argv = onXvfb(workingDir, events);
+    argv.push_back(DIMPLE_BIN);
     argv.insert(argv.end(), args.begin(), args.end());
+    return runProcess(argv, {workingDir, kDisplayVariables});
+}
+// The same display for a bash script that starts "$DIMPLE" itself, for what
+// one process cannot do alone: read the window's stdout while it runs, or
+// click it with xdotool.
+inline ProcessResult runScriptOnXvfb(const std::string& script, const std::string& workingDir,
+                                     const std::string& events = {}) {
+    std::vector<std::string> argv = onXvfb(workingDir, events);
+    argv.insert(argv.end(), {"bash", "-c", script});
     return runProcess(argv, {workingDir, kDisplayVariables});
 }
 inline constexpr const char* kNoXvfb = "xvfb-run is not installed: scripts/setup installs it (scripts/deps.txt)";
