@@ -54,5 +54,15 @@ TEST_P(KeyBinding, GivesItsCommand) {
 INSTANTIATE_TEST_SUITE_P(Keys, KeyBinding, testing::ValuesIn(kBindings),
                          [](const testing::TestParamInfo<Binding>& info) { return info.param.name; });
 
+// The left button is the trigger, down and up, so that a click shorter than
+// a frame still shoots; the right one frees the cursor on its way down.
+TEST(ButtonBinding, LeftPullsAndReleasesTheTriggerRightTogglesTheCursor) {
+    EXPECT_EQ(actionForButton({GLFW_MOUSE_BUTTON_LEFT, true}), Action::PullTrigger);
+    EXPECT_EQ(actionForButton({GLFW_MOUSE_BUTTON_LEFT, false}), Action::ReleaseTrigger);
+    EXPECT_EQ(actionForButton({GLFW_MOUSE_BUTTON_RIGHT, true}), Action::ToggleCursor);
+    EXPECT_EQ(actionForButton({GLFW_MOUSE_BUTTON_RIGHT, false}), std::nullopt);
+    EXPECT_EQ(actionForButton({GLFW_MOUSE_BUTTON_MIDDLE, true}), std::nullopt);
+}
+
 } // namespace
 } // namespace dimple::app

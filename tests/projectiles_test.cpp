@@ -333,12 +333,35 @@ TEST(CraterLaw, GrowsWithSpeedAndStretchesForGrazingHits) {
 
 TEST(Trigger, FiresWhenPulledThenEightTimesASecond) {
     Trigger trigger(8.0);
+    trigger.pull();
     int shots = 0;
-    for (int frame = 0; frame < 100; ++frame) shots += trigger.fires(true, frame * 0.01);
+    for (int frame = 0; frame < 100; ++frame) shots += trigger.fires(frame * 0.01);
     EXPECT_EQ(shots, 8);
-    EXPECT_FALSE(trigger.fires(false, 1.0));
-    EXPECT_TRUE(trigger.fires(true, 1.01)) << "a new pull fires at once";
-    EXPECT_FALSE(trigger.fires(true, 1.02));
+    trigger.release();
+    EXPECT_EQ(trigger.fires(1.0), 0);
+    trigger.pull();
+    EXPECT_EQ(trigger.fires(1.01), 1) << "a new pull fires at once";
+    EXPECT_EQ(trigger.fires(1.02), 0);
+}
+
+// A click quicker than a frame: the button went down and up again before
+// the frame read it.
+TEST(Trigger, APullReleasedWithinTheFrameFiresOnce) {
+    Trigger trigger(8.0);
+    trigger.pull();
+    trigger.release();
+    EXPECT_EQ(trigger.fires(0.5), 1);
+    EXPECT_EQ(trigger.fires(1.0), 0) << "released, so the rate does not go on";
+}
+
+TEST(Trigger, EveryPullWithinOneFrameFires) {
+    Trigger trigger(8.0);
+    trigger.pull();
+    trigger.release();
+    trigger.pull();
+    EXPECT_EQ(trigger.fires(0.0), 2);
+    EXPECT_EQ(trigger.fires(0.1), 0) << "held after the second pull: the rate's next shot is due at 0.125 s";
+    EXPECT_EQ(trigger.fires(0.125), 1);
 }
 
 } // namespace

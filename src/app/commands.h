@@ -14,7 +14,9 @@ enum class Action {
     TogglePanel,
     ToggleHelp,
     ToggleCursor,
-    Crater, // at the crosshair
+    Crater,      // at the crosshair
+    PullTrigger, // shoots while the cursor is captured
+    ReleaseTrigger,
     GrowCrater,
     ShrinkCrater,
     Undo,

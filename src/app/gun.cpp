@@ -8,9 +8,10 @@ Gun::Gun(const ProjectileSettings& settings, const std::vector<glm::vec3>& shoot
     fireVolley(projectiles_, start.position, shootAt, 0.0);
 }
 
-std::span<const Object> Gun::update(bool held, const render::CameraPose& camera, const Scene& scene, double timeS,
+std::span<const Object> Gun::update(const render::CameraPose& camera, const Scene& scene, double timeS,
                                     SurfaceEditor& editor) {
-    if (trigger_.fires(held, timeS)) projectiles_.fire({camera.position, camera.forward}, timeS);
+    for (int shots = trigger_.fires(timeS); shots > 0; --shots)
+        projectiles_.fire({camera.position, camera.forward}, timeS);
     impacts_.clear();
     projectiles_.advanceTo(timeS, scene, {bvh_, render::Renderer::mirrorParams(scene).model}, impacts_);
     // Shots dent with the size Space presses.

@@ -18,8 +18,12 @@ public:
     Gun(const ProjectileSettings& settings, const std::vector<glm::vec3>& shootAt, const MeshBvh& mirror,
         const render::CameraPose& start);
 
+    // The left button, as it goes down and up; the next update fires.
+    void pull() { trigger_.pull(); }
+    void release() { trigger_.release(); }
+
     // The shots in flight this frame, to draw.
-    std::span<const Object> update(bool held, const render::CameraPose& camera, const Scene& scene, double timeS,
+    std::span<const Object> update(const render::CameraPose& camera, const Scene& scene, double timeS,
                                    SurfaceEditor& editor);
 
     const ProjectileSettings& settings() const { return projectiles_.settings(); }

@@ -35,4 +35,12 @@ std::optional<Action> actionForKey(const KeyEvent& key) {
     }
 }
 
+std::optional<Action> actionForButton(const ButtonEvent& button) {
+    switch (button.button) {
+    case GLFW_MOUSE_BUTTON_LEFT: return button.pressed ? Action::PullTrigger : Action::ReleaseTrigger;
+    case GLFW_MOUSE_BUTTON_RIGHT: return button.pressed ? std::optional(Action::ToggleCursor) : std::nullopt;
+    default: return std::nullopt;
+    }
+}
+
 } // namespace dimple::app

@@ -17,10 +17,20 @@ struct KeyEvent {
     bool pressed; // false: released
 };
 
+// A mouse button's GLFW code, as the window reports it.
+struct ButtonEvent {
+    int button;
+    bool pressed; // false: released
+};
+
 // Space: a crater at the crosshair; +/- (keypad too): grow / shrink the
 // next crater; Ctrl+Z undo; Ctrl+Shift+Z redo; R reset; Ctrl+S save; N
 // normals; C centre / corrected; Tab panel; F1 help; F12 screenshot; Alt
 // frees the cursor; Escape quits. Releases, and any other key, are nothing.
 std::optional<Action> actionForKey(const KeyEvent& key);
+
+// The left button pulls the trigger and lets it go; a right press frees or
+// captures the cursor. Any other button is nothing.
+std::optional<Action> actionForButton(const ButtonEvent& button);
 
 } // namespace dimple::app

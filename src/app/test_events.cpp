@@ -104,7 +104,7 @@ void addScriptedInput(const std::vector<ScriptedEvent>& events, int frame, Input
     for (const ScriptedEvent& e : events) {
         if (e.frame != frame) continue;
         switch (e.kind) {
-        case ScriptedEvent::Kind::Key: input.keys.push_back({e.key, e.mods, true}); break;
+        case ScriptedEvent::Kind::Key: input.events.push_back(KeyEvent{e.key, e.mods, true}); break;
         case ScriptedEvent::Kind::Drop: input.droppedPaths.push_back(e.droppedPath); break;
         case ScriptedEvent::Kind::Minimise: input.framebufferSize = {0, 0}; break;
         case ScriptedEvent::Kind::Unfocus: input.focusLost = true; break;

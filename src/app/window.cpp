@@ -66,7 +66,6 @@ bool Window::keyDown(int key) const { return glfwGetKey(window_, key) == GLFW_PR
 
 InputState Window::poll() {
     glfwPollEvents();
-    pending_.leftButton = glfwGetMouseButton(window_, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS;
     pending_.framebufferSize = framebufferSize();
     InputState out = std::move(pending_);
     pending_ = {};
@@ -104,7 +103,7 @@ void Window::setCursorCaptured(bool captured) {
 
 void Window::onKey(GLFWwindow* w, int key, int, int action, int mods) {
     if (action == GLFW_REPEAT) return;
-    owner(w)->pending_.keys.push_back({key, mods, action == GLFW_PRESS});
+    owner(w)->pending_.events.push_back(KeyEvent{key, mods, action == GLFW_PRESS});
 }
 
 void Window::onCursor(GLFWwindow* w, double x, double y) {
@@ -116,7 +115,7 @@ void Window::onCursor(GLFWwindow* w, double x, double y) {
 }
 
 void Window::onButton(GLFWwindow* w, int button, int action, int) {
-    if (button == GLFW_MOUSE_BUTTON_RIGHT && action == GLFW_PRESS) owner(w)->pending_.rightButtonPressed = true;
+    owner(w)->pending_.events.push_back(ButtonEvent{button, action == GLFW_PRESS});
 }
 
 void Window::onFocus(GLFWwindow* w, int focused) {

@@ -9,20 +9,24 @@
 
 #include <memory>
 #include <string>
+#include <variant>
 #include <vector>
 
 struct GLFWwindow;
 
 namespace dimple::app {
 
+// Keys and mouse buttons, queued by GLFW's callbacks in the order they came:
+// a press and its release within one frame are both seen, so the press
+// counts. The button's state at the poll would miss it.
+using InputEvent = std::variant<KeyEvent, ButtonEvent>;
+
 struct InputState {
-    std::vector<KeyEvent> keys; // since the last poll
+    std::vector<InputEvent> events; // since the last poll
     std::vector<std::string> droppedPaths;
     glm::vec2 mouseDelta{0.0f};
-    bool leftButton = false;
-    bool rightButtonPressed = false; // went down since the last poll
-    bool focusLost = false;          // since the last poll
-    glm::ivec2 framebufferSize{0};   // at the poll; 0x0 while minimised
+    bool focusLost = false;        // since the last poll
+    glm::ivec2 framebufferSize{0}; // at the poll; 0x0 while minimised
 };
 
 class Window {

@@ -110,8 +110,7 @@ int WindowApp::run() {
         addScriptedInput(script_, frame, input);
         handleInput(input, dt);
         simTimeS_ += dt;
-        const std::span<const Object> shots = gun_.update(input.leftButton && window_.cursorCaptured(), camera_.pose(),
-                                                          session_.scene, simTimeS_, *editor_);
+        const std::span<const Object> shots = gun_.update(camera_.pose(), session_.scene, simTimeS_, *editor_);
         editor_->tickAutosave(frameStart);
 
         const glm::ivec2 size = input.framebufferSize;
@@ -146,11 +145,14 @@ void WindowApp::handleInput(const InputState& input, float dtS) {
     // Whatever the cursor did while another window had the focus, the jump
     // to where it is on return is not a turn of the camera.
     if (input.focusLost) window_.forgetCursor();
-    for (const KeyEvent& key : input.keys) {
-        if (typing) continue;
-        if (const auto action = actionForKey(key)) apply({*action});
+    for (const InputEvent& event : input.events) {
+        const auto* key = std::get_if<KeyEvent>(&event);
+        if (key && typing) continue;
+        if (const auto action = key ? actionForKey(*key) : actionForButton(std::get<ButtonEvent>(event)))
+            apply({*action});
     }
-    if (input.rightButtonPressed) apply({Action::ToggleCursor});
+    // A free cursor is for the panel: a trigger held as it was freed lets go.
+    if (!window_.cursorCaptured()) gun_.release();
     for (const std::string& path : input.droppedPaths) apply({Action::LoadDropped, path});
     if (window_.cursorCaptured()) camera_.turn(input.mouseDelta.x, input.mouseDelta.y);
     if (!typing) camera_.move(moveInput(window_), dtS);

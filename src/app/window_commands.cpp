@@ -31,6 +31,10 @@ void WindowApp::apply(const Command& command) {
     case Action::ToggleHelp: panel_.helpOpen = !panel_.helpOpen; break;
     case Action::ToggleCursor: window_.setCursorCaptured(!window_.cursorCaptured()); break;
     case Action::Crater: editor_->pressAtCrosshair(session_.scene, camera_.pose()); break;
+    case Action::PullTrigger:
+        if (window_.cursorCaptured()) gun_.pull();
+        break;
+    case Action::ReleaseTrigger: gun_.release(); break;
     case Action::GrowCrater:
     case Action::ShrinkCrater:
         editor_->scaleCrater(command.action == Action::GrowCrater ? kCraterScaleStep : 1.0f / kCraterScaleStep);

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace dimple {
 
@@ -193,18 +194,17 @@ Crater craterFromImpact(const Impact& impact, const CraterLaw& law) {
     return crater;
 }
 
-bool Trigger::fires(bool held, double timeS) {
-    if (!held) {
-        held_ = false;
-        return false;
+int Trigger::fires(double timeS) {
+    if (pulls_ > 0) {
+        nextS_ = timeS + intervalS_;
+        return std::exchange(pulls_, 0);
     }
-    if (held_ && timeS < nextS_) return false;
+    if (!held_ || timeS < nextS_) return 0;
     // Keep the rate exact while frames keep up; after a stall resume from
     // now, rather than fire the shots missed in a burst.
-    const bool onTime = held_ && nextS_ + intervalS_ > timeS;
+    const bool onTime = nextS_ + intervalS_ > timeS;
     nextS_ = onTime ? nextS_ + intervalS_ : timeS + intervalS_;
-    held_ = true;
-    return true;
+    return 1;
 }
 
 } // namespace dimple

@@ -122,15 +122,26 @@ struct CraterLaw {
 };
 Crater craterFromImpact(const Impact& impact, const CraterLaw& law);
 
-// A held trigger: fires when pulled, then at a fixed rate while held.
+// A held trigger: each pull fires once, at once, then the trigger fires at
+// a fixed rate while held. Pulls and releases come as events, so a pull
+// released before the frame that reads it (a quick click, a trackpad tap)
+// still fires.
 class Trigger {
 public:
     explicit Trigger(double shotsPerSecond = 8.0) : intervalS_(1.0 / shotsPerSecond) {}
-    bool fires(bool held, double timeS);
+    void pull() {
+        ++pulls_;
+        held_ = true;
+    }
+    void release() { held_ = false; }
+    // The shots due at timeS: one per pull since the last call, else the
+    // held trigger's next, if it is due.
+    int fires(double timeS);
 
 private:
     double intervalS_;
     double nextS_ = 0.0;
+    int pulls_ = 0;
     bool held_ = false;
 };
 
