@@ -30,7 +30,7 @@ struct Bench {
     }
     NormalMapImage map() { return renderer.normalMap().download(); }
     render::SurfaceEdits edits(render::EditLimits limits = {}) {
-        return {renderer.normalMap(), renderer.mirrorBvh(), limits};
+        return render::SurfaceEdits(renderer, render::History::Kept, limits);
     }
 };
 
@@ -43,36 +43,36 @@ TEST_F(SurfaceEditsTest, UndoRestoresEachPreviousMapBitExactly) {
     render::SurfaceEdits edits = bench.edits();
     std::vector<NormalMapImage> states{bench.map()};
     for (glm::vec3 place : kPlaces) {
-        ASSERT_TRUE(edits.press(bench.toward(place)));
+        ASSERT_TRUE(edits.apply(edit::Press{0, bench.toward(place)}));
         states.push_back(bench.map());
         EXPECT_FALSE(sameMap(states.back(), states[states.size() - 2]));
     }
     for (std::size_t i = states.size() - 1; i-- > 0;) {
-        ASSERT_TRUE(edits.undo());
+        ASSERT_TRUE(edits.apply(edit::Undo{0}));
         EXPECT_TRUE(sameMap(bench.map(), states[i])) << "after undoing to state " << i;
     }
-    EXPECT_FALSE(edits.undo());
+    EXPECT_FALSE(edits.apply(edit::Undo{0}));
     EXPECT_TRUE(sameMap(bench.map(), states[0]));
 }
 
 TEST_F(SurfaceEditsTest, RedoReappliesBitExactlyUntilANewCrater) {
     Bench bench;
     render::SurfaceEdits edits = bench.edits();
-    edits.press(bench.toward(kPlaces[0]));
-    edits.press(bench.toward(kPlaces[1]));
+    edits.apply(edit::Press{0, bench.toward(kPlaces[0])});
+    edits.apply(edit::Press{0, bench.toward(kPlaces[1])});
     const NormalMapImage pressed = bench.map();
-    edits.undo();
-    edits.undo();
-    EXPECT_TRUE(edits.redo());
-    EXPECT_TRUE(edits.redo());
-    EXPECT_FALSE(edits.redo());
+    edits.apply(edit::Undo{0});
+    edits.apply(edit::Undo{0});
+    EXPECT_TRUE(edits.apply(edit::Redo{0}));
+    EXPECT_TRUE(edits.apply(edit::Redo{0}));
+    EXPECT_FALSE(edits.apply(edit::Redo{0}));
     EXPECT_TRUE(sameMap(bench.map(), pressed));
 
-    edits.undo();
-    edits.press(bench.toward(kPlaces[2]));
+    edits.apply(edit::Undo{0});
+    edits.apply(edit::Press{0, bench.toward(kPlaces[2])});
     // A new crater forks the history: what was undone is gone.
-    EXPECT_FALSE(edits.redo());
-    EXPECT_EQ(edits.undoSteps(), 2u);
+    EXPECT_FALSE(edits.apply(edit::Redo{0}));
+    EXPECT_EQ(edits.undoSteps(0), 2u);
 }
 
 // The panel's crater time: measured only while someone can read it, since
@@ -80,14 +80,14 @@ TEST_F(SurfaceEditsTest, RedoReappliesBitExactlyUntilANewCrater) {
 TEST_F(SurfaceEditsTest, PressesAreTimedOnlyWhenFenced) {
     Bench bench;
     render::SurfaceEdits edits = bench.edits();
-    ASSERT_TRUE(edits.press(bench.toward(kPlaces[0])));
+    ASSERT_TRUE(edits.apply(edit::Press{0, bench.toward(kPlaces[0])}));
     EXPECT_FALSE(edits.lastPressMs());
     edits.setFenced(true);
-    ASSERT_TRUE(edits.press(bench.toward(kPlaces[1])));
+    ASSERT_TRUE(edits.apply(edit::Press{0, bench.toward(kPlaces[1])}));
     ASSERT_TRUE(edits.lastPressMs());
     EXPECT_GT(*edits.lastPressMs(), 0.0);
     edits.setFenced(false);
-    ASSERT_TRUE(edits.press(bench.toward(kPlaces[2])));
+    ASSERT_TRUE(edits.apply(edit::Press{0, bench.toward(kPlaces[2])}));
     EXPECT_FALSE(edits.lastPressMs()) << "an older crater's time would pass for this one's";
 }
 
@@ -95,14 +95,14 @@ TEST_F(SurfaceEditsTest, ResetRestoresTheLoadedMapAndCanBeUndone) {
     Bench bench;
     const NormalMapImage loaded = bench.map();
     render::SurfaceEdits edits = bench.edits();
-    edits.press(bench.toward(kPlaces[0]));
-    edits.press(bench.toward(kPlaces[3]));
+    edits.apply(edit::Press{0, bench.toward(kPlaces[0])});
+    edits.apply(edit::Press{0, bench.toward(kPlaces[3])});
     const NormalMapImage dented = bench.map();
-    edits.reset();
+    edits.apply(edit::Reset{0});
     EXPECT_TRUE(sameMap(bench.map(), loaded));
-    ASSERT_TRUE(edits.undo());
+    ASSERT_TRUE(edits.apply(edit::Undo{0}));
     EXPECT_TRUE(sameMap(bench.map(), dented));
-    ASSERT_TRUE(edits.redo());
+    ASSERT_TRUE(edits.apply(edit::Redo{0}));
     EXPECT_TRUE(sameMap(bench.map(), loaded));
 }
 
@@ -111,25 +111,25 @@ TEST_F(SurfaceEditsTest, ResetRestoresTheLoadedMapAndCanBeUndone) {
 TEST_F(SurfaceEditsTest, StatesFollowTheTexels) {
     Bench bench;
     render::SurfaceEdits edits = bench.edits();
-    const std::uint64_t loaded = edits.state();
-    edits.press(bench.toward(kPlaces[0]));
-    const std::uint64_t one = edits.state();
-    edits.press(bench.toward(kPlaces[3]));
-    const std::uint64_t two = edits.state();
+    const std::uint64_t loaded = edits.state(0);
+    edits.apply(edit::Press{0, bench.toward(kPlaces[0])});
+    const std::uint64_t one = edits.state(0);
+    edits.apply(edit::Press{0, bench.toward(kPlaces[3])});
+    const std::uint64_t two = edits.state(0);
     EXPECT_NE(one, loaded);
     EXPECT_NE(two, one);
-    edits.reset();
-    EXPECT_EQ(edits.state(), loaded) << "reset";
-    edits.undo();
-    EXPECT_EQ(edits.state(), two);
-    edits.undo();
-    EXPECT_EQ(edits.state(), one);
-    edits.redo();
-    EXPECT_EQ(edits.state(), two);
-    edits.undo();
-    edits.press(bench.toward(kPlaces[1]));
-    EXPECT_NE(edits.state(), two) << "a new crater after an undo is a new state";
-    EXPECT_NE(edits.state(), one);
+    edits.apply(edit::Reset{0});
+    EXPECT_EQ(edits.state(0), loaded) << "reset";
+    edits.apply(edit::Undo{0});
+    EXPECT_EQ(edits.state(0), two);
+    edits.apply(edit::Undo{0});
+    EXPECT_EQ(edits.state(0), one);
+    edits.apply(edit::Redo{0});
+    EXPECT_EQ(edits.state(0), two);
+    edits.apply(edit::Undo{0});
+    edits.apply(edit::Press{0, bench.toward(kPlaces[1])});
+    EXPECT_NE(edits.state(0), two) << "a new crater after an undo is a new state";
+    EXPECT_NE(edits.state(0), one);
 }
 
 // Read back in bands of a few rows, the map is the one read at once.
@@ -152,25 +152,61 @@ TEST_F(SurfaceEditsTest, BandedDownloadReadsTheWholeMap) {
 TEST_F(SurfaceEditsTest, HistoryIsBoundedInStepsAndBytes) {
     Bench bench;
     render::SurfaceEdits bySteps = bench.edits({3, std::size_t(1) << 30});
-    for (int i = 0; i < 6; ++i) bySteps.press(bench.toward(kPlaces[i % 4]));
-    EXPECT_EQ(bySteps.undoSteps(), 3u);
+    for (int i = 0; i < 6; ++i) bySteps.apply(edit::Press{0, bench.toward(kPlaces[i % 4])});
+    EXPECT_EQ(bySteps.undoSteps(0), 3u);
 
     // A whole-map reset of 256x128 half-float RGBA is 256 KiB: over this budget.
     render::SurfaceEdits byBytes = bench.edits({100, 200 << 10});
-    for (int i = 0; i < 40; ++i) byBytes.press(bench.toward(kPlaces[i % 4]));
-    EXPECT_LT(byBytes.undoSteps(), 40u);
-    EXPECT_GT(byBytes.undoSteps(), 0u);
-    byBytes.reset();
-    EXPECT_EQ(byBytes.undoSteps(), 0u);
+    for (int i = 0; i < 40; ++i) byBytes.apply(edit::Press{0, bench.toward(kPlaces[i % 4])});
+    EXPECT_LT(byBytes.undoSteps(0), 40u);
+    EXPECT_GT(byBytes.undoSteps(0), 0u);
+    byBytes.apply(edit::Reset{0});
+    EXPECT_EQ(byBytes.undoSteps(0), 0u);
+}
+
+// `render` and `bench` run the window's edits without history: the same
+// commands must leave the same bits, so what they show is what the window would.
+TEST_F(SurfaceEditsTest, WithAndWithoutHistoryTheSameCommandsLeaveTheSameBits) {
+    Bench kept, none;
+    render::SurfaceEdits withHistory = kept.edits();
+    render::SurfaceEdits without(none.renderer, render::History::None);
+    NormalMapImage replacement = paintedMap(kWidth, kHeight);
+    replacement.texels[5].w = 0.25f;
+    const std::vector<EditCommand> commands = {
+        edit::Press{0, kept.toward(kPlaces[0])}, edit::Press{0, kept.toward(kPlaces[1])}, edit::Replace{0, replacement},
+        edit::Press{0, kept.toward(kPlaces[2])}, edit::Press{0, kept.toward(kPlaces[3])}};
+    for (std::size_t i = 0; i < commands.size(); ++i) {
+        EXPECT_EQ(withHistory.apply(commands[i]), without.apply(commands[i])) << "command " << i;
+        EXPECT_TRUE(sameMap(kept.map(), none.map())) << "after command " << i;
+    }
+    EXPECT_FALSE(sameMap(none.map(), replacement)) << "the craters after the replacement show";
+}
+
+TEST_F(SurfaceEditsTest, WithoutHistoryNothingIsKept) {
+    Bench bench;
+    render::SurfaceEdits edits(bench.renderer, render::History::None);
+    // After the first press: the stamp makes its vertex buffer then.
+    ASSERT_TRUE(edits.apply(edit::Press{0, bench.toward(kPlaces[0])}));
+    const int live = gl::liveObjectCount();
+    for (glm::vec3 place : kPlaces) ASSERT_TRUE(edits.apply(edit::Press{0, bench.toward(place)}));
+    ASSERT_TRUE(edits.apply(edit::Replace{0, paintedMap(kWidth, kHeight)}));
+    EXPECT_EQ(edits.historyBytes(), 0u);
+    EXPECT_EQ(gl::liveObjectCount(), live) << "no patch outlives its press";
+    const NormalMapImage now = bench.map();
+    EXPECT_FALSE(edits.apply(edit::Undo{0}));
+    EXPECT_FALSE(edits.apply(edit::Reset{0})) << "no copy of the map as loaded to go back to";
+    EXPECT_TRUE(sameMap(bench.map(), now));
+    // With history, the map as loaded alone is a whole map's worth.
+    EXPECT_GE(bench.edits().historyBytes(), std::size_t(kWidth) * kHeight * 8);
 }
 
 TEST_F(SurfaceEditsTest, SavedMapLoadsAndRendersTheSameBall) {
     TempDir dir;
     Bench bench;
     render::SurfaceEdits edits = bench.edits();
-    for (glm::vec3 place : kPlaces) edits.press(bench.toward(place));
+    for (glm::vec3 place : kPlaces) edits.apply(edit::Press{0, bench.toward(place)});
     const std::string path = dir.file("dented.png");
-    ASSERT_TRUE(edits.save(path));
+    ASSERT_TRUE(edits.save(0, path));
 
     const Result<NormalMapImage> loaded = loadNormalMap(path, 16384);
     ASSERT_TRUE(loaded) << loaded.error().message;
@@ -202,29 +238,29 @@ TEST_F(SurfaceEditsTest, FailedSaveSaysWhyAndKeepsTheOldFileAndTheEdits) {
     TempDir dir;
     Bench bench;
     render::SurfaceEdits edits = bench.edits();
-    edits.press(bench.toward(kPlaces[0]));
+    edits.apply(edit::Press{0, bench.toward(kPlaces[0])});
     const std::string path = dir.file("map.png");
-    ASSERT_TRUE(edits.save(path));
+    ASSERT_TRUE(edits.save(0, path));
     const std::vector<std::uint8_t> old = readFileBytes(path);
 
-    edits.press(bench.toward(kPlaces[1]));
+    edits.apply(edit::Press{0, bench.toward(kPlaces[1])});
     const NormalMapImage edited = bench.map();
-    const Status missing = edits.save(dir.file("no/such/dir/map.png"));
+    const Status missing = edits.save(0, dir.file("no/such/dir/map.png"));
     ASSERT_FALSE(missing);
     EXPECT_NE(missing.error().message.find("no/such/dir/map.png"), std::string::npos) << missing.error().message;
     {
         // The disk fills half-way through the new file.
         FileSizeLimit limit(1000);
-        const Status full = edits.save(path);
+        const Status full = edits.save(0, path);
         ASSERT_FALSE(full);
         EXPECT_NE(full.error().message.find("cannot save"), std::string::npos) << full.error().message;
     }
     EXPECT_EQ(readFileBytes(path), old);
     EXPECT_EQ(dir.entries(), std::vector<std::string>{"map.png"});
     EXPECT_TRUE(sameMap(bench.map(), edited));
-    EXPECT_EQ(edits.undoSteps(), 2u);
+    EXPECT_EQ(edits.undoSteps(0), 2u);
     // And once there is room, the same edits save.
-    EXPECT_TRUE(edits.save(path));
+    EXPECT_TRUE(edits.save(0, path));
     EXPECT_NE(readFileBytes(path), old);
 }
 
@@ -239,9 +275,9 @@ TEST_F(SurfaceEditsTest, ReleasesEveryGlObject) {
     {
         Bench bench;
         render::SurfaceEdits edits = bench.edits();
-        edits.press(bench.toward(kPlaces[0]));
-        edits.reset();
-        edits.undo();
+        edits.apply(edit::Press{0, bench.toward(kPlaces[0])});
+        edits.apply(edit::Reset{0});
+        edits.apply(edit::Undo{0});
     }
     EXPECT_EQ(gl::liveObjectCount(), live);
 }

@@ -41,7 +41,8 @@ RgbImage renderHeadOn(glm::vec3 direction, bool crater) {
     const Scene scene = headOnScene(direction);
     render::Renderer renderer({16}, flatNormalMap(1024, 512));
     if (crater) {
-        const Status pressed = app::pressCraters(renderer, scene, {direction}, {kCraterRadius, 0.06f});
+        render::SurfaceEdits edits(renderer, render::History::None);
+        const Status pressed = app::pressCraters(edits, renderer, scene, {direction}, {kCraterRadius, 0.06f});
         EXPECT_TRUE(pressed) << pressed.error().message;
     }
     return renderFrame(renderer, scene, normalsView());
@@ -159,7 +160,8 @@ int nonRedPixels(float tint, bool crater) {
     scene.ball.tint = tint;
     render::Renderer renderer({16}, flatNormalMap(512, 256));
     if (crater) {
-        EXPECT_TRUE(app::pressCraters(renderer, scene, {{0, 0.2f, 1}}, {kCraterRadius, 0.06f}));
+        render::SurfaceEdits edits(renderer, render::History::None);
+        EXPECT_TRUE(app::pressCraters(edits, renderer, scene, {{0, 0.2f, 1}}, {kCraterRadius, 0.06f}));
     }
     FrameRequest request = normalsView();
     request.view = render::MirrorView::Shaded;

@@ -96,19 +96,19 @@ INSTANTIATE_TEST_SUITE_P(
 TEST_F(MirrorReuseTest, CraterAndItsUndoShowInTheNextFrame) {
     const Scene scene = stillDemoScene();
     render::Renderer renderer({kSmall.cubeSize}, startingMap());
-    render::SurfaceEdits edits(renderer.normalMap(), renderer.mirrorBvh());
+    render::SurfaceEdits edits(renderer);
     const RgbImage plain = renderFrame(renderer, scene, kSmall);
     renderFrame(renderer, scene, kSmall);
 
     const glm::vec3 towardsCamera = scene.camera.position - scene.ball.center;
     const auto hit = pickFromCentre(renderer.mirrorBvh(), towardsCamera, render::Renderer::mirrorParams(scene).model);
     ASSERT_TRUE(hit);
-    ASSERT_TRUE(edits.press(craterAt(*hit, 0.3f, 0.1f, scene.ball.radius)));
+    ASSERT_TRUE(edits.apply(edit::Press{0, craterAt(*hit, 0.3f, 0.1f, scene.ball.radius)}));
     const RgbImage dented = renderFrame(renderer, scene, kSmall);
     EXPECT_FALSE(renderer.lastStats().mirrorReused);
     EXPECT_GT(differingBytes(dented, plain), 0u) << "the crater shows";
 
-    ASSERT_TRUE(edits.undo());
+    ASSERT_TRUE(edits.apply(edit::Undo{0}));
     const RgbImage undone = renderFrame(renderer, scene, kSmall);
     EXPECT_FALSE(renderer.lastStats().mirrorReused);
     EXPECT_EQ(differingBytes(undone, plain), 0u);

@@ -75,7 +75,7 @@ TEST_F(SoakTest, ManyCratersAndFramesKeepGlObjectsAndMemoryFlat) {
         app::SurfaceEditor editor(renderer, "soak_unused.png", {});
         for (int f = 0, pressed = 0; f < frames; ++f) {
             for (const int due = int((long(f) + 1) * craters / frames); pressed < due; ++pressed) {
-                ASSERT_TRUE(editor.pressFromCentre(scene, craterDirection(pressed)).ok()) << "crater " << pressed;
+                ASSERT_TRUE(editor.pressCraters(scene, {craterDirection(pressed)}).ok()) << "crater " << pressed;
             }
             draw(f);
             int& peak = 2 * f < frames ? peakFirstHalf : peakSecondHalf;

@@ -55,6 +55,20 @@ TEST_F(SurfaceEditorTest, ACraterLandsWhereTheCrosshairLooksAndAMissDoesNothing)
     EXPECT_NEAR(deepest, -0.04f, 1e-3f);
 }
 
+// `render --crater` and the window's starting craters: one path, so the
+// same bits, though only the window keeps a history.
+TEST_F(SurfaceEditorTest, TheCommandLinesCratersLeaveTheSameMapAsRendersOwn) {
+    const std::vector<glm::vec3> directions = {{0, 0, 1}, {0.3f, 0.5f, 1}, {0, -1, 0.1f}};
+    ASSERT_TRUE(editor.pressCraters(scene, directions));
+    render::Renderer headless{{16}, flatNormalMap(512, 256)};
+    render::SurfaceEdits edits(headless, render::History::None);
+    ASSERT_TRUE(app::pressCraters(edits, headless, scene, directions, editor.craterSize()));
+    const NormalMapImage a = map(), b = headless.normalMap().download();
+    EXPECT_GT(changedTexels(flatNormalMap(512, 256), a), 1000);
+    EXPECT_EQ(changedTexels(a, b), 0);
+    EXPECT_EQ(editor.undoSteps(), directions.size());
+}
+
 TEST_F(SurfaceEditorTest, UndoRedoAndResetPutBackWhatWasThere) {
     const NormalMapImage flat = map();
     ASSERT_TRUE(editor.pressAtCrosshair(scene, atBall));

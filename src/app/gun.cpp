@@ -16,7 +16,7 @@ std::span<const Object> Gun::update(bool held, const render::CameraPose& camera,
     // Shots dent with the size Space presses.
     const CraterSize size = editor.craterSize();
     for (const Impact& impact : impacts_)
-        editor.press(craterFromImpact(impact, {.radius = size.radiusM, .depth = size.depthM}));
+        editor.apply(edit::Press{0, craterFromImpact(impact, {.radius = size.radiusM, .depth = size.depthM})});
     drawn_.clear();
     projectiles_.appendObjects(scene, timeS, drawn_);
     return drawn_;

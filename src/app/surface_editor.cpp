@@ -1,6 +1,5 @@
 #include "app/surface_editor.h"
 
-#include "render/crater_stamp.h"
 #include "sim/picking.h"
 
 #include <fmt/format.h>
@@ -19,25 +18,24 @@ constexpr float kMinRadiusM = 0.01f;
 // The tEXt keyword an autosave names its map with.
 constexpr const char* kBaseKey = "dimple base map";
 
-Result<Crater> craterFromCentre(const MeshBvh& bvh, const Scene& scene, glm::vec3 direction, CraterSize size) {
+} // namespace
+
+Result<edit::Press> craterFromCentre(const render::Renderer& renderer, const Scene& scene, glm::vec3 direction,
+                                     CraterSize size) {
     const glm::mat4 model = render::Renderer::mirrorParams(scene).model;
-    const auto hit = pickFromCentre(bvh, direction, model);
+    const auto hit = pickFromCentre(renderer.mirrorBvh(), direction, model);
     if (!hit)
         return Error{fmt::format("--crater {},{},{}: the ray from the ball's centre never meets its surface",
                                  direction.x, direction.y, direction.z)};
-    return craterAt(*hit, size.radiusM, size.depthM, scene.ball.radius);
+    return edit::Press{0, craterAt(*hit, size.radiusM, size.depthM, scene.ball.radius)};
 }
 
-} // namespace
-
-Status pressCraters(render::Renderer& renderer, const Scene& scene, const std::vector<glm::vec3>& directions,
-                    CraterSize size) {
-    if (directions.empty()) return Ok{};
-    render::CraterStamp stamp(renderer.mirrorBvh());
+Status pressCraters(render::SurfaceEdits& edits, const render::Renderer& renderer, const Scene& scene,
+                    const std::vector<glm::vec3>& directions, CraterSize size) {
     for (glm::vec3 d : directions) {
-        auto crater = craterFromCentre(renderer.mirrorBvh(), scene, d, size);
-        if (!crater) return crater.error();
-        stamp.press(renderer.normalMap(), *crater);
+        auto press = craterFromCentre(renderer, scene, d, size);
+        if (!press) return press.error();
+        edits.apply(std::move(press).value());
     }
     return Ok{};
 }
@@ -48,28 +46,29 @@ std::string editSavePath(const std::string& saveOption, const std::string& loade
 }
 
 SurfaceEditor::SurfaceEditor(render::Renderer& renderer, std::string savePath, CraterSize size)
-    : bvh_(renderer.mirrorBvh()), edits_(renderer.normalMap(), bvh_), savePath_(std::move(savePath)), size_(size),
-      savedState_(edits_.state()), base_(edits_.map().uploadedName()), autosave_(app::autosavePath(savePath_)) {}
+    : renderer_(renderer), edits_(renderer), savePath_(std::move(savePath)), size_(size), savedState_(edits_.state(0)),
+      base_(edits_.map(0).uploadedName()), autosave_(app::autosavePath(savePath_)) {}
 
-Status SurfaceEditor::pressFromCentre(const Scene& scene, glm::vec3 direction) {
-    auto crater = craterFromCentre(bvh_, scene, direction, size_);
-    if (!crater) return crater.error();
-    edits_.press(*crater);
-    return Ok{};
+Status SurfaceEditor::pressCraters(const Scene& scene, const std::vector<glm::vec3>& directions) {
+    return app::pressCraters(edits_, renderer_, scene, directions, size_);
+}
+
+void SurfaceEditor::reset() {
+    for (std::size_t m = 0; m < edits_.mirrorCount(); ++m) edits_.apply(edit::Reset{m});
 }
 
 bool SurfaceEditor::pressAtCrosshair(const Scene& scene, const render::CameraPose& camera) {
     const glm::mat4 model = render::Renderer::mirrorParams(scene).model;
     // A miss does nothing.
-    const auto hit = pickMirror(bvh_, {camera.position, camera.forward}, model);
-    return hit && edits_.press(craterAt(*hit, size_.radiusM, size_.depthM, scene.ball.radius));
+    const auto hit = pickMirror(renderer_.mirrorBvh(), {camera.position, camera.forward}, model);
+    return hit && edits_.apply(edit::Press{0, craterAt(*hit, size_.radiusM, size_.depthM, scene.ball.radius)});
 }
 
 Status SurfaceEditor::save() {
-    auto saved = edits_.save(savePath_);
+    auto saved = edits_.save(0, savePath_);
     if (saved) {
         std::printf("saved the normal map to %s\n", savePath_.c_str());
-        savedState_ = edits_.state();
+        savedState_ = edits_.state(0);
         autosave_.mapSaved(savePath_);
     } else {
         std::fprintf(stderr, "dimple: error: %s (the edits are kept)\n", saved.error().message.c_str());
@@ -87,7 +86,7 @@ Status SurfaceEditor::saveAs(const std::string& path) {
 
 Autosave::Download SurfaceEditor::download() const {
     return [this] {
-        NormalMapImage image = edits_.map().download();
+        NormalMapImage image = edits_.map(0).download();
         image.text = {{kBaseKey, base_}};
         return image;
     };
@@ -108,22 +107,22 @@ std::optional<SurfaceEditor::Note> SurfaceEditor::restoreAutosave(int maxTexture
         std::find_if(image->text.begin(), image->text.end(), [](const PngText& t) { return t.key == kBaseKey; });
     if (base == image->text.end()) return declined("it does not name the map it was made from");
     if (base->text != base_) return declined("it holds edits of another map");
-    const render::NormalMap& map = edits_.map();
+    const render::NormalMap& map = edits_.map(0);
     if (image->width != map.width() || image->height != map.height())
         return declined(
             fmt::format("it is {}x{}, the map {}x{}", image->width, image->height, map.width(), map.height()));
-    edits_.replace(*image);
-    autosave_.holds(edits_.state());
+    edits_.apply(edit::Replace{0, std::move(image).value()});
+    autosave_.holds(edits_.state(0));
     return Note{
         fmt::format("restored unsaved edits from {} (Ctrl+Z takes them off, Ctrl+S saves them to {})", path, savePath_),
         false};
 }
 
 void SurfaceEditor::tickAutosave(AutosaveClock::time_point now) {
-    autosave_.tick(now, edits_.state(), unsaved(), download());
+    autosave_.tick(now, edits_.state(0), unsaved(), download());
 }
 
-Result<bool> SurfaceEditor::keepUnsaved() { return autosave_.settle(edits_.state(), unsaved(), download()); }
+Result<bool> SurfaceEditor::keepUnsaved() { return autosave_.settle(edits_.state(0), unsaved(), download()); }
 
 void SurfaceEditor::scaleCrater(float factor) {
     const float radius = std::max(size_.radiusM * factor, kMinRadiusM);

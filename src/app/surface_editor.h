@@ -1,7 +1,8 @@
 #pragma once
 // Denting the mirror by hand: crater, undo, redo, reset and save commands
-// on the renderer's normal map. Also places the craters the
-// command line asks for, so `dimple render` and the window agree.
+// on the renderer's normal map, each an EditCommand through the one
+// render::SurfaceEdits::apply. Also places the craters the command line asks
+// for, so `dimple render` and the window agree.
 
 #include "app/autosave.h"
 #include "render/frame.h"
@@ -20,11 +21,15 @@ struct CraterSize {
     float depthM = 0.04f;
 };
 
-// Presses a crater for each direction (world space, from the ball's
-// centre) where its ray leaves the mirror, in order. Fails, naming the
-// direction, if one never meets the mirror.
-Status pressCraters(render::Renderer& renderer, const Scene& scene, const std::vector<glm::vec3>& directions,
-                    CraterSize size);
+// The crater `--crater X,Y,Z` presses: where the ray from the mirror's
+// centre along `direction` (world space) leaves its surface. Fails, naming
+// the direction, when it never does.
+Result<edit::Press> craterFromCentre(const render::Renderer& renderer, const Scene& scene, glm::vec3 direction,
+                                     CraterSize size);
+// Presses those craters through `edits`, in order; fails at the first that
+// never meets the mirror.
+Status pressCraters(render::SurfaceEdits& edits, const render::Renderer& renderer, const Scene& scene,
+                    const std::vector<glm::vec3>& directions, CraterSize size);
 
 // Where Ctrl+S writes: --save-normal-map, else the map's own file, else
 // normal_map.png here (the built-in flat map has no file).
@@ -35,10 +40,11 @@ public:
     // The renderer must outlive the editor.
     SurfaceEditor(render::Renderer& renderer, std::string savePath, CraterSize size);
 
-    Status pressFromCentre(const Scene& scene, glm::vec3 direction);
-    // Any crater (a shot's impact, say), through the same undoable history.
-    // False when it touched nothing.
-    bool press(const Crater& crater) { return edits_.press(crater); }
+    // The command line's craters (pressCraters), through the history.
+    Status pressCraters(const Scene& scene, const std::vector<glm::vec3>& directions);
+    // Any edit (a shot's crater, say), through the same undoable history.
+    // False when it changed nothing.
+    bool apply(const EditCommand& command) { return edits_.apply(command); }
     // See render::SurfaceEdits::setFenced: on while the panel shows times.
     void setTimed(bool timed) { edits_.setFenced(timed); }
     std::optional<double> lastCraterMs() const { return edits_.lastPressMs(); }
@@ -54,19 +60,21 @@ public:
     // A crater where the crosshair (the camera's forward ray) first meets
     // the mirror; false on a miss.
     bool pressAtCrosshair(const Scene& scene, const render::CameraPose& camera);
-    bool undo() { return edits_.undo(); }
-    bool redo() { return edits_.redo(); }
-    void reset() { edits_.reset(); }
+    // The first mirror's history until issue 18's one history across mirrors.
+    bool undo() { return edits_.apply(edit::Undo{0}); }
+    bool redo() { return edits_.apply(edit::Redo{0}); }
+    // Every mirror.
+    void reset();
     Status save();
     Status saveAs(const std::string& path);
     const std::string& savePath() const { return savePath_; }
-    std::size_t undoSteps() const { return edits_.undoSteps(); }
-    std::size_t redoSteps() const { return edits_.redoSteps(); }
+    std::size_t undoSteps() const { return edits_.undoSteps(0); }
+    std::size_t redoSteps() const { return edits_.redoSteps(0); }
     // Edits the map's file lacks: made since it was loaded or last saved.
-    bool unsaved() const { return edits_.state() != savedState_; }
+    bool unsaved() const { return edits_.state(0) != savedState_; }
     // The map as it is now counts as the start: the command line's craters,
     // which the same command line presses again, are not unsaved work.
-    void takeAsStart() { savedState_ = edits_.state(); }
+    void takeAsStart() { savedState_ = edits_.state(0); }
 
     // Unsaved edits kept beside the save path (app/autosave.h).
     const std::string& autosavePath() const { return autosave_.path(); }
@@ -88,7 +96,7 @@ public:
 private:
     Autosave::Download download() const;
 
-    const MeshBvh& bvh_;
+    const render::Renderer& renderer_;
     render::SurfaceEdits edits_;
     std::string savePath_;
     CraterSize size_;

@@ -77,8 +77,7 @@ WindowApp::WindowApp(Window& window, Session session, const WindowSettings& sett
 }
 
 Status WindowApp::start() {
-    for (const glm::vec3& direction : settings_.craterDirections)
-        if (auto pressed = editor_->pressFromCentre(session_.scene, direction); !pressed) return pressed;
+    if (auto pressed = editor_->pressCraters(session_.scene, settings_.craterDirections); !pressed) return pressed;
     // After the command line's craters: the autosave is the whole map as it
     // was left, those craters included.
     editor_->takeAsStart();

@@ -5,9 +5,8 @@
 #include "core/stats.h"
 #include "gl/debug.h"
 #include "gl/fenced_time.h"
-#include "render/crater_stamp.h"
 #include "render/renderer.h"
-#include "sim/picking.h"
+#include "render/surface_edits.h"
 
 #include <epoxy/gl.h>
 #include <fmt/format.h>
@@ -39,19 +38,15 @@ constexpr int kMaxChoosingFrames = 60;
 // The window's default crater's proportions.
 constexpr float kDepthPerRadius = app::CraterSize{}.depthM / app::CraterSize{}.radiusM;
 
-std::size_t patchTexels(const render::TexelPatch& patch) {
-    std::size_t n = 0;
-    for (const TexelRect& r : patch.rects()) n += std::size_t(r.texels());
-    return n;
-}
-
 // Spreads N craters evenly over the run, at directions drawn from a fixed
-// seed so runs compare, and times each frame's stamping apart from its render.
+// seed so runs compare, and times each frame's stamping apart from its
+// render. They go through the window's edits, without history.
 class CraterRain {
 public:
     CraterRain(render::Renderer& renderer, const Scene& scene, int craters, float radiusM, int frames)
-        : renderer_(renderer), stamp_(renderer.mirrorBvh()), model_(render::Renderer::mirrorParams(scene).model),
-          metresPerUnit_(scene.ball.radius), radiusM_(radiusM), total_(craters), frames_(frames) {}
+        : renderer_(renderer), edits_(renderer, render::History::None), scene_(scene),
+          // Depth follows the radius, as the window's +/- keep the shape.
+          size_{radiusM, radiusM * kDepthPerRadius}, total_(craters), frames_(frames) {}
 
     // Milliseconds spent stamping this frame's share (0 when it has none).
     double stampForFrame(int frame, bool measured) {
@@ -61,11 +56,9 @@ public:
         return gl::fencedMs([&] {
             for (; stamped_ < due; ++stamped_) {
                 const glm::vec3 d{normal_(rng_), normal_(rng_), normal_(rng_)};
-                // Depth follows the radius, as the window's +/- keep the shape.
-                if (const auto hit = pickFromCentre(renderer_.mirrorBvh(), d, model_)) {
-                    const render::TexelPatch patch = stamp_.press(
-                        renderer_.normalMap(), craterAt(*hit, radiusM_, radiusM_ * kDepthPerRadius, metresPerUnit_));
-                    texels_.push_back(double(patchTexels(patch)));
+                if (auto press = app::craterFromCentre(renderer_, scene_, d, size_)) {
+                    edits_.apply(std::move(press).value());
+                    texels_.push_back(double(edits_.lastPressTexels()));
                 }
             }
         });
@@ -75,11 +68,10 @@ public:
     const std::vector<double>& texels() const { return texels_; }
 
 private:
-    render::Renderer& renderer_;
-    render::CraterStamp stamp_;
-    glm::mat4 model_;
-    float metresPerUnit_;
-    float radiusM_;
+    const render::Renderer& renderer_;
+    render::SurfaceEdits edits_;
+    const Scene& scene_;
+    app::CraterSize size_;
     int total_, frames_;
     std::vector<double> texels_;
     int stamped_ = 0;

@@ -7,8 +7,8 @@
 #include "gl/debug.h"
 #include "gl/egl_context.h"
 #include "gl/limits.h"
-#include "render/crater_stamp.h"
 #include "render/renderer.h"
+#include "render/surface_edits.h"
 #include "sim/projectiles.h"
 
 #include <fmt/format.h>
@@ -25,7 +25,8 @@ namespace {
 
 // --shoot-at: fired together at time 0 from the camera. What has landed on
 // the mirror by --time dents it; what is still flying or resting is drawn.
-std::vector<Object> shoot(render::Renderer& renderer, const Scene& scene, const RenderCommand& command) {
+std::vector<Object> shoot(render::SurfaceEdits& edits, const render::Renderer& renderer, const Scene& scene,
+                          const RenderCommand& command) {
     std::vector<Object> drawn;
     if (command.craters.shootAt.empty()) return drawn;
     Projectiles projectiles({.speed = command.craters.projectileSpeed, .gravity = command.craters.gravity});
@@ -34,8 +35,7 @@ std::vector<Object> shoot(render::Renderer& renderer, const Scene& scene, const 
     projectiles.advanceTo(command.timeS, scene, {renderer.mirrorBvh(), render::Renderer::mirrorParams(scene).model},
                           impacts);
     const CraterLaw law{.radius = command.craters.radius, .depth = command.craters.depth};
-    render::CraterStamp stamp(renderer.mirrorBvh());
-    for (const Impact& impact : impacts) stamp.press(renderer.normalMap(), craterFromImpact(impact, law));
+    for (const Impact& impact : impacts) edits.apply(edit::Press{0, craterFromImpact(impact, law)});
     projectiles.appendObjects(scene, command.timeS, drawn);
     return drawn;
 }
@@ -82,10 +82,13 @@ int runRender(const RenderCommand& command) {
         return fail(aimed.error());
 
     render::Renderer renderer({command.cubeSize}, session.normalMap);
+    // The window's edits, without the history nobody here could use.
+    render::SurfaceEdits edits(renderer, render::History::None);
     const app::CraterSize craterSize{command.craters.radius, command.craters.depth};
-    if (auto pressed = app::pressCraters(renderer, session.scene, command.craters.directions, craterSize); !pressed)
+    if (auto pressed = app::pressCraters(edits, renderer, session.scene, command.craters.directions, craterSize);
+        !pressed)
         return fail(pressed.error());
-    const std::vector<Object> projectiles = shoot(renderer, session.scene, command);
+    const std::vector<Object> projectiles = shoot(edits, renderer, session.scene, command);
     std::vector<std::uint8_t> mapBytes;
     if (!mapOut.empty()) {
         auto encoded = encodeNormalMap(mapOut, renderer.normalMap().download());
