@@ -1,6 +1,7 @@
 #include "app/screenshot.h"
 
 #include "core/atomic_file.h"
+#include "scene/jpeg_image.h"
 #include "scene/png_image.h"
 
 #include <fmt/chrono.h>
@@ -19,13 +20,14 @@ std::string screenshotFileName() {
     return name;
 }
 
-Status saveScreenshot(const std::string& path, const render::RenderTarget& target) {
-    const auto bytes = encodeScreenshot(path, target);
+Status saveScreenshot(const std::string& path, const render::RenderTarget& target, const PictureEncoding& encoding) {
+    const auto bytes = encodeScreenshot(path, target, encoding);
     if (!bytes) return bytes.error();
     return writeFileAtomic(path, *bytes);
 }
 
-Result<std::vector<std::uint8_t>> encodeScreenshot(const std::string& path, const render::RenderTarget& target) {
+Result<std::vector<std::uint8_t>> encodeScreenshot(const std::string& name, const render::RenderTarget& target,
+                                                   const PictureEncoding& encoding) {
     const auto rgba = render::readPixels(target);
     Image16 image;
     image.width = target.width;
@@ -35,7 +37,8 @@ Result<std::vector<std::uint8_t>> encodeScreenshot(const std::string& path, cons
     image.pixels.resize(std::size_t(target.width) * std::size_t(target.height) * 3);
     for (std::size_t i = 0, n = std::size_t(target.width) * std::size_t(target.height); i < n; ++i)
         for (std::size_t c = 0; c < 3; ++c) image.pixels[3 * i + c] = std::uint16_t(rgba[4 * i + c] * 257);
-    return encodePngFile(path, image, 8);
+    if (encoding.format == PictureFormat::Jpeg) return encodeJpeg(name, image, encoding.jpegQuality);
+    return encodePngFile(name, image, 8);
 }
 
 } // namespace dimple::app

@@ -83,6 +83,7 @@ Status WindowApp::start() {
     // was left, those craters included.
     editor_->takeAsStart();
     if (const auto note = editor_->restoreAutosave(kWindowMaxTextureSize)) report(note->text, note->error);
+    warnAbout(session_.normalMap);
     if (const char* events = std::getenv("DIMPLE_TEST_EVENTS")) {
         auto parsed = parseTestEvents(events);
         if (!parsed) return parsed.error();
@@ -189,7 +190,7 @@ bool WindowApp::takeScreenshot(const render::RenderTarget& target, bool lastFram
     if (!screenshotRequested_ && !onExit) return true;
     screenshotRequested_ = false;
     const std::string path = onExit ? settings_.screenshotPath : screenshotFileName();
-    auto saved = saveScreenshot(path, target);
+    auto saved = saveScreenshot(path, target, onExit ? settings_.screenshotEncoding : PictureEncoding{});
     if (!saved) {
         report(saved.error().message, true);
         return false;

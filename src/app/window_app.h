@@ -1,6 +1,7 @@
 #pragma once
 // The interactive program: a window, a fly camera, and the mirror to dent.
 
+#include "app/screenshot.h"
 #include "app/session.h"
 #include "app/surface_editor.h"
 #include "sim/projectiles.h"
@@ -17,7 +18,8 @@ struct WindowSettings {
     int fpsCap = 100; // 0: uncapped
     int frames = 0;   // 0: until closed
     std::string screenshotPath;
-    int cubeSize = 0; // 0: auto
+    PictureEncoding screenshotEncoding; // --screenshot's; F12 always writes PNG
+    int cubeSize = 0;                   // 0: auto
     // Craters pressed before the first frame (directions from the ball's
     // centre), the size Space presses, and where Ctrl+S saves (empty: the
     // map's own file).

@@ -74,6 +74,7 @@ void WindowApp::loadNormalMap(const std::string& path) {
     renderer_.normalMap().upload(*map);
     resetEditor(path);
     report("loaded the normal map " + path, false);
+    warnAbout(*map);
 }
 
 void WindowApp::loadScene(const std::string& path) {
@@ -93,6 +94,7 @@ void WindowApp::loadScene(const std::string& path) {
     renderer_.invalidateCapture();
     stored_.lastScene = path;
     report("loaded the scene " + path, false);
+    warnAbout(session_.normalMap);
 }
 
 // A new map starts a new history: the old steps hold texels of the old map.
@@ -146,6 +148,12 @@ void WindowApp::report(const std::string& text, bool error) {
     else
         std::printf("%s\n", text.c_str());
     panel_.note(text, error, simTimeS_);
+}
+
+void WindowApp::warnAbout(const NormalMapImage& map) {
+    if (map.warning.empty()) return;
+    std::fprintf(stderr, "dimple: warning: %s\n", map.warning.c_str());
+    panel_.note("warning: " + map.warning, true, simTimeS_);
 }
 
 } // namespace dimple::app

@@ -38,6 +38,9 @@ private:
     bool keepEdits(const std::string& incoming);
     bool mayClose(int& status);
     void report(const std::string& text, bool error);
+    // The map's warning (a photo loaded as a normal map), if it has one: on
+    // stderr and on screen, after the note that it loaded.
+    void warnAbout(const NormalMapImage& map);
     void applyPanelValues();
     void drawGui(const render::FrameStats& stats);
     bool takeScreenshot(const render::RenderTarget& target, bool lastFrame);

@@ -1,5 +1,7 @@
 #include "cli/command_line.h"
 
+#include "app/screenshot.h"
+#include "scene/jpeg_image.h"
 #include "sim/projectiles.h"
 
 #include <CLI/CLI.hpp>
@@ -176,6 +178,12 @@ void addViewOption(CLI::App& app, render::MirrorView& view) {
         "shaded | normals (the mirror's shading normals, n * 0.5 + 0.5, on black)");
 }
 
+// --out's and --screenshot's, for a .jpg or .jpeg.
+void addQualityOption(CLI::App& command, int& quality) {
+    addBoundedInt(command, "--quality", quality, kMinJpegQuality, kMaxJpegQuality,
+                  fmt::format("JPEG quality, for a .jpg or .jpeg (default {})", app::kDefaultJpegQuality));
+}
+
 } // namespace
 
 Status checkShootAt(glm::vec3 camera, const std::vector<glm::vec3>& shootAt) {
@@ -223,14 +231,19 @@ Result<Command> parseCommandLine(const std::vector<std::string>& args) {
     addCraterOptions(app, window.craters);
     addBoundedInt(app, "--fps-cap", window.fpsCap, 0, 10000, "Frame rate cap (0: uncapped)");
     addBoundedInt(app, "--frames", window.frames, 1, std::numeric_limits<int>::max(), "Quit after N frames");
-    app.add_option("--screenshot", window.screenshotPath, "Write the last frame to this PNG on exit")->check(kFilePath);
+    app.add_option("--screenshot", window.screenshotPath, "Write the last frame to this .png or .jpg on exit")
+        ->check(kFilePath);
+    addQualityOption(app, window.jpegQuality);
     addCubeSizeOption(app, window.cubeSize);
     addViewOption(app, window.view);
 
-    CLI::App* renderCmd = app.add_subcommand("render", "Render one frame headless to a PNG");
+    CLI::App* renderCmd = app.add_subcommand("render", "Render one frame headless to a PNG or JPEG");
     addSceneOptions(*renderCmd, render.scene, true);
     addCraterOptions(*renderCmd, render.craters);
-    renderCmd->add_option("--out", render.outPath, "Output PNG")->required()->check(kFilePath);
+    renderCmd->add_option("--out", render.outPath, "Output .png or .jpg, or - for PNG on standard output")
+        ->required()
+        ->check(kFilePath);
+    addQualityOption(*renderCmd, render.jpegQuality);
     addBoundedFloat(*renderCmd, "--time", render.timeS, {0.0f, 1.0e6f, true}, "Simulate to this time in seconds");
     addCubeSizeOption(*renderCmd, render.cubeSize);
     addViewOption(*renderCmd, render.view);

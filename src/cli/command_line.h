@@ -34,6 +34,7 @@ struct WindowCommand {
     int fpsCap = 100; // 0: uncapped
     int frames = 0;   // 0: until closed
     std::string screenshotPath;
+    int jpegQuality = 0;                                  // --quality; 0: not given
     int cubeSize = 0;                                     // 0: auto
     render::MirrorView view = render::MirrorView::Shaded; // N toggles it
     // Given on the command line, so they win over the window's stored settings.
@@ -46,6 +47,7 @@ struct RenderCommand {
     SceneOptions scene;
     CraterOptions craters;
     std::string outPath;
+    int jpegQuality = 0; // --quality; 0: not given
     double timeS = 0.0;
     int cubeSize = 0; // 0: auto
     render::MirrorView view = render::MirrorView::Shaded;

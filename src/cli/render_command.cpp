@@ -3,7 +3,6 @@
 #include "app/surface_editor.h"
 #include "cli/headless.h"
 #include "cli/output_path.h"
-#include "core/atomic_file.h"
 #include "gl/debug.h"
 #include "gl/egl_context.h"
 #include "gl/limits.h"
@@ -59,6 +58,8 @@ Result<Headless> startHeadless(const SceneOptions& scene, int cubeSize) {
     if (auto ok = gl::checkCubeSize(cubeSize, limits); !ok) return ok.error();
     auto session = loadSession(scene, limits.maxTextureSize);
     if (!session) return session.error();
+    if (const std::string& odd = session->normalMap.warning; !odd.empty())
+        std::fprintf(stderr, "dimple: warning: %s\n", odd.c_str());
     return Headless{std::move(context).value(), std::move(session).value()};
 }
 
@@ -68,10 +69,11 @@ int fail(const Error& error) {
 }
 
 int runRender(const RenderCommand& command) {
-    if (auto writable = checkOutputPath(command.outPath); !writable) return fail(writable.error());
+    const auto out = checkPictureOutput(command.outPath, {"--out", true, command.jpegQuality});
+    if (!out) return fail(out.error());
     const std::string& mapOut = command.craters.saveNormalMapPath;
     if (!mapOut.empty()) {
-        if (auto writable = checkOutputPath(mapOut); !writable) return fail(writable.error());
+        if (auto writable = checkNormalMapOutput(mapOut); !writable) return fail(writable.error());
         if (sameFile(mapOut, command.outPath))
             return fail(Error{"--out and --save-normal-map both name " + mapOut + ": one would overwrite the other"});
     }
@@ -102,13 +104,9 @@ int runRender(const RenderCommand& command) {
                                      true,
                                      projectiles};
     renderer.render(frame, target.target());
-    const auto picture = app::encodeScreenshot(command.outPath, target.target());
+    const auto picture = app::encodeScreenshot(out->name(), target.target(), out->encoding);
     if (!picture) return fail(picture.error());
-    // Both or neither: a picture that cannot be written must not leave the
-    // map it was rendered with saved over the one that was there.
-    std::vector<FileBytes> outputs{{command.outPath, *picture}};
-    if (!mapOut.empty()) outputs.push_back({mapOut, mapBytes});
-    if (auto saved = writeFilesAtomic(outputs); !saved) return fail(saved.error());
+    if (auto written = writeOutputs(*out, *picture, mapOut, mapBytes); !written) return fail(written.error());
     return 0;
 }
 

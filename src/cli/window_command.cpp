@@ -1,4 +1,3 @@
-#include "app/screenshot.h"
 #include "app/window_app.h"
 #include "cli/headless.h"
 #include "cli/output_path.h"
@@ -14,15 +13,29 @@ bool haveDisplay() {
     const char* wayland = std::getenv("WAYLAND_DISPLAY");
     return (x && *x) || (wayland && *wayland);
 }
+Result<app::PictureEncoding> screenshotEncoding(const WindowCommand& command) {
+    if (command.screenshotPath.empty()) {
+        if (command.jpegQuality > 0) return Error{"--quality is for a --screenshot .jpg; F12's screenshots are PNG"};
+        return app::PictureEncoding{};
+    }
+    auto checked = checkPictureOutput(command.screenshotPath, {"--screenshot", false, command.jpegQuality});
+    if (!checked) return checked.error();
+    return checked->encoding;
+}
+
 } // namespace
 
 int runWindow(const WindowCommand& command) {
+    // Before the headless fallback too, which would take "-" for stdout.
+    const auto screenshot = screenshotEncoding(command);
+    if (!screenshot) return fail(screenshot.error());
     if (!haveDisplay()) {
         // No display to open a window on: show what the window would, as a file.
         RenderCommand render;
         render.scene = command.scene;
         render.craters = command.craters;
         render.outPath = command.screenshotPath.empty() ? "dimple-demo.png" : command.screenshotPath;
+        render.jpegQuality = command.jpegQuality;
         render.cubeSize = command.cubeSize;
         render.view = command.view;
         const int status = runRender(render);
@@ -31,9 +44,8 @@ int runWindow(const WindowCommand& command) {
     }
     // Ctrl+S and the autosave beside it write here: a directory that is not
     // there would only surface as a failed save after the dents were made.
-    for (const std::string& out : {command.screenshotPath, command.craters.saveNormalMapPath})
-        if (!out.empty())
-            if (auto ok = checkOutputPath(out); !ok) return fail(ok.error());
+    if (const std::string& mapOut = command.craters.saveNormalMapPath; !mapOut.empty())
+        if (auto ok = checkNormalMapOutput(mapOut); !ok) return fail(ok.error());
     // Limits need a context; the window's own is checked when it opens.
     auto session = app::loadSession(command.scene, app::kWindowMaxTextureSize);
     if (!session) return fail(session.error());
@@ -48,6 +60,7 @@ int runWindow(const WindowCommand& command) {
     settings.fpsCap = command.fpsCap;
     settings.frames = command.frames;
     settings.screenshotPath = command.screenshotPath;
+    settings.screenshotEncoding = *screenshot;
     settings.cubeSize = command.cubeSize;
     settings.craterDirections = command.craters.directions;
     settings.craterSize = {command.craters.radius, command.craters.depth};

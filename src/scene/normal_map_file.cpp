@@ -3,6 +3,9 @@
 #include "core/atomic_file.h"
 #include "scene/png_image.h"
 
+#include <fmt/format.h>
+
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -21,7 +24,8 @@ glm::vec3 unitOrUp(glm::vec3 n) {
     return n / length;
 }
 
-glm::vec3 decodeNormal(glm::ivec3 samples) { return unitOrUp(glm::vec3(samples) * (2.0f / kMaxSample) - 1.0f); }
+glm::vec3 storedVector(glm::ivec3 samples) { return glm::vec3(samples) * (2.0f / kMaxSample) - 1.0f; }
+glm::vec3 decodeNormal(glm::ivec3 samples) { return unitOrUp(storedVector(samples)); }
 
 // [0,1] to the nearest 16-bit level; NaN goes to 0.
 int toSample(float unit) {
@@ -71,6 +75,54 @@ glm::ivec3 quantiseNormal(glm::vec3 n) {
     return best;
 }
 
+// What a file that is not a normal map (a photo, a height map saved as RGB)
+// gives away, counted on the vectors as stored, before they are normalised.
+// Each threshold leaves room for what people make on purpose:
+// - Inward: a tangent-space normal points out of the surface, so a painted,
+//   baked or dented map has no texel with z < 0 but rounding at the horizon;
+//   such a rounding is a level or two below 128 (z ~ -0.008 at 8 bits), so
+//   only z below -0.02 counts. A photo has about half its texels there.
+// - Length: blending unit normals in colour space, as a soft brush or a blur
+//   does, shortens them to cos(a/2) for two normals a apart, and only a 90
+//   degree blend reaches 0.7; rounding moves a length by under 0.01.
+// - More than a tenth of the texels must be wrong before it says so: a
+//   painted map's stray strokes stay well under that.
+// - Shape: the ball's longitude spans twice its latitude; a 1% stretch is
+//   too small to see, so only a ratio off 2:1 by more than that is named.
+constexpr float kInwardZ = -0.02f;
+constexpr float kShortest = 0.7f, kLongest = 1.3f;
+constexpr double kSuspectShare = 0.1;
+constexpr double kAspectSlack = 0.01;
+
+struct Suspicion {
+    std::size_t texels = 0, inward = 0, offLength = 0;
+
+    void count(glm::vec3 stored) {
+        ++texels;
+        inward += stored.z < kInwardZ;
+        const float length = glm::length(stored);
+        offLength += !(length >= kShortest && length <= kLongest);
+    }
+};
+
+std::string warningFor(const std::string& path, const Suspicion& s, int width, int height) {
+    std::vector<std::string> doubts;
+    const auto share = [&](std::size_t n) { return double(n) / double(std::max<std::size_t>(s.texels, 1)); };
+    if (share(s.inward) > kSuspectShare)
+        doubts.push_back(fmt::format("{:.0f}% of its texels point inward (z < 0)", 100.0 * share(s.inward)));
+    if (share(s.offLength) > kSuspectShare)
+        doubts.push_back(fmt::format("{:.0f}% have lengths far from 1 (under {} or over {})",
+                                     100.0 * share(s.offLength), kShortest, kLongest));
+    const std::string picture = doubts.empty() ? "" : "looks like a picture, not a normal map: ";
+    if (std::abs(double(width) / height / 2.0 - 1.0) > kAspectSlack)
+        doubts.push_back(
+            fmt::format("it is {}x{}, and the sphere wants a 2:1 map (it is stretched to fit)", width, height));
+    if (doubts.empty()) return {};
+    std::string text = path + ": " + picture;
+    for (std::size_t i = 0; i < doubts.size(); ++i) text += (i ? "; " : "") + doubts[i];
+    return text + "; loaded as it is";
+}
+
 std::string channelDescription(int channels) {
     return channels == 1 ? "1 channel (grey)" : std::to_string(channels) + " channels (grey and alpha)";
 }
@@ -95,15 +147,19 @@ Result<NormalMapImage> loadNormalMap(const std::string& path, int maxTextureSize
     map.text = image.text;
     map.texels.resize(std::size_t(map.width) * map.height);
     const auto channels = static_cast<std::size_t>(image.channels);
+    Suspicion suspicion;
     for (int y = 0; y < image.height; ++y) {
         // The file's top row is the texture's last.
         const std::uint16_t* in = image.pixels.data() + std::size_t(y) * image.width * channels;
         glm::vec4* out = map.texels.data() + std::size_t(image.height - 1 - y) * image.width;
         for (int x = 0; x < image.width; ++x, in += channels) {
             const float height = channels == 4 ? float(in[3]) / kMaxSample - 0.5f : 0.0f;
-            out[x] = glm::vec4(decodeNormal({in[0], in[1], in[2]}), height);
+            const glm::vec3 stored = storedVector({in[0], in[1], in[2]});
+            suspicion.count(stored);
+            out[x] = glm::vec4(unitOrUp(stored), height);
         }
     }
+    map.warning = warningFor(path, suspicion, map.width, map.height);
     return map;
 }
 

@@ -19,6 +19,10 @@ struct NormalMapImage {
     int width = 0, height = 0;
     std::vector<glm::vec4> texels{};
     std::vector<PngText> text{}; // the file's tEXt chunks, read and written as they are
+    // loadNormalMap's one-line "PATH: ..." when the file does not look like a
+    // normal map (a photo: texels pointing inward, lengths far from 1, not
+    // 2:1); empty when it does. The map loads either way.
+    std::string warning{};
 };
 
 // Refuses (with the path) anything but RGB or RGBA, anything larger than
