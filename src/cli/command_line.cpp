@@ -1,7 +1,9 @@
 #include "cli/command_line.h"
 
+#include "app/screenshot.h"
 #include "cli/unexpected_arguments.h"
 #include "cli/version.h"
+#include "scene/jpeg_image.h"
 #include "scene/scene_json.h"
 #include "sim/projectiles.h"
 
@@ -200,6 +202,12 @@ void addViewOption(CLI::App& app, render::MirrorView& view) {
                     view == render::MirrorView::Shaded ? "shaded" : "normals"));
 }
 
+// --out's and --screenshot's, for a .jpg or .jpeg.
+void addQualityOption(CLI::App& command, int& quality) {
+    addBoundedInt(command, "--quality", quality, kMinJpegQuality, kMaxJpegQuality, "JPEG quality, for a .jpg or .jpeg",
+                  fmt::format("{}", app::kDefaultJpegQuality));
+}
+
 } // namespace
 
 Status checkShootAt(glm::vec3 camera, const std::vector<glm::vec3>& shootAt) {
@@ -250,15 +258,21 @@ Result<Command> parseCommandLine(const std::vector<std::string>& args) {
     addBoundedInt(app, "--frames", window.frames, 1, std::numeric_limits<int>::max(), "Quit after N frames",
                   "until closed");
     app.add_option("--screenshot", window.screenshotPath,
-                   withDefault("Write the last frame to this PNG on exit", "none"))
+                   withDefault("Write the last frame to this .png or .jpg on exit", "none"))
         ->check(kFilePath);
+    addQualityOption(app, window.jpegQuality);
     addCubeSizeOption(app, window.cubeSize);
     addViewOption(app, window.view);
 
-    CLI::App* renderCmd = app.add_subcommand("render", "Render one frame headless to a PNG");
+    CLI::App* renderCmd = app.add_subcommand("render", "Render one frame headless to a PNG or JPEG");
     addSceneOptions(*renderCmd, render.scene, true);
     addCraterOptions(*renderCmd, render.craters);
-    renderCmd->add_option("--out", render.outPath, "Output PNG")->required()->check(kFilePath);
+    renderCmd
+        ->add_option("--out", render.outPath,
+                     withDefault("Output .png or .jpg, or - for PNG on standard output", "required"))
+        ->required()
+        ->check(kFilePath);
+    addQualityOption(*renderCmd, render.jpegQuality);
     addBoundedFloat(*renderCmd, "--time", render.timeS, {0.0f, 1.0e6f, true}, "Simulate to this time in seconds");
     addCubeSizeOption(*renderCmd, render.cubeSize);
     addViewOption(*renderCmd, render.view);
