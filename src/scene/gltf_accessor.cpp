@@ -70,38 +70,46 @@ std::string pastEnd(std::size_t count, std::size_t elementBytes, std::size_t off
                        elementBytes, offset, size);
 }
 
-// Element e's bytes, through `store`; then the sparse substitutions.
-template <typename Store> Status decode(const GltfAccessorData& a, const std::string& where, Store store) {
+// Checks every range first, so nothing is allocated (by `allocate`) for
+// what a file merely declares; then each element's bytes go to `store`,
+// the dense ones and then the sparse substitutions.
+template <typename Allocate, typename Store>
+Status decode(const GltfAccessorData& a, const std::string& where, Allocate allocate, Store store) {
     const std::size_t bytes = componentBytes(a.component);
     if (bytes == 0) return Error{fmt::format("{}: componentType {} is not one glTF has", where, a.component)};
     if (a.components < 1 || a.components > 4) return Error{where + ": type must be SCALAR, VEC2, VEC3 or VEC4 here"};
     const std::size_t elementBytes = bytes * std::size_t(a.components);
-    if (a.hasView) {
-        if (a.byteStride != 0 && a.byteStride < elementBytes)
-            return Error{fmt::format("{}: its bufferView's byteStride {} is less than the element's {} bytes", where,
-                                     a.byteStride, elementBytes)};
-        const std::size_t stride = a.byteStride != 0 ? a.byteStride : elementBytes;
-        if (!fits(a.byteOffset, stride, a.count, elementBytes, a.view.size()))
-            return Error{where + ": " + pastEnd(a.count, elementBytes, a.byteOffset, a.view.size())};
-        for (std::size_t e = 0; e < a.count; ++e) store(a.view.data() + a.byteOffset + e * stride, e);
-    }
-    if (!a.sparse) return Ok{};
-    const GltfSparse& s = *a.sparse;
-    if (s.count > a.count)
-        return Error{
-            fmt::format("{}.sparse.count: {} is more than the accessor's {} elements", where, s.count, a.count)};
-    if (!isUnsignedIndex(s.indexComponent))
-        return Error{where + ".sparse.indices.componentType: must be UNSIGNED_BYTE, UNSIGNED_SHORT or UNSIGNED_INT"};
+    const std::size_t stride = a.byteStride != 0 ? a.byteStride : elementBytes;
+    if (a.hasView && stride < elementBytes)
+        return Error{fmt::format("{}: its bufferView's byteStride {} is less than the element's {} bytes", where,
+                                 a.byteStride, elementBytes)};
+    if (a.hasView && !fits(a.byteOffset, stride, a.count, elementBytes, a.view.size()))
+        return Error{where + ": " + pastEnd(a.count, elementBytes, a.byteOffset, a.view.size())};
+    const GltfSparse s = a.sparse.value_or(GltfSparse{});
     const std::size_t indexBytes = componentBytes(s.indexComponent);
-    if (!fits(s.indicesOffset, indexBytes, s.count, indexBytes, s.indicesView.size()))
-        return Error{where + ".sparse.indices: " + pastEnd(s.count, indexBytes, s.indicesOffset, s.indicesView.size())};
-    if (!fits(s.valuesOffset, elementBytes, s.count, elementBytes, s.valuesView.size()))
-        return Error{where + ".sparse.values: " + pastEnd(s.count, elementBytes, s.valuesOffset, s.valuesView.size())};
+    if (a.sparse) {
+        if (s.count > a.count)
+            return Error{
+                fmt::format("{}.sparse.count: {} is more than the accessor's {} elements", where, s.count, a.count)};
+        if (!isUnsignedIndex(s.indexComponent))
+            return Error{where +
+                         ".sparse.indices.componentType: must be UNSIGNED_BYTE, UNSIGNED_SHORT or UNSIGNED_INT"};
+        if (!fits(s.indicesOffset, indexBytes, s.count, indexBytes, s.indicesView.size()))
+            return Error{where +
+                         ".sparse.indices: " + pastEnd(s.count, indexBytes, s.indicesOffset, s.indicesView.size())};
+        if (!fits(s.valuesOffset, elementBytes, s.count, elementBytes, s.valuesView.size()))
+            return Error{where +
+                         ".sparse.values: " + pastEnd(s.count, elementBytes, s.valuesOffset, s.valuesView.size())};
+    }
+    allocate();
+    if (a.hasView)
+        for (std::size_t e = 0; e < a.count; ++e) store(a.view.data() + a.byteOffset + e * stride, e);
+    const auto sparseIndex = [&](std::size_t i) {
+        return loadUnsigned(s.indicesView.data() + s.indicesOffset + i * indexBytes, s.indexComponent);
+    };
     for (std::size_t i = 0; i < s.count; ++i) {
-        const std::uint32_t e = loadUnsigned(s.indicesView.data() + s.indicesOffset + i * indexBytes, s.indexComponent);
-        const bool increasing =
-            i == 0 || e > loadUnsigned(s.indicesView.data() + s.indicesOffset + (i - 1) * indexBytes, s.indexComponent);
-        if (e >= a.count || !increasing)
+        const std::uint32_t e = sparseIndex(i);
+        if (e >= a.count || (i > 0 && e <= sparseIndex(i - 1)))
             return Error{fmt::format("{}.sparse.indices: element {} is {}; they must increase and stay below {}", where,
                                      i, e, a.count)};
         store(s.valuesView.data() + s.valuesOffset + i * elementBytes, e);
@@ -114,8 +122,9 @@ template <typename Store> Status decode(const GltfAccessorData& a, const std::st
 Result<std::vector<float>> readAccessorFloats(const GltfAccessorData& a, const std::string& where) {
     const std::size_t n = std::size_t(std::clamp(a.components, 1, 4));
     const std::size_t bytes = std::max<std::size_t>(componentBytes(a.component), 1);
-    std::vector<float> out(a.count * n, 0.0f);
-    const Status status = decode(a, where, [&](const std::uint8_t* p, std::size_t e) {
+    std::vector<float> out;
+    const auto allocate = [&] { out.assign(a.count * n, 0.0f); };
+    const Status status = decode(a, where, allocate, [&](const std::uint8_t* p, std::size_t e) {
         for (std::size_t c = 0; c < n; ++c) out[e * n + c] = loadFloat(p + c * bytes, a.component, a.normalized);
     });
     if (!status) return status.error();
@@ -125,9 +134,10 @@ Result<std::vector<float>> readAccessorFloats(const GltfAccessorData& a, const s
 Result<std::vector<std::uint32_t>> readAccessorIndices(const GltfAccessorData& a, const std::string& where) {
     if (!isUnsignedIndex(a.component) || a.components != 1)
         return Error{where + ": indices must be SCALAR UNSIGNED_BYTE, UNSIGNED_SHORT or UNSIGNED_INT"};
-    std::vector<std::uint32_t> out(a.count, 0);
-    const Status status =
-        decode(a, where, [&](const std::uint8_t* p, std::size_t e) { out[e] = loadUnsigned(p, a.component); });
+    std::vector<std::uint32_t> out;
+    const auto allocate = [&] { out.assign(a.count, 0); };
+    const Status status = decode(a, where, allocate,
+                                 [&](const std::uint8_t* p, std::size_t e) { out[e] = loadUnsigned(p, a.component); });
     if (!status) return status.error();
     return out;
 }

@@ -155,30 +155,25 @@ private:
         return data;
     }
 
-    std::vector<float> floats(int index, const std::string& where) const {
-        Result<std::vector<float>> values =
-            readAccessorFloats(accessorData(index, where), fmt::format("accessors[{}]", index));
-        if (!values) fail(where, values.error().message);
-        return std::move(*values);
-    }
-
-    // An attribute of `width` components (or, for COLOR_0, 3 or 4) with one element per vertex.
+    // An attribute of Vec's width (or, for COLOR_0, VEC3 or VEC4) with one element per vertex.
     template <typename Vec>
     std::vector<Vec> attribute(const tinygltf::Primitive& p, const char* name, const std::string& where,
                                std::size_t vertices) const {
         const auto it = p.attributes.find(name);
         if (it == p.attributes.end()) return {};
         const std::string at = where + ".attributes." + name;
-        const int width = componentsOf(model_.accessors.at(std::size_t(it->second)).type);
+        const GltfAccessorData data = accessorData(it->second, at);
+        const int width = data.components;
         const bool color = std::string_view(name) == "COLOR_0";
         if (width != Vec::length() && !(color && width == 3))
             fail(at, fmt::format("must be VEC{}{}", Vec::length(), color ? " or VEC3" : ""));
-        const std::vector<float> values = floats(it->second, at);
-        if (vertices != 0 && values.size() / std::size_t(width) != vertices)
-            fail(at, fmt::format("{} elements; POSITION has {}", values.size() / std::size_t(width), vertices));
-        std::vector<Vec> out(values.size() / std::size_t(width), Vec(1.0f));
+        if (vertices != 0 && data.count != vertices)
+            fail(at, fmt::format("{} elements; POSITION has {}", data.count, vertices));
+        const Result<std::vector<float>> values = readAccessorFloats(data, fmt::format("accessors[{}]", it->second));
+        if (!values) fail(at, values.error().message);
+        std::vector<Vec> out(data.count, Vec(1.0f));
         for (std::size_t e = 0; e < out.size(); ++e)
-            for (int c = 0; c < width; ++c) out[e][c] = values[e * std::size_t(width) + std::size_t(c)];
+            for (int c = 0; c < width; ++c) out[e][c] = (*values)[e * std::size_t(width) + std::size_t(c)];
         return out;
     }
 
