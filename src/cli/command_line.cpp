@@ -204,8 +204,8 @@ void addViewOption(CLI::App& app, render::MirrorView& view) {
 
 // --out's and --screenshot's, for a .jpg or .jpeg.
 void addQualityOption(CLI::App& command, int& quality) {
-    addBoundedInt(command, "--quality", quality, kMinJpegQuality, kMaxJpegQuality, "JPEG quality, for a .jpg or .jpeg",
-                  fmt::format("{}", app::kDefaultJpegQuality));
+    addBoundedInt(command, "--quality", quality, kMinJpegQuality, kMaxJpegQuality, "JPEG quality",
+                  fmt::format("{} for a .jpg or .jpeg", app::kDefaultJpegQuality));
 }
 
 } // namespace
