@@ -5,6 +5,11 @@ file(GLOB SUPPORT_SOURCES CONFIGURE_DEPENDS support/*.cpp)
 add_library(dimple_test_support STATIC ${SUPPORT_SOURCES})
 target_include_directories(dimple_test_support PUBLIC .)
 target_link_libraries(dimple_test_support PUBLIC dimple_core GTest::gtest)
+# support/source_tree.h: where the README, scenes and scripts the tests
+# hold to the program are (on this one file, so that moving the tree rebuilds
+# only it).
+set_source_files_properties(support/source_tree.cpp PROPERTIES
+  COMPILE_DEFINITIONS DIMPLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # Pure CPU logic (dimple_app for its parsers and policies; no GL is called).
 file(GLOB CPU_TESTS CONFIGURE_DEPENDS *_test.cpp)
@@ -26,6 +31,8 @@ if(CLI_TESTS)
   add_executable(dimple_clitests ${CLI_TESTS})
   target_link_libraries(dimple_clitests PRIVATE dimple_test_support GTest::gtest_main)
   target_compile_definitions(dimple_clitests PRIVATE DIMPLE_BIN="$<TARGET_FILE:dimple>")
+  # The README's blocks run the suite's other binaries too.
+  set_source_files_properties(readme_clitest.cpp PROPERTIES COMPILE_DEFINITIONS DIMPLE_BUILD_DIR="${CMAKE_BINARY_DIR}")
   add_dependencies(dimple_clitests dimple)
   gtest_discover_tests(dimple_clitests DISCOVERY_TIMEOUT 60)
 endif()
