@@ -32,7 +32,11 @@ if(CLI_TESTS)
   target_link_libraries(dimple_clitests PRIVATE dimple_test_support GTest::gtest_main)
   target_compile_definitions(dimple_clitests PRIVATE DIMPLE_BIN="$<TARGET_FILE:dimple>")
   # The README's blocks run the suite's other binaries too.
-  set_source_files_properties(readme_clitest.cpp PROPERTIES COMPILE_DEFINITIONS DIMPLE_BUILD_DIR="${CMAKE_BINARY_DIR}")
+  # Editing README.md rebuilds the test of its blocks, which lists one test
+  # per block, so the list ctest runs is never stale.
+  set_source_files_properties(readme_clitest.cpp PROPERTIES
+    COMPILE_DEFINITIONS DIMPLE_BUILD_DIR="${CMAKE_BINARY_DIR}"
+    OBJECT_DEPENDS ${PROJECT_SOURCE_DIR}/README.md)
   add_dependencies(dimple_clitests dimple)
   gtest_discover_tests(dimple_clitests DISCOVERY_TIMEOUT 60)
 endif()

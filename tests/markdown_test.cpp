@@ -37,6 +37,9 @@ TEST(Markdown, CodeBlocksKeepTheirTagTextAndFenceLine) {
     EXPECT_EQ(blocks[1].line, 12);
     EXPECT_EQ(blocks[1].language, "");
     EXPECT_EQ(blocks[1].text, "no tag\n");
+    EXPECT_EQ(blocks[0].section, "");
+    EXPECT_EQ(blocks[1].section, "Keys");
+    EXPECT_EQ(blocks[2].section, "Next");
     // An unterminated block still counts, so it cannot hide from the tests.
     EXPECT_EQ(blocks[2].language, "json");
     EXPECT_EQ(blocks[2].text, "{}\n");

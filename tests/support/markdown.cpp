@@ -36,11 +36,14 @@ std::vector<CodeBlock> codeBlocks(std::string_view markdown) {
     std::vector<CodeBlock> blocks;
     bool inside = false;
     int number = 0;
+    std::string section;
     for (std::string_view line : lines(markdown)) {
         ++number;
         if (line.starts_with("```")) {
             inside = !inside;
-            if (inside) blocks.push_back({number, std::string(trim(line.substr(3))), {}});
+            if (inside) blocks.push_back({number, std::string(trim(line.substr(3))), {}, section});
+        } else if (!inside && headingLevel(line) == 2) {
+            section = line.substr(3);
         } else if (inside) {
             blocks.back().text.append(line).append("\n");
         }
@@ -73,6 +76,8 @@ std::vector<std::string> firstCells(std::string_view text) {
     }
     return cells;
 }
+
+void PrintTo(const CodeBlock& block, std::ostream* os) { *os << "README.md:" << block.line; }
 
 std::string readText(const std::string& path) {
     std::ifstream in(path, std::ios::binary);

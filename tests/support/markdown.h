@@ -3,6 +3,7 @@
 // fenced code blocks with the line each starts on, a section's text, and the
 // first cells of a table's rows.
 
+#include <ostream>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -13,7 +14,11 @@ struct CodeBlock {
     int line = 0;         // of the opening fence, counted from 1, as an editor shows it
     std::string language; // the tag after the fence; empty when there is none
     std::string text;     // the lines between the fences, each ending in '\n'
+    std::string section;  // the title of the "## " heading above it; empty above the first
 };
+
+// How a test names a block in its listing: README.md:LINE.
+void PrintTo(const CodeBlock& block, std::ostream* os);
 
 // Every ``` fenced block, in order. A fence left open runs to the end.
 std::vector<CodeBlock> codeBlocks(std::string_view markdown);
