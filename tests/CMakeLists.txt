@@ -11,10 +11,10 @@ target_link_libraries(dimple_test_support PUBLIC dimple_core GTest::gtest)
 set_source_files_properties(support/source_tree.cpp PROPERTIES
   COMPILE_DEFINITIONS DIMPLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-# Pure CPU logic (dimple_app for its parsers and policies; no GL is called).
+# Pure CPU logic (dimple_cli and dimple_app for their parsers and policies; no GL is called).
 file(GLOB CPU_TESTS CONFIGURE_DEPENDS *_test.cpp)
 add_executable(dimple_tests ${CPU_TESTS})
-target_link_libraries(dimple_tests PRIVATE dimple_test_support dimple_app GTest::gtest_main)
+target_link_libraries(dimple_tests PRIVATE dimple_test_support dimple_cli GTest::gtest_main)
 gtest_discover_tests(dimple_tests DISCOVERY_TIMEOUT 60)
 
 # Needs the headless EGL context (Mesa llvmpipe in CI).
@@ -30,9 +30,11 @@ file(GLOB CLI_TESTS CONFIGURE_DEPENDS *_clitest.cpp)
 if(CLI_TESTS)
   add_executable(dimple_clitests ${CLI_TESTS})
   target_link_libraries(dimple_clitests PRIVATE dimple_test_support GTest::gtest_main)
-  target_compile_definitions(dimple_clitests PRIVATE DIMPLE_BIN="$<TARGET_FILE:dimple>")
-  # The README's blocks run the suite's other binaries too.
-  # Editing README.md rebuilds the test of its blocks, which lists one test
+  target_compile_definitions(dimple_clitests PRIVATE DIMPLE_BIN="$<TARGET_FILE:dimple>"
+    DIMPLE_PROJECT_VERSION="${PROJECT_VERSION}" DIMPLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    DIMPLE_CMAKE="${CMAKE_COMMAND}")
+  # The README's blocks run the suite's other binaries too. Editing
+  # README.md rebuilds the test of its blocks, which lists one test
   # per block, so the list ctest runs is never stale.
   set_source_files_properties(readme_clitest.cpp PROPERTIES
     COMPILE_DEFINITIONS DIMPLE_BUILD_DIR="${CMAKE_BINARY_DIR}"

@@ -3,12 +3,11 @@
 #include "app/surface_editor.h"
 #include "cli/headless.h"
 #include "cli/output_path.h"
-#include "core/atomic_file.h"
 #include "gl/debug.h"
 #include "gl/egl_context.h"
 #include "gl/limits.h"
-#include "render/crater_stamp.h"
 #include "render/renderer.h"
+#include "render/surface_edits.h"
 #include "sim/projectiles.h"
 
 #include <fmt/format.h>
@@ -25,7 +24,8 @@ namespace {
 
 // --shoot-at: fired together at time 0 from the camera. What has landed on
 // the mirror by --time dents it; what is still flying or resting is drawn.
-std::vector<Object> shoot(render::Renderer& renderer, const Scene& scene, const RenderCommand& command) {
+std::vector<Object> shoot(render::SurfaceEdits& edits, const render::Renderer& renderer, const Scene& scene,
+                          const RenderCommand& command) {
     std::vector<Object> drawn;
     if (command.craters.shootAt.empty()) return drawn;
     Projectiles projectiles({.speed = command.craters.projectileSpeed, .gravity = command.craters.gravity});
@@ -34,8 +34,7 @@ std::vector<Object> shoot(render::Renderer& renderer, const Scene& scene, const 
     projectiles.advanceTo(command.timeS, scene, {renderer.mirrorBvh(), render::Renderer::mirrorParams(scene).model},
                           impacts);
     const CraterLaw law{.radius = command.craters.radius, .depth = command.craters.depth};
-    render::CraterStamp stamp(renderer.mirrorBvh());
-    for (const Impact& impact : impacts) stamp.press(renderer.normalMap(), craterFromImpact(impact, law));
+    for (const Impact& impact : impacts) edits.apply(edit::Press{0, craterFromImpact(impact, law)});
     projectiles.appendObjects(scene, command.timeS, drawn);
     return drawn;
 }
@@ -59,6 +58,8 @@ Result<Headless> startHeadless(const SceneOptions& scene, int cubeSize) {
     if (auto ok = gl::checkCubeSize(cubeSize, limits); !ok) return ok.error();
     auto session = loadSession(scene, limits.maxTextureSize);
     if (!session) return session.error();
+    if (const std::string& odd = session->normalMap.warning; !odd.empty())
+        std::fprintf(stderr, "dimple: warning: %s\n", odd.c_str());
     return Headless{std::move(context).value(), std::move(session).value()};
 }
 
@@ -68,10 +69,11 @@ int fail(const Error& error) {
 }
 
 int runRender(const RenderCommand& command) {
-    if (auto writable = checkOutputPath(command.outPath); !writable) return fail(writable.error());
+    const auto out = checkPictureOutput(command.outPath, {"--out", true, command.jpegQuality});
+    if (!out) return fail(out.error());
     const std::string& mapOut = command.craters.saveNormalMapPath;
     if (!mapOut.empty()) {
-        if (auto writable = checkOutputPath(mapOut); !writable) return fail(writable.error());
+        if (auto writable = checkNormalMapOutput(mapOut); !writable) return fail(writable.error());
         if (sameFile(mapOut, command.outPath))
             return fail(Error{"--out and --save-normal-map both name " + mapOut + ": one would overwrite the other"});
     }
@@ -82,10 +84,13 @@ int runRender(const RenderCommand& command) {
         return fail(aimed.error());
 
     render::Renderer renderer({command.cubeSize}, session.normalMap);
+    // The window's edits, without the history nobody here could use.
+    render::SurfaceEdits edits(renderer, render::History::None);
     const app::CraterSize craterSize{command.craters.radius, command.craters.depth};
-    if (auto pressed = app::pressCraters(renderer, session.scene, command.craters.directions, craterSize); !pressed)
+    if (auto pressed = app::pressCraters(edits, renderer, session.scene, command.craters.directions, craterSize);
+        !pressed)
         return fail(pressed.error());
-    const std::vector<Object> projectiles = shoot(renderer, session.scene, command);
+    const std::vector<Object> projectiles = shoot(edits, renderer, session.scene, command);
     std::vector<std::uint8_t> mapBytes;
     if (!mapOut.empty()) {
         auto encoded = encodeNormalMap(mapOut, renderer.normalMap().download());
@@ -102,13 +107,9 @@ int runRender(const RenderCommand& command) {
                                      true,
                                      projectiles};
     renderer.render(frame, target.target());
-    const auto picture = app::encodeScreenshot(command.outPath, target.target());
+    const auto picture = app::encodeScreenshot(out->name(), target.target(), out->encoding);
     if (!picture) return fail(picture.error());
-    // Both or neither: a picture that cannot be written must not leave the
-    // map it was rendered with saved over the one that was there.
-    std::vector<FileBytes> outputs{{command.outPath, *picture}};
-    if (!mapOut.empty()) outputs.push_back({mapOut, mapBytes});
-    if (auto saved = writeFilesAtomic(outputs); !saved) return fail(saved.error());
+    if (auto written = writeOutputs(*out, *picture, mapOut, mapBytes); !written) return fail(written.error());
     return 0;
 }
 
