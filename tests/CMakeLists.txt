@@ -5,6 +5,11 @@ file(GLOB SUPPORT_SOURCES CONFIGURE_DEPENDS support/*.cpp)
 add_library(dimple_test_support STATIC ${SUPPORT_SOURCES})
 target_include_directories(dimple_test_support PUBLIC .)
 target_link_libraries(dimple_test_support PUBLIC dimple_core GTest::gtest)
+# support/source_tree.h: where the README, scenes and scripts the tests
+# hold to the program are (on this one file, so that moving the tree rebuilds
+# only it).
+set_source_files_properties(support/source_tree.cpp PROPERTIES
+  COMPILE_DEFINITIONS DIMPLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # Pure CPU logic (dimple_cli and dimple_app for their parsers and policies; no GL is called).
 file(GLOB CPU_TESTS CONFIGURE_DEPENDS *_test.cpp)
@@ -28,6 +33,12 @@ if(CLI_TESTS)
   target_compile_definitions(dimple_clitests PRIVATE DIMPLE_BIN="$<TARGET_FILE:dimple>"
     DIMPLE_PROJECT_VERSION="${PROJECT_VERSION}" DIMPLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     DIMPLE_CMAKE="${CMAKE_COMMAND}")
+  # The README's blocks run the suite's other binaries too. Editing
+  # README.md rebuilds the test of its blocks, which lists one test
+  # per block, so the list ctest runs is never stale.
+  set_source_files_properties(readme_clitest.cpp PROPERTIES
+    COMPILE_DEFINITIONS DIMPLE_BUILD_DIR="${CMAKE_BINARY_DIR}"
+    OBJECT_DEPENDS ${PROJECT_SOURCE_DIR}/README.md)
   add_dependencies(dimple_clitests dimple)
   gtest_discover_tests(dimple_clitests DISCOVERY_TIMEOUT 60)
 endif()
