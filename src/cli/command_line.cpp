@@ -267,9 +267,7 @@ Result<Command> parseCommandLine(const std::vector<std::string>& args) {
     CLI::App* renderCmd = app.add_subcommand("render", "Render one frame headless to a PNG or JPEG");
     addSceneOptions(*renderCmd, render.scene, true);
     addCraterOptions(*renderCmd, render.craters);
-    renderCmd
-        ->add_option("--out", render.outPath,
-                     withDefault("Output .png or .jpg, or - for PNG on standard output", "required"))
+    renderCmd->add_option("--out", render.outPath, "Output .png or .jpg, or - for PNG on standard output")
         ->required()
         ->check(kFilePath);
     addQualityOption(*renderCmd, render.jpegQuality);
