@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
@@ -44,10 +45,64 @@ protected:
     int downloads = 0;
 };
 
-TEST(AutosavePath, SitsBesideTheMap) {
-    EXPECT_EQ(app::autosavePath("dir/map.png"), "dir/map.autosave.png");
-    EXPECT_EQ(app::autosavePath("map"), "map.autosave.png");
-    EXPECT_EQ(app::autosavePath(".png"), ".png.autosave.png") << "a name that is only the extension keeps it";
+TEST(AutosavePath, TheOldPlaceWasBesideTheMap) {
+    EXPECT_EQ(app::legacyAutosavePath("dir/map.png"), "dir/map.autosave.png");
+    EXPECT_EQ(app::legacyAutosavePath("map"), "map.autosave.png");
+    EXPECT_EQ(app::legacyAutosavePath(".png"), ".png.autosave.png") << "a name that is only the extension keeps it";
+}
+
+TEST(AutosavePath, IsKeyedOnTheMapsOriginInTheStateFolder) {
+    const auto at = [](const std::string& origin, const std::string& cwd) {
+        return app::autosavePathFor("/state/dimple", origin, cwd, "normal_map.png");
+    };
+    const std::string map = at("maps/ball.png", "/home/u");
+    EXPECT_TRUE(map.starts_with("/state/dimple/ball-")) << map;
+    EXPECT_TRUE(map.ends_with(".autosave.png")) << map;
+    EXPECT_EQ(at("/home/u/maps/ball.png", "/tmp"), map) << "the same file, named from elsewhere";
+    EXPECT_EQ(at("./maps/../maps/ball.png", "/home/u"), map);
+    EXPECT_NE(at("maps/ball.png", "/home/v"), map) << "another file of the same name";
+    // The built-in map's dents belong to the folder they would be saved in.
+    const std::string flat = at("", "/home/u");
+    EXPECT_TRUE(flat.starts_with("/state/dimple/flat-")) << flat;
+    EXPECT_NE(at("", "/home/v"), flat);
+    EXPECT_NE(at("/home/u/normal_map.png", "/home/u"), flat) << "the flat map is not the file saved from it";
+    EXPECT_EQ(app::autosavePathFor("", "maps/ball.png", "/home/u", "out/saved.png"), "out/saved.autosave.png")
+        << "no state folder: beside the save path, as before";
+}
+
+TEST(AutosaveDirectory, IsTheXdgStateFolder) {
+    const char* state = std::getenv("XDG_STATE_HOME");
+    const char* home = std::getenv("HOME");
+    const std::string savedState = state ? state : "", savedHome = home ? home : "";
+    setenv("XDG_STATE_HOME", "/xdg/state", 1);
+    setenv("HOME", "/home/u", 1);
+    EXPECT_EQ(app::autosaveDirectory(), "/xdg/state/dimple");
+    setenv("XDG_STATE_HOME", "", 1);
+    EXPECT_EQ(app::autosaveDirectory(), "/home/u/.local/state/dimple") << "an empty XDG_STATE_HOME is unset";
+    unsetenv("XDG_STATE_HOME");
+    unsetenv("HOME");
+    EXPECT_EQ(app::autosaveDirectory(), "");
+    state ? setenv("XDG_STATE_HOME", savedState.c_str(), 1) : unsetenv("XDG_STATE_HOME");
+    home ? setenv("HOME", savedHome.c_str(), 1) : unsetenv("HOME");
+}
+
+TEST(AutosaveMigration, MovesAnOldAutosaveIntoTheStateFolderOnce) {
+    TempDir dir;
+    const std::string old = dir.file("normal_map.autosave.png"), moved = dir.file("state/dimple/flat-1.autosave.png");
+    EXPECT_EQ(app::migrateAutosave(old, moved), std::nullopt) << "nothing there, nothing said";
+    { std::ofstream(old) << "old bytes"; }
+    const auto said = app::migrateAutosave(old, moved);
+    ASSERT_TRUE(said);
+    EXPECT_EQ(*said, "moved the autosave " + old + " to " + moved);
+    EXPECT_FALSE(std::filesystem::exists(old));
+    EXPECT_EQ(readFileBytes(moved), std::vector<std::uint8_t>({'o', 'l', 'd', ' ', 'b', 'y', 't', 'e', 's'}));
+    // A second old one finds the place taken: both stay as they are.
+    { std::ofstream(old) << "older"; }
+    const auto taken = app::migrateAutosave(old, moved);
+    ASSERT_TRUE(taken);
+    EXPECT_NE(taken->find("left as it is"), std::string::npos) << *taken;
+    EXPECT_EQ(std::filesystem::file_size(old), 5u);
+    EXPECT_EQ(std::filesystem::file_size(moved), 9u);
 }
 
 TEST_F(AutosaveTest, WritesAfterAQuietSpell) {
@@ -110,9 +165,16 @@ TEST_F(AutosaveTest, SavingTheMapDeletesItsAutosave) {
     Autosave autosave(path);
     ASSERT_TRUE(autosave.settle(1, true, download()));
     ASSERT_TRUE(written());
-    autosave.mapSaved(dir.file("map.png"));
+    autosave.mapSaved(dir.file("saved.autosave.png"));
     EXPECT_FALSE(written());
-    EXPECT_EQ(autosave.path(), path);
+    EXPECT_EQ(autosave.path(), dir.file("saved.autosave.png")) << "it follows the map to its new file";
+    EXPECT_FALSE(autosave.blocked());
+    // Saved again, to a file whose autosave slot another session holds.
+    { std::ofstream(path) << "another session's"; }
+    autosave.mapSaved(path);
+    ASSERT_TRUE(autosave.blocked());
+    EXPECT_FALSE(autosave.settle(2, true, download()));
+    EXPECT_EQ(std::filesystem::file_size(path), 17u) << "not replaced";
 }
 
 TEST_F(AutosaveTest, AForeignFileIsNeverTouched) {
@@ -131,7 +193,9 @@ TEST_F(AutosaveTest, AForeignFileIsNeverTouched) {
 }
 
 TEST_F(AutosaveTest, AFailedWriteIsRetriedLaterNotEveryFrame) {
-    Autosave autosave(dir.file("missing/map.autosave.png"));
+    // A file where its folder would have to be made.
+    { std::ofstream(dir.file("blocked")) << "a file"; }
+    Autosave autosave(dir.file("blocked/map.autosave.png"));
     autosave.tick(t0, 1, true, download());
     const auto due = t0 + Autosave::kQuiet;
     autosave.tick(due, 1, true, download());

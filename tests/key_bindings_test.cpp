@@ -28,7 +28,10 @@ const Binding kBindings[] = {
     {"CtrlShiftZ", {GLFW_KEY_Z, kCtrl | kShift, true}, Action::Redo},
     {"ZAlone", {GLFW_KEY_Z, 0, true}, std::nullopt},
     {"R", {GLFW_KEY_R, 0, true}, Action::Reset},
-    {"CtrlR", {GLFW_KEY_R, kCtrl, true}, std::nullopt},
+    {"CtrlR", {GLFW_KEY_R, kCtrl, true}, Action::RecoverAutosave},
+    {"CtrlD", {GLFW_KEY_D, kCtrl, true}, Action::DiscardAutosave},
+    {"DAloneMoves", {GLFW_KEY_D, 0, true}, std::nullopt},
+    {"L", {GLFW_KEY_L, 0, true}, Action::LoadOffered},
     {"CtrlS", {GLFW_KEY_S, kCtrl, true}, Action::Save},
     {"SAloneMoves", {GLFW_KEY_S, 0, true}, std::nullopt},
     {"WMoves", {GLFW_KEY_W, 0, true}, std::nullopt},
@@ -52,6 +55,26 @@ TEST_P(KeyBinding, GivesItsCommand) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Keys, KeyBinding, testing::ValuesIn(kBindings),
+                         [](const testing::TestParamInfo<Binding>& info) { return info.param.name; });
+
+// While the window asks before replacing a file.
+const Binding kAnswers[] = {
+    {"O", {GLFW_KEY_O, 0, true}, Action::SaveOverwrite},
+    {"A", {GLFW_KEY_A, 0, true}, Action::SaveAs},
+    {"Escape", {GLFW_KEY_ESCAPE, 0, true}, Action::SaveCancel},
+    {"CtrlSIsNoAnswer", {GLFW_KEY_S, kCtrl, true}, std::nullopt},
+    {"CtrlOIsNoAnswer", {GLFW_KEY_O, kCtrl, true}, std::nullopt},
+    {"OReleased", {GLFW_KEY_O, 0, false}, std::nullopt},
+};
+
+class AnswerKey : public testing::TestWithParam<Binding> {};
+
+TEST_P(AnswerKey, GivesItsAnswer) {
+    const Binding& b = GetParam();
+    EXPECT_EQ(answerForKey(b.key), b.action);
+}
+
+INSTANTIATE_TEST_SUITE_P(Keys, AnswerKey, testing::ValuesIn(kAnswers),
                          [](const testing::TestParamInfo<Binding>& info) { return info.param.name; });
 
 } // namespace

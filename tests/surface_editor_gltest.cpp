@@ -22,6 +22,7 @@ protected:
     TempDir dir;
     Scene scene = demoScene();
     render::Renderer renderer{{16}, flatNormalMap(512, 256)};
+    app::SaveGuard files;
     app::SurfaceEditor editor{renderer, dir.file("saved.png"), {0.2f, 0.04f}};
     // From the demo camera's side, straight at the ball's centre.
     const render::CameraPose atBall{{0.5f, 1.4f, 4.0f}, glm::vec3(0, 1, 0) - glm::vec3(0.5f, 1.4f, 4.0f), 60.0f};
@@ -73,7 +74,7 @@ TEST_F(SurfaceEditorTest, UndoRedoAndResetPutBackWhatWasThere) {
 
 TEST_F(SurfaceEditorTest, SaveWritesTheEditedMap) {
     ASSERT_TRUE(editor.pressAtCrosshair(scene, atBall));
-    ASSERT_TRUE(editor.save());
+    ASSERT_TRUE(editor.save(files));
     const Result<NormalMapImage> saved = loadNormalMap(dir.file("saved.png"), 16384);
     ASSERT_TRUE(saved) << saved.error().message;
     float deepest = 0.0f;
@@ -86,15 +87,15 @@ TEST_F(SurfaceEditorTest, SaveWritesTheEditedMap) {
 // the next plain save still goes where it went before.
 TEST_F(SurfaceEditorTest, AFailedSaveAsKeepsTheSavePathItHad) {
     ASSERT_TRUE(editor.pressAtCrosshair(scene, atBall));
-    const Status failed = editor.saveAs(dir.file("missing/elsewhere.png"));
+    const Status failed = editor.saveAs(dir.file("missing/elsewhere.png"), files);
     ASSERT_FALSE(failed);
     EXPECT_NE(failed.error().message.find("missing"), std::string::npos) << failed.error().message;
     EXPECT_EQ(editor.savePath(), dir.file("saved.png"));
     EXPECT_TRUE(editor.unsaved());
-    ASSERT_TRUE(editor.save());
+    ASSERT_TRUE(editor.save(files));
     EXPECT_TRUE(std::filesystem::exists(dir.file("saved.png")));
     EXPECT_FALSE(editor.unsaved());
-    ASSERT_TRUE(editor.saveAs(dir.file("other.png")));
+    ASSERT_TRUE(editor.saveAs(dir.file("other.png"), files));
     EXPECT_EQ(editor.savePath(), dir.file("other.png")) << "a save as that worked moves later saves there";
 }
 
@@ -124,7 +125,7 @@ TEST_F(SurfaceEditorTest, UnsavedFollowsWhatTheMapHoldsNotHowManyStepsWereTaken)
     EXPECT_FALSE(editor.unsaved()) << "back to the map as loaded";
     editor.redo();
     EXPECT_TRUE(editor.unsaved());
-    ASSERT_TRUE(editor.save());
+    ASSERT_TRUE(editor.save(files));
     EXPECT_FALSE(editor.unsaved());
     editor.undo();
     EXPECT_TRUE(editor.unsaved()) << "the file has the crater, the map no longer";
@@ -145,9 +146,10 @@ TEST_F(SurfaceEditorTest, KeptEditsComeBackInTheNextEditorAsOneUndoableStep) {
 
     render::Renderer next{{16}, flatNormalMap(512, 256)};
     app::SurfaceEditor again{next, dir.file("saved.png"), {}};
-    const auto note = again.restoreAutosave(16384);
-    ASSERT_TRUE(note);
-    EXPECT_FALSE(note->error) << note->text;
+    const std::vector<app::SurfaceEditor::Note> notes = again.restoreAutosave(16384);
+    ASSERT_EQ(notes.size(), 1u);
+    const app::SurfaceEditor::Note& note = notes[0];
+    EXPECT_FALSE(note.error) << note.text;
     EXPECT_LT(largestTexelDifference(dented, next.normalMap().download()), 1e-3f);
     EXPECT_TRUE(again.unsaved());
     EXPECT_EQ(again.undoSteps(), 1u);
@@ -157,12 +159,13 @@ TEST_F(SurfaceEditorTest, KeptEditsComeBackInTheNextEditorAsOneUndoableStep) {
     // Only a save lets the autosave go.
     ASSERT_TRUE(again.keepUnsaved());
     EXPECT_TRUE(std::filesystem::exists(dir.file("saved.autosave.png")));
-    ASSERT_TRUE(again.save());
+    ASSERT_TRUE(again.save(files));
     EXPECT_FALSE(std::filesystem::exists(dir.file("saved.autosave.png")));
 }
 
 TEST_F(SurfaceEditorTest, AnAutosaveOfAnotherMapIsNeitherRestoredNorReplaced) {
     ASSERT_TRUE(editor.pressAtCrosshair(scene, atBall));
+    const NormalMapImage dented = map();
     ASSERT_TRUE(editor.keepUnsaved());
     const std::vector<std::uint8_t> kept = readFileBytes(dir.file("saved.autosave.png"));
     // Another map, saved to the same file: the autosave is not its.
@@ -170,37 +173,90 @@ TEST_F(SurfaceEditorTest, AnAutosaveOfAnotherMapIsNeitherRestoredNorReplaced) {
     other.texels[7].w = 0.25f;
     render::Renderer next{{16}, other};
     app::SurfaceEditor again{next, dir.file("saved.png"), {}};
-    const auto note = again.restoreAutosave(16384);
-    ASSERT_TRUE(note);
-    EXPECT_TRUE(note->error);
-    EXPECT_NE(note->text.find("another map"), std::string::npos) << note->text;
+    const std::vector<app::SurfaceEditor::Note> notes = again.restoreAutosave(16384);
+    ASSERT_EQ(notes.size(), 1u);
+    const app::SurfaceEditor::Note& note = notes[0];
+    EXPECT_TRUE(note.error);
+    EXPECT_NE(note.text.find("another map"), std::string::npos) << note.text;
     EXPECT_EQ(changedTexels(other, next.normalMap().download()), 0);
     ASSERT_TRUE(again.pressAtCrosshair(scene, atBall));
     EXPECT_FALSE(again.keepUnsaved());
     EXPECT_EQ(readFileBytes(dir.file("saved.autosave.png")), kept);
+    ASSERT_TRUE(again.foreignAutosave());
+    EXPECT_TRUE(again.foreignAutosave()->recoverable) << "the same size";
+    // Asked to, it puts that map on this one, as a step, and keeps autosaving.
+    ASSERT_TRUE(again.recoverForeignAutosave(16384));
+    EXPECT_FALSE(again.foreignAutosave());
+    EXPECT_LT(largestTexelDifference(dented, next.normalMap().download()), 1e-3f);
+    EXPECT_TRUE(again.undo());
+    const auto keptNow = again.keepUnsaved();
+    ASSERT_TRUE(keptNow) << keptNow.error().message;
+}
+
+TEST_F(SurfaceEditorTest, AnAutosaveOfAnotherMapCanBeDiscardedAndAutosavingGoesOn) {
+    ASSERT_TRUE(saveNormalMap(dir.file("saved.autosave.png"), flatNormalMap(64, 32)));
+    ASSERT_EQ(editor.restoreAutosave(16384).size(), 1u);
+    ASSERT_TRUE(editor.foreignAutosave());
+    EXPECT_FALSE(editor.foreignAutosave()->recoverable) << "another size";
+    EXPECT_FALSE(editor.recoverForeignAutosave(16384));
+    ASSERT_TRUE(editor.discardForeignAutosave());
+    EXPECT_FALSE(std::filesystem::exists(dir.file("saved.autosave.png")));
+    ASSERT_TRUE(editor.pressAtCrosshair(scene, atBall));
+    const auto kept = editor.keepUnsaved();
+    ASSERT_TRUE(kept && *kept);
+    EXPECT_TRUE(std::filesystem::exists(dir.file("saved.autosave.png")));
 }
 
 TEST_F(SurfaceEditorTest, SavingDeletesTheAutosave) {
     ASSERT_TRUE(editor.pressAtCrosshair(scene, atBall));
     ASSERT_TRUE(editor.keepUnsaved());
     ASSERT_TRUE(std::filesystem::exists(dir.file("saved.autosave.png")));
-    ASSERT_TRUE(editor.save());
+    ASSERT_TRUE(editor.save(files));
     EXPECT_FALSE(std::filesystem::exists(dir.file("saved.autosave.png")));
     EXPECT_TRUE(std::filesystem::exists(dir.file("saved.png")));
 }
 
 TEST_F(SurfaceEditorTest, AnAutosaveThatNamesNoMapIsNeitherRestoredNorReplaced) {
     ASSERT_TRUE(saveNormalMap(dir.file("saved.autosave.png"), flatNormalMap(64, 32)));
-    const auto note = editor.restoreAutosave(16384);
-    ASSERT_TRUE(note);
-    EXPECT_TRUE(note->error);
-    EXPECT_NE(note->text.find("does not name the map"), std::string::npos) << note->text;
+    const std::vector<app::SurfaceEditor::Note> notes = editor.restoreAutosave(16384);
+    ASSERT_EQ(notes.size(), 1u);
+    const app::SurfaceEditor::Note& note = notes[0];
+    EXPECT_TRUE(note.error);
+    EXPECT_NE(note.text.find("does not name the map"), std::string::npos) << note.text;
     EXPECT_FALSE(editor.unsaved());
     ASSERT_TRUE(editor.pressAtCrosshair(scene, atBall));
     EXPECT_FALSE(editor.keepUnsaved()) << "keeping the edits would replace that file";
     const auto still = loadNormalMap(dir.file("saved.autosave.png"), 16384);
     ASSERT_TRUE(still);
     EXPECT_EQ(still->width, 64);
+}
+
+// Dents made after a save are autosaved as edits of the saved file, as a
+// later start reads it: that start restores them rather than calling them
+// another map's.
+TEST_F(SurfaceEditorTest, DentsAfterASaveComeBackOnTheSavedFile) {
+    const app::AutosavePlace place{dir.file("state"), "", dir.path()};
+    app::SurfaceEditor first{renderer, dir.file("map.png"), {0.2f, 0.04f}, place};
+    ASSERT_TRUE(first.pressAtCrosshair(scene, atBall));
+    ASSERT_TRUE(first.save(files));
+    ASSERT_TRUE(
+        first.pressAtCrosshair(scene, {{-0.5f, 1.4f, 4.0f}, glm::vec3(0, 1, 0) - glm::vec3(-0.5f, 1.4f, 4.0f), 60.0f}));
+    const auto kept = first.keepUnsaved();
+    ASSERT_TRUE(kept && *kept);
+    const NormalMapImage twice = map();
+
+    const Result<NormalMapImage> saved = loadNormalMap(dir.file("map.png"), 16384);
+    ASSERT_TRUE(saved) << saved.error().message;
+    render::Renderer again{{16}, *saved};
+    app::SurfaceEditor second{
+        again, dir.file("map.png"), {0.2f, 0.04f}, {dir.file("state"), dir.file("map.png"), dir.path()}};
+    EXPECT_EQ(second.autosavePath(), first.autosavePath()) << "keyed on the file, wherever it was loaded from";
+    const std::vector<app::SurfaceEditor::Note> notes = second.restoreAutosave(16384);
+    ASSERT_EQ(notes.size(), 1u);
+    EXPECT_FALSE(notes[0].error) << notes[0].text;
+    EXPECT_FALSE(second.foreignAutosave());
+    // To the autosave's 16-bit rounding.
+    EXPECT_LT(largestTexelDifference(again.normalMap().download(), twice), 1e-3f);
 }
 
 } // namespace

@@ -1,9 +1,10 @@
 #pragma once
 // Unsaved dents survive a crash, a quit and a map dropped over them: they
-// are written beside the map's save path as NAME.autosave.png, never over
-// the map itself. The next editor for that path puts them back as one
-// undoable step (SurfaceEditor::restoreAutosave); saving the map deletes
-// the autosave, since the map's own file then holds everything.
+// are written to the state folder ($XDG_STATE_HOME/dimple), one file per
+// map origin (the file the map was loaded from or last saved to), never
+// over the map itself. The next editor for that origin puts them back as
+// one undoable step (SurfaceEditor::restoreAutosave); saving the map
+// deletes the autosave, since the map's own file then holds everything.
 
 #include "core/result.h"
 #include "scene/normal_map_file.h"
@@ -19,9 +20,27 @@ namespace dimple::app {
 
 using AutosaveClock = std::chrono::steady_clock;
 
-// "dir/map.png" -> "dir/map.autosave.png"; a name without ".png" gets
-// ".autosave.png" added.
-std::string autosavePath(const std::string& savePath);
+// $XDG_STATE_HOME/dimple, else $HOME/.local/state/dimple; empty when
+// neither is set (autosaves then stay beside the map, as they used to).
+std::string autosaveDirectory();
+
+// The autosave of the map from `origin`, in `directory`:
+// "STEM-HASH.autosave.png", HASH naming the origin's absolute path. An
+// empty origin is the built-in flat map, whose dents belong to the folder
+// they would be saved in, `workingDir`: "flat-HASH.autosave.png". An empty
+// directory gives legacyAutosavePath(savePath).
+std::string autosavePathFor(const std::string& directory, const std::string& origin, const std::string& workingDir,
+                            const std::string& savePath);
+
+// Where autosaves were kept before the state folder: beside the save path,
+// "dir/map.png" -> "dir/map.autosave.png" (a name without ".png" gets
+// ".autosave.png" added).
+std::string legacyAutosavePath(const std::string& savePath);
+
+// Moves an autosave from the old place to `to`, creating its folder, unless
+// one is there already. Returns what it did for the person to read, or
+// nothing when there was nothing to move.
+std::optional<std::string> migrateAutosave(const std::string& from, const std::string& to);
 
 class Autosave {
 public:
@@ -54,8 +73,8 @@ public:
     Result<bool> settle(std::uint64_t state, bool unsaved, const Download& download);
 
     // The map's file now holds everything: delete ours, then follow the map
-    // to `savePath`.
-    void mapSaved(const std::string& savePath);
+    // to its new origin's autosave, `path`.
+    void mapSaved(const std::string& path);
 
     // The file holds `state` (it was just restored from).
     void holds(std::uint64_t state) { fileState_ = state; }
@@ -63,6 +82,12 @@ public:
     // size): it is never overwritten or deleted, so nothing is written, and
     // settle() reports unsaved edits as not kept, giving `why`.
     void block(std::string why) { blocked_ = std::move(why); }
+    const std::optional<std::string>& blocked() const { return blocked_; }
+    // The person dealt with the file that blocked us: it is gone (discarded),
+    // or its contents are on the map and it holds `state` (recovered).
+    void discarded() { blocked_.reset(); }
+    // Writes `state` over it now: the person chose to take it as ours.
+    Status recovered(std::uint64_t state, const Download& download);
 
 private:
     void collect();

@@ -21,10 +21,17 @@ enum class Action {
     Redo,
     Reset,
     Save,
-    SaveAs,        // path
-    LoadNormalMap, // path
-    LoadScene,     // path
-    LoadDropped,   // path: a .png as the normal map, a .json as the scene
+    SaveAs, // path
+    // The answers when a save would replace a file this session did not
+    // load or write (SaveAs, with the question's path, is the third).
+    SaveOverwrite,
+    SaveCancel,
+    LoadOffered,     // the normal_map.png an earlier session left here
+    RecoverAutosave, // an autosave that was not restored: put it on the map
+    DiscardAutosave, // or delete it
+    LoadNormalMap,   // path
+    LoadScene,       // path
+    LoadDropped,     // path: a .png as the normal map, a .json as the scene
 };
 
 struct Command {

@@ -24,7 +24,10 @@ const char* const kHelp[][2] = {
     {"Ctrl+Z", "undo a crater"},
     {"Ctrl+Shift+Z", "redo"},
     {"R", "reset the mirror to the map as loaded"},
-    {"Ctrl+S", "save the normal map"},
+    {"Ctrl+S", "save the normal map (asks before replacing a file this window did not load or save)"},
+    {"O / A / Esc", "when asked: overwrite (keeping the old file as NAME.1.png) / save as / cancel"},
+    {"L", "load the normal_map.png an earlier session left here (offered at start)"},
+    {"Ctrl+R / Ctrl+D", "recover / discard an autosave that was not restored"},
     {"N", "show the mirror's normals"},
     {"C", "centre / corrected reflections"},
     {"Tab", "show / hide the panel"},
@@ -55,6 +58,11 @@ void GuiPanel::note(std::string text, bool error, double nowS) {
     noteUntilS_ = nowS + kNoteS;
 }
 
+void GuiPanel::ask(std::string path, const std::string& suggestion) {
+    asked_ = std::move(path);
+    copyInto(answerPath_, suggestion);
+}
+
 void GuiPanel::setPaths(const std::string& normalMap, const std::string& scene) {
     copyInto(normalMapPath_, normalMap);
     copyInto(scenePath_, scene);
@@ -64,6 +72,8 @@ std::vector<Command> GuiPanel::draw(PanelValues& values, const PanelReadout& rea
     std::vector<Command> out;
     if (helpOpen) drawHelp();
     drawNote(nowS);
+    drawNotice(readout);
+    drawQuestion(out);
     if (!panelOpen) return out;
     ImGui::SetNextWindowPos({10, 10}, ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowSize({370, 0}, ImGuiCond_FirstUseEver);
@@ -72,7 +82,7 @@ std::vector<Command> GuiPanel::draw(PanelValues& values, const PanelReadout& rea
         drawStats(readout);
         drawView(values, readout.stats);
         drawEdits(values, readout, out);
-        drawFiles(out);
+        drawFiles(readout, out);
         if (!lastError_.empty()) ImGui::TextColored(kErrorColour, "%s", lastError_.c_str());
     }
     ImGui::End();
@@ -135,6 +145,7 @@ void GuiPanel::drawEdits(PanelValues& v, const PanelReadout& r, std::vector<Comm
         ImGui::TextDisabled("unsaved edits (autosave: %s)", r.autosavePath.c_str());
     else
         ImGui::TextDisabled("no unsaved edits");
+    if (r.foreignAutosave) drawForeignAutosave(*r.foreignAutosave, out);
     if (ImGui::Button("save (Ctrl+S)")) out.push_back({Action::Save});
     ImGui::SameLine();
     ImGui::TextDisabled("%s", r.savePath.c_str());
@@ -146,8 +157,24 @@ void GuiPanel::drawEdits(PanelValues& v, const PanelReadout& r, std::vector<Comm
     ImGui::SliderFloat("gravity m/s2", &v.gravity, 0.0f, 30.0f);
 }
 
-void GuiPanel::drawFiles(std::vector<Command>& out) {
+void GuiPanel::drawForeignAutosave(const SurfaceEditor::ForeignAutosave& foreign, std::vector<Command>& out) {
+    ImGui::PushTextWrapPos(0.0f);
+    ImGui::TextColored(kErrorColour, "%s was not restored: %s. Unsaved edits are not autosaved while it is there.",
+                       foreign.path.c_str(), foreign.why.c_str());
+    ImGui::PopTextWrapPos();
+    if (foreign.recoverable) {
+        if (ImGui::Button("recover it onto this map (Ctrl+R)")) out.push_back({Action::RecoverAutosave});
+        ImGui::SameLine();
+    }
+    if (ImGui::Button("discard it (Ctrl+D)")) out.push_back({Action::DiscardAutosave});
+}
+
+void GuiPanel::drawFiles(const PanelReadout& r, std::vector<Command>& out) {
     if (!ImGui::CollapsingHeader("Files", ImGuiTreeNodeFlags_DefaultOpen)) return;
+    if (!r.offeredMap.empty()) {
+        const std::string label = "load " + r.offeredMap + ", left by an earlier session (L)";
+        if (ImGui::Button(label.c_str())) out.push_back({Action::LoadOffered});
+    }
     ImGui::TextDisabled("or drop a .png or .json on the window");
     ImGui::InputText("##map", normalMapPath_.data(), normalMapPath_.size());
     ImGui::SameLine();
@@ -173,6 +200,53 @@ void GuiPanel::drawNote(double nowS) const {
             ImGui::TextUnformatted(note_.c_str());
     }
     ImGui::End();
+}
+
+// Stays on screen while it holds, unlike a note: what is waiting for the
+// person, with the key that deals with it.
+void GuiPanel::drawNotice(const PanelReadout& r) {
+    if (r.offeredMap.empty() && !r.foreignAutosave) return;
+    const ImVec2 size = ImGui::GetIO().DisplaySize;
+    ImGui::SetNextWindowPos({size.x * 0.5f, 10.0f}, ImGuiCond_Always, {0.5f, 0.0f});
+    ImGui::SetNextWindowBgAlpha(0.6f);
+    const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
+                                   ImGuiWindowFlags_NoInputs | ImGuiWindowFlags_NoFocusOnAppearing |
+                                   ImGuiWindowFlags_NoSavedSettings;
+    if (ImGui::Begin("##notice", nullptr, flags)) {
+        if (!r.offeredMap.empty()) ImGui::Text("%s is here from an earlier session: L loads it", r.offeredMap.c_str());
+        if (r.foreignAutosave)
+            ImGui::TextColored(kErrorColour,
+                               "%s was not restored, and blocks autosaving: Ctrl+R recovers it, Ctrl+D "
+                               "discards it (Tab: the panel)",
+                               r.foreignAutosave->path.c_str());
+    }
+    ImGui::End();
+}
+
+// An ImGui modal, so the rest of the panel waits for the answer; keys answer
+// it too (app/key_bindings.h: answerForKey).
+void GuiPanel::drawQuestion(std::vector<Command>& out) {
+    constexpr const char* kTitle = "Replace a file?";
+    if (!asked_ && !ImGui::IsPopupOpen(kTitle)) return;
+    if (asked_ && !ImGui::IsPopupOpen(kTitle)) ImGui::OpenPopup(kTitle);
+    const ImVec2 size = ImGui::GetIO().DisplaySize;
+    ImGui::SetNextWindowPos({size.x * 0.5f, size.y * 0.5f}, ImGuiCond_Always, {0.5f, 0.5f});
+    if (!ImGui::BeginPopupModal(kTitle, nullptr, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings))
+        return;
+    if (!asked_) {
+        ImGui::CloseCurrentPopup();
+        ImGui::EndPopup();
+        return;
+    }
+    ImGui::Text("%s is there already, and this window did not load or save it.", asked_->c_str());
+    if (ImGui::Button("overwrite (O)")) out.push_back({Action::SaveOverwrite});
+    ImGui::SameLine();
+    ImGui::TextDisabled("the old file is kept as %s", backupPath(*asked_).c_str());
+    if (ImGui::Button("save as (A)") && answerPath_[0]) out.push_back({Action::SaveAs, answerPath_.data()});
+    ImGui::SameLine();
+    ImGui::InputText("##answer", answerPath_.data(), answerPath_.size());
+    if (ImGui::Button("cancel (Esc)")) out.push_back({Action::SaveCancel});
+    ImGui::EndPopup();
 }
 
 void drawHelp() {

@@ -36,6 +36,8 @@ struct PanelReadout {
     const std::string& savePath;
     bool unsaved;
     const std::string& autosavePath;
+    const std::optional<SurfaceEditor::ForeignAutosave>& foreignAutosave;
+    const std::string& offeredMap; // an earlier session's map that L loads; empty: none
 };
 
 class GuiPanel {
@@ -50,6 +52,14 @@ public:
     // Remembered in the path fields, for the next load.
     void setPaths(const std::string& normalMap, const std::string& scene);
 
+    // The modal question before a save replaces `path`, a file this session
+    // did not load or write: overwrite, save as (`suggestion`, editable), or
+    // cancel. It shows whether or not the panel is open.
+    void ask(std::string path, const std::string& suggestion);
+    void closeQuestion() { asked_.reset(); }
+    const std::optional<std::string>& asked() const { return asked_; }
+    std::string saveAsAnswer() const { return answerPath_.data(); }
+
     // Between Gui::beginFrame and endFrame.
     std::vector<Command> draw(PanelValues& values, const PanelReadout& readout, double nowS);
 
@@ -57,8 +67,11 @@ private:
     void drawStats(const PanelReadout& readout);
     void drawView(PanelValues& values, const render::FrameStats& stats);
     void drawEdits(PanelValues& values, const PanelReadout& readout, std::vector<Command>& out);
-    void drawFiles(std::vector<Command>& out);
+    void drawFiles(const PanelReadout& readout, std::vector<Command>& out);
     void drawNote(double nowS) const;
+    void drawQuestion(std::vector<Command>& out);
+    static void drawNotice(const PanelReadout& readout);
+    static void drawForeignAutosave(const SurfaceEditor::ForeignAutosave& foreign, std::vector<Command>& out);
 
     static constexpr int kGraphFrames = 120;
     std::array<float, kGraphFrames> frameMs_{};
@@ -70,6 +83,8 @@ private:
     std::array<char, 1024> normalMapPath_{};
     std::array<char, 1024> scenePath_{};
     std::array<char, 1024> saveAsPath_{};
+    std::optional<std::string> asked_;
+    std::array<char, 1024> answerPath_{};
 };
 
 // The overlay F1 shows: every key and mouse action.

@@ -17,9 +17,11 @@ std::optional<Action> actionForKey(const KeyEvent& key) {
     case GLFW_KEY_Z:
         if (!ctrl) return std::nullopt;
         return shift ? Action::Redo : Action::Undo;
-    case GLFW_KEY_R:
-        if (ctrl) return std::nullopt;
-        return Action::Reset;
+    case GLFW_KEY_R: return ctrl ? Action::RecoverAutosave : Action::Reset;
+    case GLFW_KEY_D:
+        if (!ctrl) return std::nullopt; // D alone moves the camera right
+        return Action::DiscardAutosave;
+    case GLFW_KEY_L: return Action::LoadOffered;
     case GLFW_KEY_S:
         if (!ctrl) return std::nullopt; // S alone moves the camera back
         return Action::Save;
@@ -31,6 +33,16 @@ std::optional<Action> actionForKey(const KeyEvent& key) {
     case GLFW_KEY_LEFT_ALT:
     case GLFW_KEY_RIGHT_ALT: return Action::ToggleCursor;
     case GLFW_KEY_ESCAPE: return Action::Quit;
+    default: return std::nullopt;
+    }
+}
+
+std::optional<Action> answerForKey(const KeyEvent& key) {
+    if (!key.pressed || key.mods != 0) return std::nullopt;
+    switch (key.key) {
+    case GLFW_KEY_O: return Action::SaveOverwrite;
+    case GLFW_KEY_A: return Action::SaveAs;
+    case GLFW_KEY_ESCAPE: return Action::SaveCancel;
     default: return std::nullopt;
     }
 }

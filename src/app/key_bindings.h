@@ -18,9 +18,15 @@ struct KeyEvent {
 };
 
 // Space: a crater at the crosshair; +/- (keypad too): grow / shrink the
-// next crater; Ctrl+Z undo; Ctrl+Shift+Z redo; R reset; Ctrl+S save; N
-// normals; C centre / corrected; Tab panel; F1 help; F12 screenshot; Alt
-// frees the cursor; Escape quits. Releases, and any other key, are nothing.
+// next crater; Ctrl+Z undo; Ctrl+Shift+Z redo; R reset; Ctrl+S save; L
+// loads the normal_map.png offered at start; Ctrl+R / Ctrl+D recover /
+// discard an autosave that was not restored; N normals; C centre /
+// corrected; Tab panel; F1 help; F12 screenshot; Alt frees the cursor;
+// Escape quits. Releases, and any other key, are nothing.
 std::optional<Action> actionForKey(const KeyEvent& key);
+
+// While the window asks before replacing a file, keys answer instead: O
+// overwrites, A saves as the name it suggests, Escape cancels.
+std::optional<Action> answerForKey(const KeyEvent& key);
 
 } // namespace dimple::app

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <utility>
 
 namespace dimple::app {
@@ -44,12 +45,13 @@ Status pressCraters(render::Renderer& renderer, const Scene& scene, const std::v
 
 std::string editSavePath(const std::string& saveOption, const std::string& loadedPath) {
     if (!saveOption.empty()) return saveOption;
-    return loadedPath.empty() ? "normal_map.png" : loadedPath;
+    return loadedPath.empty() ? kDefaultSavePath : loadedPath;
 }
 
-SurfaceEditor::SurfaceEditor(render::Renderer& renderer, std::string savePath, CraterSize size)
+SurfaceEditor::SurfaceEditor(render::Renderer& renderer, std::string savePath, CraterSize size, AutosavePlace place)
     : bvh_(renderer.mirrorBvh()), edits_(renderer.normalMap(), bvh_), savePath_(std::move(savePath)), size_(size),
-      savedState_(edits_.state()), base_(edits_.map().uploadedName()), autosave_(app::autosavePath(savePath_)) {}
+      savedState_(edits_.state()), base_(edits_.map().uploadedName()), place_(std::move(place)),
+      autosave_(autosavePathFor(place_.directory, place_.origin, place_.workingDir, savePath_)) {}
 
 Status SurfaceEditor::pressFromCentre(const Scene& scene, glm::vec3 direction) {
     auto crater = craterFromCentre(bvh_, scene, direction, size_);
@@ -65,24 +67,32 @@ bool SurfaceEditor::pressAtCrosshair(const Scene& scene, const render::CameraPos
     return hit && edits_.press(craterAt(*hit, size_.radiusM, size_.depthM, scene.ball.radius));
 }
 
-Status SurfaceEditor::save() {
-    auto saved = edits_.save(savePath_);
-    if (saved) {
-        std::printf("saved the normal map to %s\n", savePath_.c_str());
-        savedState_ = edits_.state();
-        autosave_.mapSaved(savePath_);
-    } else {
+Status SurfaceEditor::saveAs(const std::string& path, SaveGuard& files) {
+    auto bytes = encodeNormalMap(path, edits_.map().download());
+    const Status saved = bytes ? files.write(path, *bytes) : Status(bytes.error());
+    if (!saved) {
         std::fprintf(stderr, "dimple: error: %s (the edits are kept)\n", saved.error().message.c_str());
+        return saved;
     }
-    return saved;
+    std::printf("saved the normal map to %s\n", path.c_str());
+    // Later Ctrl+S presses go to the new file only once it has been written.
+    savePath_ = path;
+    savedState_ = edits_.state();
+    followSaved(path);
+    return Ok{};
 }
 
-Status SurfaceEditor::saveAs(const std::string& path) {
-    // Later Ctrl+S presses go to the new file only once it has been written.
-    std::string previous = std::exchange(savePath_, path);
-    Status saved = save();
-    if (!saved) savePath_ = std::move(previous);
-    return saved;
+// The saved file is the map's origin now. A later start loads it as the
+// file reads, 16-bit rounding and all, so that is the base its autosave names.
+void SurfaceEditor::followSaved(const std::string& path) {
+    if (auto reread = loadNormalMap(path, std::numeric_limits<int>::max())) base_ = render::normalMapName(*reread);
+    place_.origin = path;
+    foreign_.reset();
+    autosave_.mapSaved(autosavePathFor(place_.directory, path, place_.workingDir, path));
+    if (autosave_.blocked()) {
+        auto image = loadNormalMap(autosave_.path(), std::numeric_limits<int>::max());
+        decline(autosave_.path(), "an autosave this window did not make", image && unfit(*image).empty());
+    }
 }
 
 Autosave::Download SurfaceEditor::download() const {
@@ -93,30 +103,72 @@ Autosave::Download SurfaceEditor::download() const {
     };
 }
 
-std::optional<SurfaceEditor::Note> SurfaceEditor::restoreAutosave(int maxTextureSize) {
-    const std::string& path = autosave_.path();
-    if (std::error_code ec; !std::filesystem::exists(path, ec)) return std::nullopt;
-    const auto declined = [&](const std::string& why) {
-        autosave_.block(path + " was not restored (" + why + "); move it away to autosave again");
-        return Note{
-            fmt::format("{}: {}; left as it is, and unsaved edits are not autosaved until it is moved away", path, why),
-            true};
-    };
-    auto image = loadNormalMap(path, maxTextureSize);
-    if (!image) return declined(image.error().message);
+// Why the autosave's edits may not go on this map without asking, if so.
+std::string SurfaceEditor::unfit(const NormalMapImage& image) const {
     const auto base =
-        std::find_if(image->text.begin(), image->text.end(), [](const PngText& t) { return t.key == kBaseKey; });
-    if (base == image->text.end()) return declined("it does not name the map it was made from");
-    if (base->text != base_) return declined("it holds edits of another map");
+        std::find_if(image.text.begin(), image.text.end(), [](const PngText& t) { return t.key == kBaseKey; });
+    if (base == image.text.end()) return "it does not name the map it was made from";
+    if (base->text != base_) return "it holds edits of another map";
+    return {};
+}
+
+void SurfaceEditor::decline(const std::string& path, const std::string& why, bool recoverable) {
+    autosave_.block(path + " was not restored (" + why + "); recover it onto this map or discard it to autosave again");
+    foreign_ = ForeignAutosave{path, why, recoverable};
+}
+
+std::vector<SurfaceEditor::Note> SurfaceEditor::restoreAutosave(int maxTextureSize) {
+    std::vector<Note> notes;
+    if (auto moved = migrateAutosave(legacyAutosavePath(savePath_), autosave_.path()))
+        notes.push_back({std::move(*moved), false});
+    const std::string& path = autosave_.path();
+    if (std::error_code ec; !std::filesystem::exists(path, ec)) return notes;
     const render::NormalMap& map = edits_.map();
-    if (image->width != map.width() || image->height != map.height())
-        return declined(
-            fmt::format("it is {}x{}, the map {}x{}", image->width, image->height, map.width(), map.height()));
+    auto image = loadNormalMap(path, maxTextureSize);
+    const bool sameSize = image && image->width == map.width() && image->height == map.height();
+    std::string why = image ? unfit(*image) : image.error().message;
+    if (why.empty() && !sameSize)
+        why = fmt::format("it is {}x{}, the map {}x{}", image->width, image->height, map.width(), map.height());
+    if (!why.empty()) {
+        decline(path, why, sameSize);
+        notes.push_back({fmt::format("{}: {}; left as it is, and unsaved edits are not autosaved until it is "
+                                     "recovered onto this map (Ctrl+R) or discarded (Ctrl+D): see the panel (Tab)",
+                                     path, why),
+                         true});
+        return notes;
+    }
     edits_.replace(*image);
     autosave_.holds(edits_.state());
-    return Note{
-        fmt::format("restored unsaved edits from {} (Ctrl+Z takes them off, Ctrl+S saves them to {})", path, savePath_),
-        false};
+    notes.push_back({fmt::format("restored unsaved edits from {} (Ctrl+Z takes them off, Ctrl+S saves them to {})",
+                                 path, savePath_),
+                     false});
+    return notes;
+}
+
+Status SurfaceEditor::recoverForeignAutosave(int maxTextureSize) {
+    if (!foreign_) return Error{"no autosave is waiting to be recovered"};
+    auto image = loadNormalMap(foreign_->path, maxTextureSize);
+    if (!image) return image.error();
+    const render::NormalMap& map = edits_.map();
+    if (image->width != map.width() || image->height != map.height())
+        return Error{fmt::format("{}: it is {}x{}, the map {}x{}: load it as a map of its own instead", foreign_->path,
+                                 image->width, image->height, map.width(), map.height())};
+    edits_.replace(*image);
+    // Written again at once, naming this map, so that the next start
+    // restores it without asking.
+    if (auto kept = autosave_.recovered(edits_.state(), download()); !kept) return kept;
+    foreign_.reset();
+    return Ok{};
+}
+
+Status SurfaceEditor::discardForeignAutosave() {
+    if (!foreign_) return Error{"no autosave is waiting to be discarded"};
+    std::error_code ec;
+    std::filesystem::remove(foreign_->path, ec);
+    if (ec) return Error{fmt::format("{}: cannot delete: {}", foreign_->path, ec.message())};
+    autosave_.discarded();
+    foreign_.reset();
+    return Ok{};
 }
 
 void SurfaceEditor::tickAutosave(AutosaveClock::time_point now) {

@@ -4,6 +4,7 @@
 // command line asks for, so `dimple render` and the window agree.
 
 #include "app/autosave.h"
+#include "app/save_guard.h"
 #include "render/frame.h"
 #include "render/renderer.h"
 #include "render/surface_edits.h"
@@ -28,12 +29,21 @@ Status pressCraters(render::Renderer& renderer, const Scene& scene, const std::v
 
 // Where Ctrl+S writes: --save-normal-map, else the map's own file, else
 // normal_map.png here (the built-in flat map has no file).
+inline constexpr const char* kDefaultSavePath = "normal_map.png";
 std::string editSavePath(const std::string& saveOption, const std::string& loadedPath);
+
+// Where the editor's autosave lives (app/autosave.h). The default, an empty
+// directory, keeps it beside the save path.
+struct AutosavePlace {
+    std::string directory;  // autosaveDirectory()
+    std::string origin;     // the map's file; empty: the built-in flat map
+    std::string workingDir; // what a relative origin is relative to
+};
 
 class SurfaceEditor {
 public:
     // The renderer must outlive the editor.
-    SurfaceEditor(render::Renderer& renderer, std::string savePath, CraterSize size);
+    SurfaceEditor(render::Renderer& renderer, std::string savePath, CraterSize size, AutosavePlace place = {});
 
     Status pressFromCentre(const Scene& scene, glm::vec3 direction);
     // Any crater (a shot's impact, say), through the same undoable history.
@@ -51,15 +61,21 @@ public:
 
     // The editing commands, whether a key or a button gave them. Each of
     // save and saveAs prints where it wrote, or the error; the edits stay.
+    // They write through `files`, which keeps the previous version of a
+    // file this session did not write (app/save_guard.h); asking first is
+    // the caller's part.
     // A crater where the crosshair (the camera's forward ray) first meets
     // the mirror; false on a miss.
     bool pressAtCrosshair(const Scene& scene, const render::CameraPose& camera);
     bool undo() { return edits_.undo(); }
     bool redo() { return edits_.redo(); }
     void reset() { edits_.reset(); }
-    Status save();
-    Status saveAs(const std::string& path);
+    Status save(SaveGuard& files) { return saveAs(savePath_, files); }
+    Status saveAs(const std::string& path, SaveGuard& files);
     const std::string& savePath() const { return savePath_; }
+    // The file the map was loaded from or last saved to; empty while it is
+    // the built-in flat map, never saved.
+    const std::string& origin() const { return place_.origin; }
     std::size_t undoSteps() const { return edits_.undoSteps(); }
     std::size_t redoSteps() const { return edits_.redoSteps(); }
     // Edits the map's file lacks: made since it was loaded or last saved.
@@ -68,17 +84,33 @@ public:
     // which the same command line presses again, are not unsaved work.
     void takeAsStart() { savedState_ = edits_.state(); }
 
-    // Unsaved edits kept beside the save path (app/autosave.h).
+    // Where unsaved edits are kept (app/autosave.h).
     const std::string& autosavePath() const { return autosave_.path(); }
-    // Puts the edits an autosave holds on the map, as one undoable step.
-    // Returns what happened for the person to read, if anything did: a file
-    // that cannot be read, or holds edits of another map (its tEXt names
-    // the map it was made from), is left as it is.
+    // Moves an autosave from the old place beside the save path, then puts
+    // the edits the autosave holds on the map, as one undoable step.
+    // Returns what happened for the person to read: a file that cannot be
+    // read, or holds edits of another map (its tEXt names the map it was
+    // made from), is left as it is, and becomes foreignAutosave().
     struct Note {
         std::string text;
         bool error;
     };
-    std::optional<Note> restoreAutosave(int maxTextureSize);
+    std::vector<Note> restoreAutosave(int maxTextureSize);
+
+    // An autosave at autosavePath() that is not this map's: while it is
+    // there, unsaved edits are not autosaved, and the person is told what
+    // they can do about it.
+    struct ForeignAutosave {
+        std::string path, why;
+        bool recoverable; // a map of this size: recoverForeignAutosave can put it on
+    };
+    const std::optional<ForeignAutosave>& foreignAutosave() const { return foreign_; }
+    // Puts the whole map the autosave holds on this one, as one undoable
+    // step, since the person asked for it: the tEXt check is for restoring
+    // without asking. The autosave then holds this map's edits.
+    Status recoverForeignAutosave(int maxTextureSize);
+    // Deletes it, since the person asked to; autosaving goes on.
+    Status discardForeignAutosave();
     // Once a frame: writes the autosave when due, off this thread.
     void tickAutosave(AutosaveClock::time_point now);
     // Before the editor goes: makes sure the autosave holds every unsaved
@@ -87,16 +119,22 @@ public:
 
 private:
     Autosave::Download download() const;
+    std::string unfit(const NormalMapImage& image) const;
+    void decline(const std::string& path, const std::string& why, bool recoverable);
+    void followSaved(const std::string& path);
 
     const MeshBvh& bvh_;
     render::SurfaceEdits edits_;
     std::string savePath_;
     CraterSize size_;
     std::uint64_t savedState_;
-    // Names the map the edits start from (NormalMap::uploadedName), written
-    // into the autosave so that it is restored onto that map only.
+    // Names the map the edits start from (NormalMap::uploadedName), or the
+    // file last saved as a later load will read it, written into the
+    // autosave so that it is restored onto that map only.
     std::string base_;
+    AutosavePlace place_;
     Autosave autosave_;
+    std::optional<ForeignAutosave> foreign_;
 };
 
 } // namespace dimple::app

@@ -73,7 +73,9 @@ WindowApp::WindowApp(Window& window, Session session, const WindowSettings& sett
     window_.setCursorCaptured(!panel_.panelOpen);
     if (!session_.normalMapPath.empty()) stored_.lastNormalMap = session_.normalMapPath;
     panel_.setPaths(stored_.lastNormalMap, stored_.lastScene);
-    editor_.emplace(renderer_, editSavePath(settings.saveNormalMapPath, session_.normalMapPath), values_.craterSize);
+    files_.loaded(session_.normalMapPath);
+    editor_.emplace(renderer_, editSavePath(settings.saveNormalMapPath, session_.normalMapPath), values_.craterSize,
+                    autosavePlace(session_.normalMapPath));
 }
 
 Status WindowApp::start() {
@@ -82,7 +84,7 @@ Status WindowApp::start() {
     // After the command line's craters: the autosave is the whole map as it
     // was left, those craters included.
     editor_->takeAsStart();
-    if (const auto note = editor_->restoreAutosave(kWindowMaxTextureSize)) report(note->text, note->error);
+    reportRestore();
     if (const char* events = std::getenv("DIMPLE_TEST_EVENTS")) {
         auto parsed = parseTestEvents(events);
         if (!parsed) return parsed.error();
@@ -146,14 +148,21 @@ void WindowApp::handleInput(const InputState& input, float dtS) {
     // Whatever the cursor did while another window had the focus, the jump
     // to where it is on return is not a turn of the camera.
     if (input.focusLost) window_.forgetCursor();
+    // A question asked (a save that would replace a file) takes the keys
+    // until it is answered.
+    const bool asked = panel_.asked().has_value();
     for (const KeyEvent& key : input.keys) {
         if (typing) continue;
-        if (const auto action = actionForKey(key)) apply({*action});
+        if (!asked) {
+            if (const auto action = actionForKey(key)) apply({*action});
+        } else if (const auto answer = answerForKey(key)) {
+            apply({*answer, *answer == Action::SaveAs ? panel_.saveAsAnswer() : std::string()});
+        }
     }
     if (input.rightButtonPressed) apply({Action::ToggleCursor});
     for (const std::string& path : input.droppedPaths) apply({Action::LoadDropped, path});
     if (window_.cursorCaptured()) camera_.turn(input.mouseDelta.x, input.mouseDelta.y);
-    if (!typing) camera_.move(moveInput(window_), dtS);
+    if (!typing && !asked) camera_.move(moveInput(window_), dtS);
 }
 
 void WindowApp::applyPanelValues() {
@@ -176,7 +185,7 @@ void WindowApp::drawGui(const render::FrameStats& stats) {
     const std::vector<Command> commands =
         panel_.draw(values_,
                     {stats, editor_->lastCraterMs(), editor_->undoSteps(), editor_->redoSteps(), editor_->savePath(),
-                     editor_->unsaved(), editor_->autosavePath()},
+                     editor_->unsaved(), editor_->autosavePath(), editor_->foreignAutosave(), offeredMap_},
                     simTimeS_);
     gui_.endFrame();
     applyPanelValues();

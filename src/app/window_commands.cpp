@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <cstdio>
+#include <filesystem>
 
 namespace dimple::app {
 
@@ -42,18 +43,23 @@ void WindowApp::apply(const Command& command) {
     case Action::Undo: editor_->undo(); break;
     case Action::Redo: editor_->redo(); break;
     case Action::Reset: editor_->reset(); break;
-    case Action::Save:
-        if (auto saved = editor_->save(); !saved)
-            panel_.note(saved.error().message, true, simTimeS_);
-        else
-            panel_.note("saved the normal map to " + editor_->savePath(), false, simTimeS_);
+    case Action::Save: saveTo(editor_->savePath(), false); break;
+    case Action::SaveAs: saveTo(command.path, false); break;
+    case Action::SaveOverwrite:
+        if (const auto asked = panel_.asked()) saveTo(*asked, true);
         break;
-    case Action::SaveAs:
-        if (auto saved = editor_->saveAs(command.path); !saved)
-            panel_.note(saved.error().message, true, simTimeS_);
-        else
-            panel_.note("saved the normal map to " + command.path, false, simTimeS_);
+    case Action::SaveCancel:
+        if (const auto asked = panel_.asked()) report("not saved: " + *asked + " is as it was", false);
+        answered();
         break;
+    case Action::LoadOffered:
+        if (offeredMap_.empty())
+            report(std::string("L loads a ") + kDefaultSavePath + " found at start; none is offered now", false);
+        else
+            loadNormalMap(offeredMap_);
+        break;
+    case Action::RecoverAutosave:
+    case Action::DiscardAutosave: dealWithAutosave(command.action == Action::RecoverAutosave); break;
     case Action::LoadNormalMap: loadNormalMap(command.path); break;
     case Action::LoadScene: loadScene(command.path); break;
     case Action::LoadDropped:
@@ -97,10 +103,81 @@ void WindowApp::loadScene(const std::string& path) {
 
 // A new map starts a new history: the old steps hold texels of the old map.
 void WindowApp::resetEditor(const std::string& mapPath) {
-    editor_.emplace(renderer_, editSavePath(settings_.saveNormalMapPath, mapPath), values_.craterSize);
+    files_.loaded(mapPath);
+    answered(); // a question about saving the old map is moot
+    editor_.emplace(renderer_, editSavePath(settings_.saveNormalMapPath, mapPath), values_.craterSize,
+                    autosavePlace(mapPath));
     if (!mapPath.empty()) stored_.lastNormalMap = mapPath;
     panel_.setPaths(stored_.lastNormalMap, stored_.lastScene);
-    if (const auto note = editor_->restoreAutosave(kWindowMaxTextureSize)) report(note->text, note->error);
+    reportRestore();
+}
+
+AutosavePlace WindowApp::autosavePlace(const std::string& origin) const {
+    std::error_code ec;
+    return {autosaveDirectory(), origin, std::filesystem::current_path(ec).string()};
+}
+
+void WindowApp::reportRestore() {
+    for (const SurfaceEditor::Note& note : editor_->restoreAutosave(kWindowMaxTextureSize))
+        report(note.text, note.error);
+    updateLoadOffer();
+}
+
+// The built-in map, saving to the default file, which an earlier session
+// left here: the person may well have meant to go on with it.
+void WindowApp::updateLoadOffer() {
+    std::error_code ec;
+    const bool offered = editor_->origin().empty() && settings_.saveNormalMapPath.empty() &&
+                         std::filesystem::exists(kDefaultSavePath, ec);
+    if (offered && offeredMap_.empty())
+        report(fmt::format("{} is here from an earlier session: L (or the panel's button) loads it; Ctrl+S asks "
+                           "before replacing it",
+                           kDefaultSavePath),
+               false);
+    offeredMap_ = offered ? kDefaultSavePath : "";
+}
+
+// Ctrl+S, save as and the question's answers all end here: a file this
+// session did not load or write is replaced only once the person said so.
+void WindowApp::saveTo(const std::string& path, bool replaceAnswered) {
+    if (!replaceAnswered && !files_.mayReplace(path)) return askBeforeReplacing(path);
+    answered();
+    if (auto saved = editor_->saveAs(path, files_); !saved) return panel_.note(saved.error().message, true, simTimeS_);
+    panel_.note("saved the normal map to " + path, false, simTimeS_);
+    if (const auto& foreign = editor_->foreignAutosave())
+        report(foreign->path + " was not restored (" + foreign->why +
+                   "); autosaving waits until it is recovered onto this map (Ctrl+R) or discarded (Ctrl+D)",
+               true);
+    updateLoadOffer();
+}
+
+void WindowApp::askBeforeReplacing(const std::string& path) {
+    const std::string instead = freeNameBeside(path);
+    panel_.ask(path, instead);
+    // The question is for the mouse as well as the keys.
+    window_.setCursorCaptured(false);
+    report(fmt::format("{} is there already, and this window did not load or save it: overwrite it (O; the old file "
+                       "is kept as {}), save as {} (A), or cancel (Esc)",
+                       path, backupPath(path), instead),
+           false);
+}
+
+void WindowApp::answered() {
+    if (!panel_.asked()) return;
+    panel_.closeQuestion();
+    window_.setCursorCaptured(!panel_.panelOpen);
+}
+
+void WindowApp::dealWithAutosave(bool recover) {
+    const auto& foreign = editor_->foreignAutosave();
+    if (!foreign) return report("no autosave is waiting to be recovered or discarded", false);
+    const std::string path = foreign->path;
+    const Status done =
+        recover ? editor_->recoverForeignAutosave(kWindowMaxTextureSize) : editor_->discardForeignAutosave();
+    if (!done) return report(done.error().message, true);
+    report(recover ? "recovered " + path + " onto the map (Ctrl+Z takes it off); unsaved edits are autosaved there"
+                   : "discarded " + path + "; unsaved edits are autosaved there again",
+           false);
 }
 
 // Before another map replaces this one: its unsaved edits go to its

@@ -35,6 +35,13 @@ private:
     void loadNormalMap(const std::string& path);
     void loadScene(const std::string& path);
     void resetEditor(const std::string& mapPath);
+    AutosavePlace autosavePlace(const std::string& origin) const;
+    void reportRestore();
+    void saveTo(const std::string& path, bool replaceAnswered);
+    void askBeforeReplacing(const std::string& path);
+    void answered();
+    void updateLoadOffer();
+    void dealWithAutosave(bool recover);
     bool keepEdits(const std::string& incoming);
     bool mayClose(int& status);
     void report(const std::string& text, bool error);
@@ -51,7 +58,9 @@ private:
     Gui gui_;
     GuiPanel panel_;
     PanelValues values_;
+    SaveGuard files_;
     std::optional<SurfaceEditor> editor_;
+    std::string offeredMap_; // empty: nothing offered
     FlyCamera camera_;
     Gun gun_;
     std::vector<ScriptedEvent> script_;

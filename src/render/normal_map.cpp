@@ -8,6 +8,11 @@
 
 namespace dimple::render {
 
+std::string normalMapName(const NormalMapImage& image) {
+    return fmt::format("{}x{} {:016x}", image.width, image.height,
+                       hashBytes(image.texels.data(), image.texels.size() * sizeof(glm::vec4)));
+}
+
 NormalMap::NormalMap(const NormalMapImage& image) { upload(image); }
 
 void NormalMap::allocate(int width, int height) {
@@ -26,8 +31,7 @@ void NormalMap::allocate(int width, int height) {
 void NormalMap::upload(const NormalMapImage& image) {
     if (image.width != width_ || image.height != height_ || !texture_) allocate(image.width, image.height);
     glTextureSubImage2D(writableTexture(), 0, 0, 0, width_, height_, GL_RGBA, GL_FLOAT, image.texels.data());
-    uploadedName_ = fmt::format("{}x{} {:016x}", width_, height_,
-                                hashBytes(image.texels.data(), image.texels.size() * sizeof(glm::vec4)));
+    uploadedName_ = normalMapName(image);
 }
 
 NormalMapImage NormalMap::download(std::size_t maxBandBytes) const {

@@ -11,6 +11,9 @@
 
 namespace dimple::render {
 
+// What NormalMap::uploadedName says of a map with these texels.
+std::string normalMapName(const NormalMapImage& image);
+
 class NormalMap {
 public:
     explicit NormalMap(const NormalMapImage& image);
