@@ -91,6 +91,7 @@ TEST_F(CraterCommand, WindowPressesTheSameCratersBeforeItsFirstFrame) {
     EXPECT_LT(m.likePlain, m.compared / 4);
     // The same command line presses them again: they are the start, not
     // unsaved work, so quitting keeps no autosave of them.
+    EXPECT_EQ(autosavesIn(dir.path()), std::vector<std::string>{});
     EXPECT_FALSE(std::filesystem::exists(dir.file("normal_map.autosave.png")));
 }
 

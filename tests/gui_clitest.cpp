@@ -145,18 +145,22 @@ TEST_F(Gui, ADroppedNormalMapLoads) {
     EXPECT_EQ(storedSettings()["last_normal_map"], map);
 }
 
-// Dents nobody saved: kept beside the map when the window closes, put back
-// on the next start, and gone once the map is saved.
+// Dents nobody saved: kept in the state folder when the window closes, put
+// back on the next start, and gone once the map is saved.
 TEST_F(Gui, UnsavedDentsAreKeptOnQuitAndComeBackOnTheNextStart) {
-    const std::string autosave = dir.file("normal_map.autosave.png"), map = dir.file("normal_map.png");
+    const std::string map = dir.file("normal_map.png");
     // Wide enough to show around the crosshair, which compareMiddle leaves out.
     const std::vector<std::string> args = {"--size", "320x200", "--crater-radius", "0.4"};
     ASSERT_EQ(run(args).status, 0);
     const RgbImage plain = readRgbPng(shot);
     const ProcessResult dent = run(args, "Space@2");
     ASSERT_EQ(dent.status, 0) << dent.err;
-    EXPECT_NE(dent.out.find("unsaved edits kept in normal_map.autosave.png"), std::string::npos) << dent.out;
+    const std::vector<std::string> autosaves = autosavesIn(dir.path());
+    ASSERT_EQ(autosaves.size(), 1u);
+    const std::string autosave = autosaves[0];
+    EXPECT_NE(dent.out.find("unsaved edits kept in " + autosave), std::string::npos) << dent.out;
     EXPECT_FALSE(std::filesystem::exists(map)) << "only Ctrl+S writes the map";
+    EXPECT_FALSE(std::filesystem::exists(dir.file("normal_map.autosave.png"))) << "not in the current directory";
     const RgbImage dented = readRgbPng(shot);
     const Result<NormalMapImage> kept = loadNormalMap(autosave, 16384);
     ASSERT_TRUE(kept) << kept.error().message;
@@ -164,7 +168,7 @@ TEST_F(Gui, UnsavedDentsAreKeptOnQuitAndComeBackOnTheNextStart) {
 
     const ProcessResult back = run(args, "Ctrl+S@4");
     ASSERT_EQ(back.status, 0) << back.err;
-    EXPECT_NE(back.out.find("restored unsaved edits from normal_map.autosave.png"), std::string::npos) << back.out;
+    EXPECT_NE(back.out.find("restored unsaved edits from " + autosave), std::string::npos) << back.out;
     // The restored dent is where it was: the ball's middle agrees within a
     // few levels (real time moves the orbiting objects a little), and not
     // with the undented ball.
@@ -173,7 +177,7 @@ TEST_F(Gui, UnsavedDentsAreKeptOnQuitAndComeBackOnTheNextStart) {
     EXPECT_LT(m.likePlain, m.compared / 4);
     // Saved, the map holds what the autosave held, and the autosave has
     // nothing left to keep.
-    EXPECT_FALSE(std::filesystem::exists(autosave));
+    EXPECT_EQ(autosavesIn(dir.path()), std::vector<std::string>{});
     const Result<NormalMapImage> saved = loadNormalMap(map, 16384);
     ASSERT_TRUE(saved) << saved.error().message;
     EXPECT_LT(largestTexelDifference(*kept, *saved), 1e-3f);
@@ -186,38 +190,47 @@ TEST_F(Gui, UnsavedDentsAreKeptOnQuitAndComeBackOnTheNextStart) {
 // the map is saved.
 TEST_F(Gui, TakingTheRestoredDentsOffKeepsTheAutosaveUntilASave) {
     ASSERT_EQ(run({"--size", "320x200"}, "Space@2").status, 0);
-    const std::vector<std::uint8_t> kept = readFileBytes(dir.file("normal_map.autosave.png"));
+    ASSERT_EQ(autosavesIn(dir.path()).size(), 1u);
+    const std::string autosave = autosavesIn(dir.path())[0];
+    const std::vector<std::uint8_t> kept = readFileBytes(autosave);
     const ProcessResult undone = run({"--size", "320x200"}, "Ctrl+Z@3");
     ASSERT_EQ(undone.status, 0) << undone.err;
-    EXPECT_EQ(readFileBytes(dir.file("normal_map.autosave.png")), kept);
+    EXPECT_EQ(readFileBytes(autosave), kept);
     const ProcessResult saved = run({"--size", "320x200"}, "Ctrl+Z@3,Ctrl+S@4");
     ASSERT_EQ(saved.status, 0) << saved.err;
-    EXPECT_FALSE(std::filesystem::exists(dir.file("normal_map.autosave.png")));
+    EXPECT_FALSE(std::filesystem::exists(autosave));
     EXPECT_TRUE(std::filesystem::exists(dir.file("normal_map.png")));
 }
 
-// --save-normal-map sends two maps' saves to one file: the dents of the
-// first are kept, and never put on the second.
-TEST_F(Gui, ADroppedMapSavedToTheSameFileIsNotGivenTheDentsOfTheLast) {
+// --save-normal-map sends two maps' saves to one file: each map's dents are
+// kept under its own origin, so neither blocks the other.
+TEST_F(Gui, TwoMapsSavedToTheSameFileKeepTheirDentsApart) {
     const std::string other = dir.file("other.png"), out = dir.file("out.png");
     ASSERT_EQ(runDimple({"render", "--out", dir.file("still.png"), "--size", "64x64", "--crater", "0,1,0",
                          "--save-normal-map", other})
                   .status,
               0);
-    const ProcessResult r = run({"--size", "320x200", "--save-normal-map", out}, "Space@2,drop=" + other + "@3");
-    EXPECT_EQ(r.status, 0) << "the new map has no unsaved edits to lose: " << r.err;
-    EXPECT_NE(r.out.find("unsaved edits kept in " + dir.file("out.autosave.png")), std::string::npos) << r.out;
-    EXPECT_NE(r.err.find("holds edits of another map"), std::string::npos) << r.err;
+    const ProcessResult r =
+        run({"--size", "320x200", "--save-normal-map", out}, "Space@2,drop=" + other + "@3,Space@4");
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.err, "");
     EXPECT_NE(r.out.find("loaded the normal map " + other), std::string::npos) << r.out;
-    EXPECT_TRUE(std::filesystem::exists(dir.file("out.autosave.png")));
+    const std::vector<std::string> autosaves = autosavesIn(dir.path());
+    ASSERT_EQ(autosaves.size(), 2u) << "the flat map's and other.png's";
+    for (const std::string& autosave : autosaves)
+        EXPECT_NE(r.out.find("unsaved edits kept in " + autosave), std::string::npos) << r.out;
 }
 
 TEST_F(Gui, AnAutosaveThatCannotBeReadIsLeftAloneAndTheQuitSaysTheDentsAreLost) {
-    const std::string autosave = dir.file("normal_map.autosave.png");
-    std::ofstream(autosave) << "not a png";
+    // In the old place, beside the map: moved to the state folder, and then
+    // found unreadable there.
+    std::ofstream(dir.file("normal_map.autosave.png")) << "not a png";
     const ProcessResult r = run({"--size", "320x200"}, "Space@2");
     EXPECT_EQ(r.status, 2) << "a scripted run cannot ask, so it says so in its status";
-    EXPECT_NE(r.err.find("dimple: error: " + std::string("normal_map.autosave.png")), std::string::npos) << r.err;
+    ASSERT_EQ(autosavesIn(dir.path()).size(), 1u);
+    const std::string autosave = autosavesIn(dir.path())[0];
+    EXPECT_NE(r.err.find("dimple: error: " + autosave), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("Ctrl+D"), std::string::npos) << "says what can be done: " << r.err;
     EXPECT_NE(r.err.find("unsaved edits dropped"), std::string::npos) << r.err;
     EXPECT_EQ(readFileBytes(autosave), std::vector<std::uint8_t>({'n', 'o', 't', ' ', 'a', ' ', 'p', 'n', 'g'}));
 }
@@ -228,10 +241,10 @@ TEST_F(Gui, DroppingAMapKeepsTheDentsOfTheOneItReplaces) {
         runDimple({"render", "--out", dir.file("still.png"), "--size", "64x64", "--save-normal-map", other}).status, 0);
     const ProcessResult r = run({"--size", "320x200"}, "Space@2,drop=" + other + "@3");
     ASSERT_EQ(r.status, 0) << r.err;
-    EXPECT_NE(r.out.find("unsaved edits kept in normal_map.autosave.png"), std::string::npos) << r.out;
+    const std::vector<std::string> autosaves = autosavesIn(dir.path());
+    ASSERT_EQ(autosaves.size(), 1u) << "the new map has no edits yet";
+    EXPECT_NE(r.out.find("unsaved edits kept in " + autosaves[0]), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("loaded the normal map " + other), std::string::npos) << r.out;
-    EXPECT_TRUE(std::filesystem::exists(dir.file("normal_map.autosave.png")));
-    EXPECT_FALSE(std::filesystem::exists(dir.file("other.autosave.png"))) << "the new map has no edits yet";
 }
 
 } // namespace

@@ -56,7 +56,7 @@ void WindowApp::apply(const Command& command) {
         if (offeredMap_.empty())
             report(std::string("L loads a ") + kDefaultSavePath + " found at start; none is offered now", false);
         else
-            loadNormalMap(offeredMap_);
+            loadNormalMap(std::string(offeredMap_)); // a copy: loading withdraws the offer
         break;
     case Action::RecoverAutosave:
     case Action::DiscardAutosave: dealWithAutosave(command.action == Action::RecoverAutosave); break;

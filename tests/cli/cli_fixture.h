@@ -9,6 +9,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -25,23 +27,33 @@ inline ProcessResult runDimple(const std::vector<std::string>& args, const std::
 }
 
 // Runs dimple on a fresh Xvfb, in workingDir, with its settings in
-// workingDir/config (the developer's own would change what shows) and
-// DIMPLE_TEST_EVENTS set to `events`. -a picks a free display number and, on
+// workingDir/config and its autosaves in workingDir/state (the developer's
+// own would change what shows, and must not be touched), HOME at
+// workingDir/home, DIMPLE_TEST_EVENTS set to `events`, and then `env`
+// ("NAME=value", overriding those). -a picks a free display number and, on
 // Debian's xvfb-run, tries the next one when another Xvfb takes it first, so
 // parallel tests do not collide.
 inline ProcessResult runInWindow(const std::vector<std::string>& args, const std::string& workingDir,
-                                 const std::string& events = {}) {
-    std::vector<std::string> argv = {"env",
-                                     "XDG_CONFIG_HOME=" + workingDir + "/config",
-                                     "DIMPLE_TEST_EVENTS=" + events,
-                                     "xvfb-run",
-                                     "-a",
-                                     "-s",
-                                     "-screen 0 1280x800x24",
-                                     DIMPLE_BIN};
+                                 const std::string& events = {}, const std::vector<std::string>& env = {}) {
+    std::vector<std::string> argv = {"env", "XDG_CONFIG_HOME=" + workingDir + "/config",
+                                     "XDG_STATE_HOME=" + workingDir + "/state", "HOME=" + workingDir + "/home",
+                                     "DIMPLE_TEST_EVENTS=" + events};
+    argv.insert(argv.end(), env.begin(), env.end());
+    argv.insert(argv.end(), {"xvfb-run", "-a", "-s", "-screen 0 1280x800x24", DIMPLE_BIN});
     argv.insert(argv.end(), args.begin(), args.end());
     return runProcess(argv, {workingDir, kDisplayVariables});
 }
+// The autosaves runInWindow's dimple keeps, sorted: full paths of the
+// *.autosave.png files in workingDir/state/dimple.
+inline std::vector<std::string> autosavesIn(const std::string& workingDir) {
+    std::vector<std::string> found;
+    std::error_code ec;
+    for (const auto& entry : std::filesystem::directory_iterator(workingDir + "/state/dimple", ec))
+        if (entry.path().string().ends_with(".autosave.png")) found.push_back(entry.path().string());
+    std::sort(found.begin(), found.end());
+    return found;
+}
+
 inline constexpr const char* kNoXvfb = "xvfb-run is not installed: scripts/setup installs it (scripts/deps.txt)";
 
 // An 8-bit RGB PNG as dimple writes them; empty (width 0) after a test failure
