@@ -17,6 +17,12 @@ struct KeyEvent {
     bool pressed; // false: released
 };
 
+// A mouse button's GLFW code, as the window reports it.
+struct ButtonEvent {
+    int button;
+    bool pressed; // false: released
+};
+
 // Space: a crater at the crosshair; +/- (keypad too): grow / shrink the
 // next crater; Ctrl+Z undo; Ctrl+Shift+Z redo; R reset; Ctrl+S save; L
 // loads the normal_map.png offered at start; Ctrl+R / Ctrl+D recover /
@@ -28,5 +34,9 @@ std::optional<Action> actionForKey(const KeyEvent& key);
 // While the window asks before replacing a file, keys answer instead: O
 // overwrites, A saves as the name it suggests, Escape cancels.
 std::optional<Action> answerForKey(const KeyEvent& key);
+
+// The left button pulls the trigger and lets it go; a right press frees or
+// captures the cursor. Any other button is nothing.
+std::optional<Action> actionForButton(const ButtonEvent& button);
 
 } // namespace dimple::app

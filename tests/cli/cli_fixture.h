@@ -33,14 +33,32 @@ inline ProcessResult runDimple(const std::vector<std::string>& args, const std::
 // ("NAME=value", overriding those). -a picks a free display number and, on
 // Debian's xvfb-run, tries the next one when another Xvfb takes it first, so
 // parallel tests do not collide.
+inline std::vector<std::string> onXvfb(const std::string& workingDir, const std::string& events,
+                                       const std::vector<std::string>& env = {}) {
+    std::vector<std::string> argv = {"env",
+                                     "XDG_CONFIG_HOME=" + workingDir + "/config",
+                                     "XDG_STATE_HOME=" + workingDir + "/state",
+                                     "HOME=" + workingDir + "/home",
+                                     "DIMPLE_TEST_EVENTS=" + events,
+                                     "DIMPLE=" DIMPLE_BIN};
+    argv.insert(argv.end(), env.begin(), env.end());
+    argv.insert(argv.end(), {"xvfb-run", "-a", "-s", "-screen 0 1280x800x24"});
+    return argv;
+}
 inline ProcessResult runInWindow(const std::vector<std::string>& args, const std::string& workingDir,
                                  const std::string& events = {}, const std::vector<std::string>& env = {}) {
-    std::vector<std::string> argv = {"env", "XDG_CONFIG_HOME=" + workingDir + "/config",
-                                     "XDG_STATE_HOME=" + workingDir + "/state", "HOME=" + workingDir + "/home",
-                                     "DIMPLE_TEST_EVENTS=" + events};
-    argv.insert(argv.end(), env.begin(), env.end());
-    argv.insert(argv.end(), {"xvfb-run", "-a", "-s", "-screen 0 1280x800x24", DIMPLE_BIN});
+    std::vector<std::string> argv = onXvfb(workingDir, events, env);
+    argv.push_back(DIMPLE_BIN);
     argv.insert(argv.end(), args.begin(), args.end());
+    return runProcess(argv, {workingDir, kDisplayVariables});
+}
+// The same display for a bash script that starts "$DIMPLE" itself, for what
+// one process cannot do alone: read the window's stdout while it runs, or
+// click it with xdotool.
+inline ProcessResult runScriptOnXvfb(const std::string& script, const std::string& workingDir,
+                                     const std::string& events = {}) {
+    std::vector<std::string> argv = onXvfb(workingDir, events);
+    argv.insert(argv.end(), {"bash", "-c", script});
     return runProcess(argv, {workingDir, kDisplayVariables});
 }
 // The autosaves runInWindow's dimple keeps, sorted: full paths of the
@@ -53,7 +71,6 @@ inline std::vector<std::string> autosavesIn(const std::string& workingDir) {
     std::sort(found.begin(), found.end());
     return found;
 }
-
 inline constexpr const char* kNoXvfb = "xvfb-run is not installed: scripts/setup installs it (scripts/deps.txt)";
 
 // An 8-bit RGB PNG as dimple writes them; empty (width 0) after a test failure
