@@ -9,6 +9,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -25,23 +27,27 @@ inline ProcessResult runDimple(const std::vector<std::string>& args, const std::
 }
 
 // Runs dimple on a fresh Xvfb, in workingDir, with its settings in
-// workingDir/config (the developer's own would change what shows) and
-// DIMPLE_TEST_EVENTS set to `events`. -a picks a free display number and, on
+// workingDir/config and its autosaves in workingDir/state (the developer's
+// own would change what shows, and must not be touched), HOME at
+// workingDir/home, DIMPLE_TEST_EVENTS set to `events`, and then `env`
+// ("NAME=value", overriding those). -a picks a free display number and, on
 // Debian's xvfb-run, tries the next one when another Xvfb takes it first, so
 // parallel tests do not collide.
-inline std::vector<std::string> onXvfb(const std::string& workingDir, const std::string& events) {
-    return {"env",
-            "XDG_CONFIG_HOME=" + workingDir + "/config",
-            "DIMPLE_TEST_EVENTS=" + events,
-            "DIMPLE=" DIMPLE_BIN,
-            "xvfb-run",
-            "-a",
-            "-s",
-            "-screen 0 1280x800x24"};
+inline std::vector<std::string> onXvfb(const std::string& workingDir, const std::string& events,
+                                       const std::vector<std::string>& env = {}) {
+    std::vector<std::string> argv = {"env",
+                                     "XDG_CONFIG_HOME=" + workingDir + "/config",
+                                     "XDG_STATE_HOME=" + workingDir + "/state",
+                                     "HOME=" + workingDir + "/home",
+                                     "DIMPLE_TEST_EVENTS=" + events,
+                                     "DIMPLE=" DIMPLE_BIN};
+    argv.insert(argv.end(), env.begin(), env.end());
+    argv.insert(argv.end(), {"xvfb-run", "-a", "-s", "-screen 0 1280x800x24"});
+    return argv;
 }
 inline ProcessResult runInWindow(const std::vector<std::string>& args, const std::string& workingDir,
-                                 const std::string& events = {}) {
-    std::vector<std::string> argv = onXvfb(workingDir, events);
+                                 const std::string& events = {}, const std::vector<std::string>& env = {}) {
+    std::vector<std::string> argv = onXvfb(workingDir, events, env);
     argv.push_back(DIMPLE_BIN);
     argv.insert(argv.end(), args.begin(), args.end());
     return runProcess(argv, {workingDir, kDisplayVariables});
@@ -54,6 +60,16 @@ inline ProcessResult runScriptOnXvfb(const std::string& script, const std::strin
     std::vector<std::string> argv = onXvfb(workingDir, events);
     argv.insert(argv.end(), {"bash", "-c", script});
     return runProcess(argv, {workingDir, kDisplayVariables});
+}
+// The autosaves runInWindow's dimple keeps, sorted: full paths of the
+// *.autosave.png files in workingDir/state/dimple.
+inline std::vector<std::string> autosavesIn(const std::string& workingDir) {
+    std::vector<std::string> found;
+    std::error_code ec;
+    for (const auto& entry : std::filesystem::directory_iterator(workingDir + "/state/dimple", ec))
+        if (entry.path().string().ends_with(".autosave.png")) found.push_back(entry.path().string());
+    std::sort(found.begin(), found.end());
+    return found;
 }
 inline constexpr const char* kNoXvfb = "xvfb-run is not installed: scripts/setup installs it (scripts/deps.txt)";
 
