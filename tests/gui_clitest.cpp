@@ -73,7 +73,8 @@ TEST_F(Gui, TabShowsThePanelAndF1TheHelp) {
 }
 
 TEST_F(Gui, SettingsWrittenOnExitAreReadOnTheNextStartAndFlagsWin) {
-    ASSERT_EQ(run({"--size", "400x300"}, "Tab@1,Plus@2").status, 0);
+    // The resize stands for the person dragging the window's edge.
+    ASSERT_EQ(run({"--size", "320x200"}, "Tab@1,Plus@2,resize=400x300@3").status, 0);
     nlohmann::json stored = storedSettings();
     ASSERT_TRUE(stored.is_object()) << "no settings.json written";
     EXPECT_EQ(stored["panel_open"], true);
@@ -91,9 +92,29 @@ TEST_F(Gui, SettingsWrittenOnExitAreReadOnTheNextStartAndFlagsWin) {
 
     ASSERT_EQ(run({"--size", "320x200", "--crater-radius", "0.3"}).status, 0);
     EXPECT_EQ(readRgbPng(shot).width, 320);
+    EXPECT_EQ(storedSettings()["window_size"], nlohmann::json::array({400, 300})) << "a one-off --size is not kept";
     EXPECT_NEAR(storedSettings()["crater_radius"].get<double>(), 0.3, 1e-4);
     // Only the flag given wins: the '+' made the depth 0.05 m, and it stays.
     EXPECT_NEAR(storedSettings()["crater_depth"].get<double>(), 0.05, 1e-4);
+}
+
+// Settings from a larger screen, or a place off this one: the window opens
+// on the screen, and the file keeps what the person chose. Xvfb has no
+// window manager, so no panels: its work area is the whole 1280x800 screen.
+TEST_F(Gui, ARememberedSizeAndPlaceAreKeptOnTheScreen) {
+    std::filesystem::create_directories(dir.file("config/dimple"));
+    std::ofstream(settingsPath()) << R"({"window_size": [8000, 8000], "window_pos": [5000, -300]})";
+    ASSERT_EQ(run({}).status, 0);
+    const RgbImage big = readRgbPng(shot);
+    EXPECT_EQ(big.width, 1280);
+    EXPECT_EQ(big.height, 800);
+    EXPECT_EQ(storedSettings()["window_pos"], nlohmann::json::array({0, 0}));
+    EXPECT_EQ(storedSettings()["window_size"], nlohmann::json::array({8000, 8000})) << "not resized: left as it was";
+
+    std::ofstream(settingsPath()) << R"({"window_size": [640, 360], "window_pos": [5000, 5000]})";
+    ASSERT_EQ(run({}).status, 0);
+    EXPECT_EQ(readRgbPng(shot).width, 640);
+    EXPECT_EQ(storedSettings()["window_pos"], nlohmann::json::array({1280 - 640, 800 - 360})) << "flush at the corner";
 }
 
 TEST_F(Gui, ACorruptSettingsFileIsIgnoredWithAWarning) {

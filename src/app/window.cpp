@@ -17,9 +17,38 @@ std::string glfwError() {
     glfwGetError(&text);
     return text ? text : "unknown GLFW error";
 }
+
+WorkArea workAreaOf(GLFWmonitor* monitor) {
+    WorkArea area;
+    glfwGetMonitorWorkarea(monitor, &area.origin.x, &area.origin.y, &area.size.x, &area.size.y);
+    return area;
+}
+
+// The monitor a remembered position is on, else the primary one; none
+// where GLFW knows of no monitor.
+std::optional<WorkArea> workAreaFor(std::optional<glm::ivec2> position) {
+    int count = 0;
+    GLFWmonitor** monitors = glfwGetMonitors(&count);
+    if (count == 0) return std::nullopt;
+    for (int i = 0; position && i < count; ++i) {
+        const WorkArea area = workAreaOf(monitors[i]);
+        const glm::ivec2 from = *position - area.origin;
+        if (glm::all(glm::greaterThanEqual(from, glm::ivec2(0))) && glm::all(glm::lessThan(from, area.size)))
+            return area;
+    }
+    return workAreaOf(monitors[0]);
+}
 } // namespace
 
-Result<std::unique_ptr<Window>> Window::open(glm::ivec2 size, const std::string& title, bool debugContext) {
+glm::ivec2 fitSize(glm::ivec2 size, const WorkArea& area) { return glm::max(glm::min(size, area.size), 1); }
+
+glm::ivec2 fitPosition(glm::ivec2 position, glm::ivec2 size, const WorkArea& area) {
+    const glm::ivec2 last = glm::max(area.origin, area.origin + area.size - size);
+    return glm::clamp(position, area.origin, last);
+}
+
+Result<std::unique_ptr<Window>> Window::open(const WindowPlacement& placement, const std::string& title,
+                                             bool debugContext) {
     // The display named is not there (a remote session gone, a mistyped
     // DISPLAY): render draws the same frame without one.
     if (!glfwInit())
@@ -30,6 +59,10 @@ Result<std::unique_ptr<Window>> Window::open(glm::ivec2 size, const std::string&
     glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
     glfwWindowHint(GLFW_OPENGL_DEBUG_CONTEXT, debugContext ? GLFW_TRUE : GLFW_FALSE);
     glfwWindowHint(GLFW_DEPTH_BITS, 0); // the renderer draws into its own targets
+    // Hidden until it is in place, so it does not show first where it is not.
+    glfwWindowHint(GLFW_VISIBLE, GLFW_FALSE);
+    const std::optional<WorkArea> area = workAreaFor(placement.position);
+    const glm::ivec2 size = placement.sizeRemembered && area ? fitSize(placement.size, *area) : placement.size;
     GLFWwindow* handle = glfwCreateWindow(size.x, size.y, title.c_str(), nullptr, nullptr);
     if (!handle) {
         const std::string why = glfwError();
@@ -38,6 +71,12 @@ Result<std::unique_ptr<Window>> Window::open(glm::ivec2 size, const std::string&
     }
     auto window = std::unique_ptr<Window>(new Window());
     window->window_ = handle;
+    if (placement.position) {
+        const glm::ivec2 at = area ? fitPosition(*placement.position, size, *area) : *placement.position;
+        glfwSetWindowPos(handle, at.x, at.y);
+    }
+    glfwShowWindow(handle);
+    window->openedSize_ = window->size();
     glfwSetWindowUserPointer(handle, window.get());
     glfwMakeContextCurrent(handle);
     gl::keepLoadedLibrariesForLeakReports();
@@ -90,7 +129,6 @@ glm::ivec2 Window::position() const {
     return at;
 }
 
-void Window::setPosition(glm::ivec2 position) { glfwSetWindowPos(window_, position.x, position.y); }
 void Window::setSize(glm::ivec2 size) { glfwSetWindowSize(window_, size.x, size.y); }
 
 void Window::setCursorCaptured(bool captured) {

@@ -8,6 +8,7 @@
 #include <glm/glm.hpp>
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <variant>
 #include <vector>
@@ -29,9 +30,29 @@ struct InputState {
     glm::ivec2 framebufferSize{0}; // at the poll; 0x0 while minimised
 };
 
+// Where the window opens, in screen coordinates. What settings.json
+// remembers is kept on the monitor: it may be from a larger screen, or
+// another monitor's place.
+struct WindowPlacement {
+    glm::ivec2 size{1280, 720};
+    bool sizeRemembered = false;        // then no larger than the monitor's work area
+    std::optional<glm::ivec2> position; // remembered: kept inside that work area
+};
+
+// A monitor's area less its panels and docks, in screen coordinates.
+struct WorkArea {
+    glm::ivec2 origin{0};
+    glm::ivec2 size{0};
+};
+glm::ivec2 fitSize(glm::ivec2 size, const WorkArea& area);
+// As near `position` as keeps a window of `size` inside the area; the top
+// left corner where the window is larger.
+glm::ivec2 fitPosition(glm::ivec2 position, glm::ivec2 size, const WorkArea& area);
+
 class Window {
 public:
-    static Result<std::unique_ptr<Window>> open(glm::ivec2 size, const std::string& title, bool debugContext);
+    static Result<std::unique_ptr<Window>> open(const WindowPlacement& placement, const std::string& title,
+                                                bool debugContext);
     ~Window();
     Window(const Window&) = delete;
     Window& operator=(const Window&) = delete;
@@ -50,8 +71,10 @@ public:
     // In screen coordinates, for remembering where the window was.
     glm::ivec2 size() const;
     glm::ivec2 position() const;
-    void setPosition(glm::ivec2 position);
     void setSize(glm::ivec2 size);
+    // Whether the window's size is another than it opened at: the person
+    // resized it (or a test did, for them).
+    bool resized() const { return size() != openedSize_; }
     void setCursorCaptured(bool captured);
     bool cursorCaptured() const { return captured_; }
     // The next cursor position starts afresh instead of moving from the last.
@@ -67,6 +90,7 @@ private:
     static void onFocus(GLFWwindow* w, int focused);
 
     GLFWwindow* window_ = nullptr;
+    glm::ivec2 openedSize_{0};
     InputState pending_;
     bool captured_ = false;
     bool haveCursor_ = false;

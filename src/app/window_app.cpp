@@ -205,7 +205,9 @@ StoredSettings WindowApp::remembered() const {
     StoredSettings s = stored_;
     s.panelOpen = panel_.panelOpen;
     s.craterSize = values_.craterSize;
-    s.windowSize = window_.size();
+    // Only a size the person gave the window: a one-off --size, or a
+    // remembered size cut down to this monitor, is not theirs to keep.
+    if (window_.resized()) s.windowSize = window_.size();
     s.windowPos = window_.position();
     return s;
 }
@@ -231,13 +233,13 @@ StoredSettings readStoredSettings(const std::string& path) {
 int runWindowApp(Session session, const WindowSettings& settings) {
     const std::string settingsPath = settingsFilePath();
     const StoredSettings stored = readStoredSettings(settingsPath);
-    const glm::ivec2 size = settings.sizeGiven || !stored.windowSize ? settings.size : *stored.windowSize;
-    auto opened = Window::open(size, "dimple", true);
+    const bool sizeRemembered = !settings.sizeGiven && stored.windowSize;
+    auto opened = Window::open({sizeRemembered ? *stored.windowSize : settings.size, sizeRemembered, stored.windowPos},
+                               "dimple", true);
     if (!opened) return fail(opened.error());
     Window& window = **opened;
     // As render checks it, now that there is a context to ask.
     if (auto ok = gl::checkCubeSize(settings.cubeSize, gl::queryLimits()); !ok) return fail(ok.error());
-    if (stored.windowPos) window.setPosition(*stored.windowPos);
     gl::installDebugOutput();
     // The cap paces frames itself; vsync would fight it.
     window.setSwapInterval(0);
