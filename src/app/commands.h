@@ -14,6 +14,8 @@ enum class Action {
     TogglePanel,
     ToggleHelp,
     ToggleCursor,
+    ResetCamera, // to the scene's start, or the command line's
+    PrintCamera, // as the flags that show this view again
     Crater,      // at the crosshair
     PullTrigger, // shoots while the cursor is captured
     ReleaseTrigger,

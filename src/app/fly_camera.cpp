@@ -1,5 +1,6 @@
 #include "app/fly_camera.h"
 
+#include <fmt/format.h>
 #include <glm/gtc/constants.hpp>
 
 #include <algorithm>
@@ -15,7 +16,8 @@ constexpr float kFastFactor = 4.0f;
 constexpr float kMaxPitch = 0.5f * glm::pi<float>() - 0.01f;
 } // namespace
 
-FlyCamera::FlyCamera(const render::CameraPose& pose) : position_(pose.position), fovYDeg_(pose.fovYDeg) {
+FlyCamera::FlyCamera(const render::CameraPose& pose)
+    : position_(pose.position), targetDistance_(glm::length(pose.forward)), fovYDeg_(pose.fovYDeg) {
     const glm::vec3 f = glm::normalize(pose.forward);
     pitchRad_ = std::clamp(std::asin(std::clamp(f.y, -1.0f, 1.0f)), -kMaxPitch, kMaxPitch);
     yawRad_ = std::atan2(f.x, -f.z);
@@ -38,6 +40,14 @@ render::CameraPose FlyCamera::pose() const {
     const glm::vec3 forward{std::cos(pitchRad_) * std::sin(yawRad_), std::sin(pitchRad_),
                             -std::cos(pitchRad_) * std::cos(yawRad_)};
     return {position_, forward, fovYDeg_};
+}
+
+glm::vec3 FlyCamera::target() const { return position_ + pose().forward * targetDistance_; }
+
+std::string cameraFlags(const FlyCamera& camera) {
+    const glm::vec3 p = camera.pose().position, t = camera.target();
+    // fmt's "{}" of a float is its shortest round-tripping decimal.
+    return fmt::format("--camera-position {},{},{} --camera-target {},{},{}", p.x, p.y, p.z, t.x, t.y, t.z);
 }
 
 } // namespace dimple::app

@@ -30,6 +30,8 @@ const char* const kHelp[][2] = {
     {"Tab", "show / hide the panel"},
     {"F1", "show / hide this help"},
     {"F12", "save a screenshot in the current directory"},
+    {"Home", "put the camera back where it started"},
+    {"P", "print the camera as --camera-position/--camera-target flags"},
     {"Drop a .png", "load it as the normal map"},
     {"Drop a .json", "load it as the scene"},
     {"Escape", "quit (settings are remembered)"},
@@ -73,6 +75,7 @@ std::vector<Command> GuiPanel::draw(PanelValues& values, const PanelReadout& rea
         drawView(values, readout.stats);
         drawEdits(values, readout, out);
         drawFiles(out);
+        drawCamera(readout, out);
         if (!lastError_.empty()) ImGui::TextColored(kErrorColour, "%s", lastError_.c_str());
     }
     ImGui::End();
@@ -156,6 +159,17 @@ void GuiPanel::drawFiles(std::vector<Command>& out) {
     ImGui::InputText("##scene", scenePath_.data(), scenePath_.size());
     ImGui::SameLine();
     if (ImGui::Button("load scene") && scenePath_[0]) out.push_back({Action::LoadScene, scenePath_.data()});
+}
+
+void GuiPanel::drawCamera(const PanelReadout& r, std::vector<Command>& out) {
+    if (!ImGui::CollapsingHeader("Camera", ImGuiTreeNodeFlags_DefaultOpen)) return;
+    const glm::vec3 p = r.cameraPosition, t = r.cameraTarget;
+    ImGui::Text("position %.3f, %.3f, %.3f", p.x, p.y, p.z);
+    ImGui::Text("target   %.3f, %.3f, %.3f", t.x, t.y, t.z);
+    // The printed flags carry every digit; the text above only enough to read.
+    if (ImGui::Button("print as flags (P)")) out.push_back({Action::PrintCamera});
+    ImGui::SameLine();
+    if (ImGui::Button("back to the start (Home)")) out.push_back({Action::ResetCamera});
 }
 
 void GuiPanel::drawNote(double nowS) const {

@@ -36,6 +36,7 @@ struct PanelReadout {
     const std::string& savePath;
     bool unsaved;
     const std::string& autosavePath;
+    glm::vec3 cameraPosition, cameraTarget;
 };
 
 class GuiPanel {
@@ -58,6 +59,7 @@ private:
     void drawView(PanelValues& values, const render::FrameStats& stats);
     void drawEdits(PanelValues& values, const PanelReadout& readout, std::vector<Command>& out);
     void drawFiles(std::vector<Command>& out);
+    void drawCamera(const PanelReadout& readout, std::vector<Command>& out);
     void drawNote(double nowS) const;
 
     static constexpr int kGraphFrames = 120;

@@ -25,8 +25,9 @@ struct ButtonEvent {
 
 // Space: a crater at the crosshair; +/- (keypad too): grow / shrink the
 // next crater; Ctrl+Z undo; Ctrl+Shift+Z redo; R reset; Ctrl+S save; N
-// normals; C centre / corrected; Tab panel; F1 help; F12 screenshot; Alt
-// frees the cursor; Escape quits. Releases, and any other key, are nothing.
+// normals; C centre / corrected; Tab panel; F1 help; F12 screenshot; Home
+// camera to its start; P print the camera as flags; Alt frees the cursor;
+// Escape quits. Releases, and any other key, are nothing.
 std::optional<Action> actionForKey(const KeyEvent& key);
 
 // The left button pulls the trigger and lets it go; a right press frees or

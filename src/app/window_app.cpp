@@ -178,7 +178,7 @@ void WindowApp::drawGui(const render::FrameStats& stats) {
     const std::vector<Command> commands =
         panel_.draw(values_,
                     {stats, editor_->lastCraterMs(), editor_->undoSteps(), editor_->redoSteps(), editor_->savePath(),
-                     editor_->unsaved(), editor_->autosavePath()},
+                     editor_->unsaved(), editor_->autosavePath(), camera_.pose().position, camera_.target()},
                     simTimeS_);
     gui_.endFrame();
     applyPanelValues();

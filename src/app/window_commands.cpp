@@ -30,6 +30,8 @@ void WindowApp::apply(const Command& command) {
         break;
     case Action::ToggleHelp: panel_.helpOpen = !panel_.helpOpen; break;
     case Action::ToggleCursor: window_.setCursorCaptured(!window_.cursorCaptured()); break;
+    case Action::ResetCamera: camera_ = FlyCamera(initialCamera(session_.scene)); break;
+    case Action::PrintCamera: report(cameraFlags(camera_), false); break;
     case Action::Crater: editor_->pressAtCrosshair(session_.scene, camera_.pose()); break;
     case Action::PullTrigger:
         if (window_.cursorCaptured()) gun_.pull();

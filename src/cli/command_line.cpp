@@ -219,7 +219,7 @@ Result<Command> parseCommandLine(const std::vector<std::string>& args) {
     RenderCommand render;
     BenchCommand bench;
 
-    addSceneOptions(app, window.scene, false);
+    addSceneOptions(app, window.scene, true);
     addCraterOptions(app, window.craters);
     addBoundedInt(app, "--fps-cap", window.fpsCap, 0, 10000, "Frame rate cap (0: uncapped)");
     addBoundedInt(app, "--frames", window.frames, 1, std::numeric_limits<int>::max(), "Quit after N frames");
