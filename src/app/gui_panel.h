@@ -38,6 +38,7 @@ struct PanelReadout {
     const std::string& autosavePath;
     const std::optional<SurfaceEditor::ForeignAutosave>& foreignAutosave;
     const std::string& offeredMap; // an earlier session's map that L loads; empty: none
+    glm::vec3 cameraPosition, cameraTarget;
 };
 
 class GuiPanel {
@@ -68,6 +69,7 @@ private:
     void drawView(PanelValues& values, const render::FrameStats& stats);
     void drawEdits(PanelValues& values, const PanelReadout& readout, std::vector<Command>& out);
     void drawFiles(const PanelReadout& readout, std::vector<Command>& out);
+    void drawCamera(const PanelReadout& readout, std::vector<Command>& out);
     void drawNote(double nowS) const;
     void drawQuestion(std::vector<Command>& out);
     static void drawNotice(const PanelReadout& readout);
