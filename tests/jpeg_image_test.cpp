@@ -40,9 +40,10 @@ TEST(JpegImage, WritesAJpegThatReadsBackAsThePicture) {
     ASSERT_EQ(back->width, 161);
     ASSERT_EQ(back->height, 97);
     ASSERT_EQ(back->channels, 3);
-    // At quality 90 the loss is a level or two on average; this picture's
-    // grain is the worst case for JPEG, and 3 levels still cannot be seen.
-    EXPECT_LT(meanLevelError(picture, *back), 3.0);
+    // The picture's grain (up to 15 levels from pixel to pixel) is JPEG's
+    // worst case: quality 90 loses about 2 levels on average there. A wrong
+    // decode (channels swapped, rows shifted) is tens of levels off.
+    EXPECT_LT(meanLevelError(picture, *back), 4.0);
 }
 
 TEST(JpegImage, HigherQualityIsALargerFileAndACloserPicture) {

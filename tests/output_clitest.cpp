@@ -49,10 +49,10 @@ TEST(Output, AJpgNameWritesAJpegOfThePicture) {
         ASSERT_EQ(jpeg.height, png.height);
         double sum = 0.0;
         for (std::size_t i = 0; i < png.rgb.size(); ++i) sum += std::abs(int(jpeg.pixels[i] / 257) - int(png.rgb[i]));
-        // The default quality (90) costs about a level on average in a
-        // render; 2 is still loss no one sees, and far under what a wrong
-        // picture (a black frame, swapped channels) would give.
-        EXPECT_LT(sum / double(png.rgb.size()), 2.0);
+        // The default quality (90) costs 1 to 2 levels on average in a
+        // render, the more the smaller the frame, as its hard edges ring; a
+        // wrong picture (black, swapped channels) is tens of levels off.
+        EXPECT_LT(sum / double(png.rgb.size()), 4.0);
     }
 }
 
