@@ -110,6 +110,25 @@ TEST(Output, DashAfterAFailureSendsNothingAndSavesNoMap) {
     EXPECT_EQ(dir.entries(), std::vector<std::string>{});
 }
 
+// The window's --screenshot names its format as --out does, with a display
+// and without one (where the bare command renders headless instead).
+TEST(Output, AScreenshotNamedJpgIsAJpeg) {
+    ASSERT_TRUE(onPath("xvfb-run")) << kNoXvfb;
+    const TempDir dir;
+    const std::vector<std::string> args = {"--size", "160x120", "--frames", "2", "--quality", "80", "--screenshot"};
+    std::vector<std::string> windowed = args, headless = args;
+    windowed.push_back(dir.file("window.JPG"));
+    headless.push_back(dir.file("headless.jpeg"));
+    const ProcessResult window = runInWindow(windowed, dir.path());
+    ASSERT_EQ(window.status, 0) << window.err;
+    const ProcessResult noDisplay = runDimple(headless, dir.path());
+    ASSERT_EQ(noDisplay.status, 0) << noDisplay.err;
+    for (const char* name : {"window.JPG", "headless.jpeg"}) {
+        SCOPED_TRACE(name);
+        EXPECT_EQ(decodedJpeg(dir.file(name)).width, 160);
+    }
+}
+
 class PhotoAsNormalMap : public ::testing::Test {
 protected:
     void SetUp() override { ASSERT_TRUE(writePngAtomic(photo, photoLikeImage(640, 480), 8)); }
