@@ -26,6 +26,9 @@ Result<app::PictureEncoding> screenshotEncoding(const WindowCommand& command) {
 } // namespace
 
 int runWindow(const WindowCommand& command) {
+    // The window prints as it goes (screenshots, saves, loads); into a pipe
+    // stdout would otherwise hold those lines until the window quits.
+    std::setvbuf(stdout, nullptr, _IOLBF, BUFSIZ);
     // Before the headless fallback too, which would take "-" for stdout.
     const auto screenshot = screenshotEncoding(command);
     if (!screenshot) return fail(screenshot.error());
