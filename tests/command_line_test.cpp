@@ -69,7 +69,9 @@ std::vector<std::string> baseArgs(const std::string& command) {
 
 // What the *Given flags record is that the option was on the line, which here it was.
 Command withoutGivenFlags(Command c) {
-    if (auto* w = std::get_if<WindowCommand>(&c)) w->sizeGiven = w->craterRadiusGiven = w->craterDepthGiven = false;
+    if (auto* w = std::get_if<WindowCommand>(&c))
+        w->sizeGiven = w->craterRadiusGiven = w->craterDepthGiven = w->jpegQualityGiven = false;
+    if (auto* r = std::get_if<RenderCommand>(&c)) r->jpegQualityGiven = false;
     return c;
 }
 

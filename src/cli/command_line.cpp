@@ -267,9 +267,7 @@ Result<Command> parseCommandLine(const std::vector<std::string>& args) {
     CLI::App* renderCmd = app.add_subcommand("render", "Render one frame headless to a PNG or JPEG");
     addSceneOptions(*renderCmd, render.scene, true);
     addCraterOptions(*renderCmd, render.craters);
-    renderCmd
-        ->add_option("--out", render.outPath,
-                     withDefault("Output .png or .jpg, or - for PNG on standard output", "required"))
+    renderCmd->add_option("--out", render.outPath, "Output .png or .jpg, or - for PNG on standard output")
         ->required()
         ->check(kFilePath);
     addQualityOption(*renderCmd, render.jpegQuality);
@@ -329,6 +327,7 @@ Result<Command> parseCommandLine(const std::vector<std::string>& args) {
         return Error{e.what()};
     }
     if (const auto misplaced = optionBeforeCommand(commands, active())) return Error{*misplaced};
+    render.jpegQualityGiven = renderCmd->count("--quality") > 0;
     if (renderCmd->parsed()) return Command{render};
     if (benchCmd->parsed()) {
         // Craters on a ball that is not there would time work no frame shows.
@@ -338,6 +337,7 @@ Result<Command> parseCommandLine(const std::vector<std::string>& args) {
     window.sizeGiven = app.count("--size") > 0;
     window.craterRadiusGiven = app.count("--crater-radius") > 0;
     window.craterDepthGiven = app.count("--crater-depth") > 0;
+    window.jpegQualityGiven = app.count("--quality") > 0;
     return Command{window};
 }
 

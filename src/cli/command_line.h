@@ -3,6 +3,7 @@
 // comes back as an Error, --help as its text, so the fuzzer and the tests
 // drive exactly what `dimple` runs.
 
+#include "app/screenshot.h"
 #include "app/session.h"
 #include "core/capture_method.h"
 #include "core/result.h"
@@ -35,13 +36,14 @@ struct WindowCommand {
     int fpsCap = 100; // 0: uncapped
     int frames = 0;   // 0: until closed
     std::string screenshotPath;
-    int jpegQuality = 0;                                  // --quality; 0: not given
+    int jpegQuality = app::kDefaultJpegQuality;           // --quality
     int cubeSize = 0;                                     // 0: auto
     render::MirrorView view = render::MirrorView::Shaded; // N toggles it
     // Given on the command line, so they win over the window's stored settings.
     bool sizeGiven = false;
     bool craterRadiusGiven = false;
     bool craterDepthGiven = false;
+    bool jpegQualityGiven = false; // only a JPEG takes it
     bool operator==(const WindowCommand&) const = default;
 };
 
@@ -49,7 +51,8 @@ struct RenderCommand {
     SceneOptions scene;
     CraterOptions craters;
     std::string outPath;
-    int jpegQuality = 0; // --quality; 0: not given
+    int jpegQuality = app::kDefaultJpegQuality; // --quality
+    bool jpegQualityGiven = false;              // only a JPEG takes it
     double timeS = 0.0;
     int cubeSize = 0; // 0: auto
     render::MirrorView view = render::MirrorView::Shaded;

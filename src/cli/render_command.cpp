@@ -69,7 +69,8 @@ int fail(const Error& error) {
 }
 
 int runRender(const RenderCommand& command) {
-    const auto out = checkPictureOutput(command.outPath, {"--out", true, command.jpegQuality});
+    const auto out =
+        checkPictureOutput(command.outPath, {"--out", true, command.jpegQualityGiven ? command.jpegQuality : 0});
     if (!out) return fail(out.error());
     const std::string& mapOut = command.craters.saveNormalMapPath;
     if (!mapOut.empty()) {

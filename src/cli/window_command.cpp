@@ -15,10 +15,11 @@ bool haveDisplay() {
 }
 Result<app::PictureEncoding> screenshotEncoding(const WindowCommand& command) {
     if (command.screenshotPath.empty()) {
-        if (command.jpegQuality > 0) return Error{"--quality is for a --screenshot .jpg; F12's screenshots are PNG"};
+        if (command.jpegQualityGiven) return Error{"--quality is for a --screenshot .jpg; F12's screenshots are PNG"};
         return app::PictureEncoding{};
     }
-    auto checked = checkPictureOutput(command.screenshotPath, {"--screenshot", false, command.jpegQuality});
+    auto checked = checkPictureOutput(command.screenshotPath,
+                                      {"--screenshot", false, command.jpegQualityGiven ? command.jpegQuality : 0});
     if (!checked) return checked.error();
     return checked->encoding;
 }
@@ -39,6 +40,7 @@ int runWindow(const WindowCommand& command) {
         render.craters = command.craters;
         render.outPath = command.screenshotPath.empty() ? "dimple-demo.png" : command.screenshotPath;
         render.jpegQuality = command.jpegQuality;
+        render.jpegQualityGiven = command.jpegQualityGiven;
         render.cubeSize = command.cubeSize;
         render.view = command.view;
         const int status = runRender(render);
