@@ -49,10 +49,10 @@ TEST(Output, AJpgNameWritesAJpegOfThePicture) {
         ASSERT_EQ(jpeg.height, png.height);
         double sum = 0.0;
         for (std::size_t i = 0; i < png.rgb.size(); ++i) sum += std::abs(int(jpeg.pixels[i] / 257) - int(png.rgb[i]));
-        // The default quality (90) costs about a level on average in a
-        // render; 2 is still loss no one sees, and far under what a wrong
-        // picture (a black frame, swapped channels) would give.
-        EXPECT_LT(sum / double(png.rgb.size()), 2.0);
+        // The default quality (90) costs 1 to 2 levels on average in a
+        // render, the more the smaller the frame, as its hard edges ring; a
+        // wrong picture (black, swapped channels) is tens of levels off.
+        EXPECT_LT(sum / double(png.rgb.size()), 4.0);
     }
 }
 
@@ -108,6 +108,25 @@ TEST(Output, DashAfterAFailureSendsNothingAndSavesNoMap) {
         "-", {"--normal-map", dir.file("absent.png"), "--crater", "0,0,1", "--save-normal-map", dir.file("map.png")}));
     expectUsageError(r);
     EXPECT_EQ(dir.entries(), std::vector<std::string>{});
+}
+
+// The window's --screenshot names its format as --out does, with a display
+// and without one (where the bare command renders headless instead).
+TEST(Output, AScreenshotNamedJpgIsAJpeg) {
+    ASSERT_TRUE(onPath("xvfb-run")) << kNoXvfb;
+    const TempDir dir;
+    const std::vector<std::string> args = {"--size", "160x120", "--frames", "2", "--quality", "80", "--screenshot"};
+    std::vector<std::string> windowed = args, headless = args;
+    windowed.push_back(dir.file("window.JPG"));
+    headless.push_back(dir.file("headless.jpeg"));
+    const ProcessResult window = runInWindow(windowed, dir.path());
+    ASSERT_EQ(window.status, 0) << window.err;
+    const ProcessResult noDisplay = runDimple(headless, dir.path());
+    ASSERT_EQ(noDisplay.status, 0) << noDisplay.err;
+    for (const char* name : {"window.JPG", "headless.jpeg"}) {
+        SCOPED_TRACE(name);
+        EXPECT_EQ(decodedJpeg(dir.file(name)).width, 160);
+    }
 }
 
 class PhotoAsNormalMap : public ::testing::Test {
