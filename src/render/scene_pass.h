@@ -1,14 +1,14 @@
 #pragma once
 // Draws the scene's objects and sky for one view: the main camera or one
-// face of the mirror's capture. Objects of one shape share a mesh and are
-// drawn instanced, culled per view on the CPU, so draw calls do not grow
-// with the object count.
+// face of the mirror's capture. Objects are instances of meshes, culled per
+// view on the CPU and drawn as draw items (render/draw_items.h), one
+// instanced draw each, so draw calls do not grow with the object count.
 
 #include "core/capture_tracker.h"
 #include "gl/object.h"
+#include "render/draw_items.h"
 #include "render/frame.h"
 #include "render/gpu_mesh.h"
-#include "scene/mesh_lod.h"
 
 #include <array>
 #include <optional>
@@ -31,9 +31,6 @@ bool layeredDrawSupported();
 
 class ScenePass {
 public:
-    static constexpr int kShapes = 3; // Shape::Plane, Box, Sphere
-    // Instanced draws per view: plane, box, and the sphere at three levels of detail.
-    static constexpr int kGroups = 5;
     // Views drawn per frame at most: the main camera and six cube faces.
     static constexpr int kMaxViews = 7;
 
@@ -58,17 +55,14 @@ public:
 
 private:
     void reserve(std::size_t objects);
-    // Culls into visible_ and uploads the survivors, group after group, to
-    // the next region of the instance buffer; returns each group's first instance.
-    template <typename Visible> std::array<std::size_t, kGroups> stage(const View& lodView, Visible&& visible);
+    // Culls into draws_ and uploads the survivors, item after item, to the
+    // next region of the instance buffer; returns the region's first instance.
+    std::size_t stage(const View& lodView, std::span<const Frustum> visibleIn);
     // Each instance drawn `repeat` times over (the layered capture's faces).
-    void drawGroups(const gl::Program& program, const std::array<std::size_t, kGroups>& first, int repeat,
-                    FrameStats& stats);
-    int groupOf(std::size_t instance, const View& view) const;
+    void drawItems(const gl::Program& program, std::size_t first, int repeat, FrameStats& stats);
 
-    std::array<GpuMesh, kShapes> meshes_;
-    std::array<IndexRange, kGroups> groupRanges_{};
-    std::array<int, kGroups> groupShape_{};
+    std::vector<GpuMesh> meshes_;
+    ViewDraws draws_;
     gl::Program objectProgram_;
     std::optional<gl::Program> layeredProgram_;
     gl::Program skyProgram_;
@@ -77,10 +71,9 @@ private:
     std::size_t capacity_ = 0; // instances per view region
     int nextRegion_ = 0;
 
-    std::vector<ObjectInstance> instances_; // sorted by shape
-    std::vector<TrackedObject> tracked_;    // parallel to instances_
-    std::array<std::size_t, kShapes + 1> shapeBegin_{};
-    std::array<std::vector<ObjectInstance>, kGroups> visible_;
+    std::vector<ObjectInstance> instances_;
+    std::vector<InstanceDraw> instanceDraws_; // parallel to instances_
+    std::vector<TrackedObject> tracked_;      // parallel to instances_
     std::vector<ObjectInstance> staging_;
 };
 
