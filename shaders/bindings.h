@@ -8,11 +8,9 @@
 #define ATTR_NORMAL 1
 #define ATTR_TANGENT 2
 #define ATTR_UV 3
-// Per-instance attributes of a scene object (ObjectInstance, render/scene_pass.h).
-#define ATTR_INSTANCE_CENTER 4  // xyz centre, w checker cell size (0: no checker)
-#define ATTR_INSTANCE_SCALE 5   // xyz scale of the unit mesh, w 1 when unlit
-#define ATTR_INSTANCE_COLOR 6   // rgb linear albedo (sRGB as given, when unlit)
-#define ATTR_INSTANCE_CHECKER 7 // rgb linear checker colour
+// Per-instance attribute of a scene object: its entry in SSBO_INSTANCES. An
+// attribute rather than gl_InstanceID + gl_BaseInstance, which need GL 4.6.
+#define ATTR_INSTANCE_INDEX 4
 
 // Vertex buffer binding indices of a VAO.
 #define VBO_MESH 0
@@ -20,10 +18,19 @@
 
 // Uniform blocks.
 #define UBO_VIEW 0       // the camera of the pass being drawn
-#define UBO_SCENE 1      // sky and light
+#define UBO_SCENE 1      // sky and ambient light
 #define UBO_MIRROR 2     // the mirror's transform and shading parameters
 #define UBO_STAMP 3      // one crater being stamped
 #define UBO_CUBE_FACES 4 // the capture's faces, for drawing them in one pass (render/cube_capture.h)
+
+// Shader storage blocks, std430 (render/uniforms.h), written once a frame.
+#define SSBO_INSTANCES 0 // InstanceBlock per instance of the frame
+#define SSBO_MATERIALS 1 // MaterialBlock per material
+#define SSBO_LIGHTS 2    // LightListHeader, then a LightBlock per light
+
+// Material models (MaterialBlock::params.x).
+#define MATERIAL_LAMBERT 0 // diffuse under the lights, plus ambient
+#define MATERIAL_UNLIT 1   // the base colour exactly
 
 // Texture units.
 #define TEX_ENVIRONMENT 0 // cube map captured around the mirror: rgb linear, a unused

@@ -9,10 +9,9 @@ layout(std140, binding = UBO_VIEW) uniform View {
 } u_view;
 
 layout(std140, binding = UBO_SCENE) uniform SceneBlock {
-    vec4 skyTop;     // sRGB
-    vec4 skyBottom;  // sRGB
-    vec4 toLight;    // unit vector towards the light
-    vec4 lightColor; // linear rgb, w ambient
+    vec4 skyTop;    // sRGB
+    vec4 skyBottom; // sRGB
+    vec4 ambient;   // x: the ambient term
 } u_scene;
 
 vec3 srgbToLinear(vec3 c) {

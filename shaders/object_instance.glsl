@@ -1,28 +1,51 @@
 // A scene object's vertex, placed by its instance: shared by the one-view
 // pass (object.vert) and the layered capture (object_layered.vert), which
-// differ only in the view they project with.
+// differ only in the view they project with. Instances and materials are
+// the frame's lists (render/uniforms.h); the instance attribute says which
+// entry this copy draws.
 
 layout(location = ATTR_POSITION) in vec3 a_position;
 layout(location = ATTR_NORMAL) in vec3 a_normal;
-layout(location = ATTR_INSTANCE_CENTER) in vec4 i_center;
-layout(location = ATTR_INSTANCE_SCALE) in vec4 i_scale;
-layout(location = ATTR_INSTANCE_COLOR) in vec4 i_color;
-layout(location = ATTR_INSTANCE_CHECKER) in vec4 i_checker;
+layout(location = ATTR_INSTANCE_INDEX) in uint i_instance;
+
+struct Instance {
+    mat4 model;    // object -> world
+    mat3x4 normal; // object -> world for normals, w unused
+    uvec4 params;  // x material
+};
+
+struct Material {
+    vec4 baseColor; // linear rgb
+    vec4 checker;   // linear rgb of the odd cells, w their size (0: none)
+    uvec4 params;   // x MATERIAL_* model
+};
+
+layout(std430, binding = SSBO_INSTANCES) readonly buffer Instances {
+    Instance b_instances[];
+};
+
+layout(std430, binding = SSBO_MATERIALS) readonly buffer Materials {
+    Material b_materials[];
+};
 
 out vec3 v_world;
 out vec3 v_normal;
-flat out vec4 v_center;
-flat out vec4 v_color;
+// The material, read here once per vertex rather than per pixel: llvmpipe
+// pays for every fragment's work, and flat inputs cost it less than loads.
+flat out vec3 v_origin; // the instance's origin, where its checker starts
+flat out vec4 v_baseColor;
 flat out vec4 v_checker;
-flat out float v_unlit;
+flat out uint v_model;
 
 void placeInstance(mat4 viewProj) {
-    v_world = i_center.xyz + a_position * i_scale.xyz;
-    // Axis-aligned scale: the inverse-transpose is the reciprocal scale.
-    v_normal = a_normal / i_scale.xyz;
-    v_center = i_center;
-    v_color = i_color;
-    v_checker = i_checker;
-    v_unlit = i_scale.w;
-    gl_Position = viewProj * vec4(v_world, 1.0);
+    Instance instance = b_instances[i_instance];
+    Material material = b_materials[instance.params.x];
+    vec4 world = instance.model * vec4(a_position, 1.0);
+    v_world = world.xyz;
+    v_normal = mat3(instance.normal) * a_normal;
+    v_origin = instance.model[3].xyz;
+    v_baseColor = material.baseColor;
+    v_checker = material.checker;
+    v_model = material.params.x;
+    gl_Position = viewProj * world;
 }

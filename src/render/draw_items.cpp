@@ -13,6 +13,14 @@ constexpr std::uint32_t kSides = 2;
 
 } // namespace
 
+void FrameObjects::clear() {
+    instances.clear();
+    draws.clear();
+    tracked.clear();
+    materials.clear();
+    lights.clear();
+}
+
 ViewDraws::ViewDraws(std::vector<MeshLevels> meshes) : meshes_(std::move(meshes)) {
     std::uint32_t levels = 0;
     for (const MeshLevels& m : meshes_) {

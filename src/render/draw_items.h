@@ -6,7 +6,9 @@
 // and checkers never split a draw: a crowd of differently coloured boxes is
 // one draw per view.
 
+#include "core/capture_tracker.h"
 #include "core/view_math.h"
+#include "render/uniforms.h"
 #include "scene/mesh_lod.h"
 
 #include <cstdint>
@@ -30,6 +32,19 @@ struct InstanceDraw {
     std::uint32_t mesh;
     bool doubleSided; // the material is seen from behind: no back-face culling
     Sphere bounds;
+};
+
+// Everything the scene pass draws in one frame, placed: built and uploaded
+// once a frame, then drawn from every view. Instances refer to materials by
+// index; the three lists per instance run in parallel.
+struct FrameObjects {
+    std::vector<InstanceBlock> instances;
+    std::vector<InstanceDraw> draws;
+    std::vector<TrackedObject> tracked;
+    std::vector<MaterialBlock> materials;
+    std::vector<LightBlock> lights;
+
+    void clear();
 };
 
 struct DrawItem {

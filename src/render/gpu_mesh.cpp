@@ -32,16 +32,13 @@ GpuMesh::GpuMesh(const Mesh& mesh, std::string_view label)
     describeVertexLayout(vao);
 }
 
-void GpuMesh::attachInstances(GLuint buffer, GLsizei stride) {
+void GpuMesh::attachInstanceIndices(GLuint buffer) {
     const GLuint vao = vao_.id();
-    glVertexArrayVertexBuffer(vao, VBO_INSTANCES, buffer, 0, stride);
+    glVertexArrayVertexBuffer(vao, VBO_INSTANCES, buffer, 0, sizeof(std::uint32_t));
     glVertexArrayBindingDivisor(vao, VBO_INSTANCES, 1);
-    for (GLuint i = 0; i < 4; ++i) {
-        const GLuint location = ATTR_INSTANCE_CENTER + i;
-        glEnableVertexArrayAttrib(vao, location);
-        glVertexArrayAttribFormat(vao, location, 4, GL_FLOAT, GL_FALSE, i * 16);
-        glVertexArrayAttribBinding(vao, location, VBO_INSTANCES);
-    }
+    glEnableVertexArrayAttrib(vao, ATTR_INSTANCE_INDEX);
+    glVertexArrayAttribIFormat(vao, ATTR_INSTANCE_INDEX, 1, GL_UNSIGNED_INT, 0);
+    glVertexArrayAttribBinding(vao, ATTR_INSTANCE_INDEX, VBO_INSTANCES);
 }
 
 } // namespace dimple::render

@@ -18,9 +18,9 @@ public:
     GpuMesh() = default;
     GpuMesh(const Mesh& mesh, std::string_view label);
 
-    // Per-instance attributes (ATTR_INSTANCE_*) read from this buffer, one
-    // stride per instance; baseInstance picks the first.
-    void attachInstances(GLuint buffer, GLsizei stride);
+    // The per-instance attribute ATTR_INSTANCE_INDEX read from this buffer
+    // of uint32 instance indices; baseInstance picks the first.
+    void attachInstanceIndices(GLuint buffer);
 
     GLuint vao() const { return vao_.id(); }
 

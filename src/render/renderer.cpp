@@ -1,7 +1,6 @@
 #include "render/renderer.h"
 
 #include "bindings.h"
-#include "core/color.h"
 #include "core/cube_size.h"
 #include "core/hash.h"
 #include "gl/fenced_time.h"
@@ -24,8 +23,7 @@ SceneBlock sceneBlock(const Scene& scene) {
     SceneBlock b;
     b.skyTop = glm::vec4(scene.sky.top, 1.0f);
     b.skyBottom = glm::vec4(scene.sky.bottom, 1.0f);
-    b.toLight = glm::vec4(-glm::normalize(scene.light.direction), 0.0f);
-    b.lightColor = glm::vec4(srgbToLinear(scene.light.color), scene.light.ambient);
+    b.ambient = glm::vec4(scene.light.ambient, 0.0f, 0.0f, 0.0f);
     return b;
 }
 
@@ -160,7 +158,7 @@ void Renderer::render(const FrameContext& frame, const RenderTarget& target) {
     const MirrorParams mirror = mirrorParams(scene);
     if (frame.drawBall && shaded) {
         const CaptureSetup setup{mirror.captureCenter, CubeCapture::nearPlane(mirror.radius), mirror_.capture->size(),
-                                 hashBytes(&block, sizeof(block))};
+                                 hashBytes(&block, sizeof(block), scene_.lightsLook())};
         if (recaptureEverything_) mirror_.tracker.invalidate();
         const int stale = mirror_.tracker.staleFaces(setup, scene_.tracked());
         if (stale != 0) {

@@ -1,7 +1,6 @@
 #include "render/scene_pass.h"
 
 #include "bindings.h"
-#include "core/color.h"
 #include "core/hash.h"
 #include "gl/program.h"
 #include "render/shapes.h"
@@ -9,22 +8,6 @@
 #include <algorithm>
 
 namespace dimple::render {
-
-namespace {
-
-ObjectInstance instanceOf(const Object& o, double timeS) {
-    glm::vec3 scale = o.size;
-    if (o.shape == Shape::Plane) scale.y = 1.0f;
-    if (o.shape == Shape::Sphere) scale = glm::vec3(o.radius);
-    ObjectInstance inst;
-    inst.center = glm::vec4(objectCenterAt(o, timeS), o.checker ? o.checker->size : 0.0f);
-    inst.scale = glm::vec4(scale, o.unlit ? 1.0f : 0.0f);
-    inst.color = glm::vec4(srgbToLinear(o.color), 1.0f);
-    inst.checker = glm::vec4(o.checker ? srgbToLinear(o.checker->color) : glm::vec3(0.0f), 1.0f);
-    return inst;
-}
-
-} // namespace
 
 bool layeredDrawSupported() { return epoxy_has_gl_extension("GL_ARB_shader_viewport_layer_array"); }
 
@@ -40,47 +23,38 @@ ScenePass::ScenePass(bool layered)
         levels.push_back(std::move(builtin[i].levels));
     }
     draws_ = ViewDraws(std::move(levels));
-    reserve(64);
     if (layered) layeredProgram_ = gl::linkProgram("layered object program", {"object_layered.vert", "object.frag"});
 }
 
-void ScenePass::reserve(std::size_t objects) {
-    if (objects <= capacity_) return;
-    capacity_ = std::max(objects, capacity_ * 2);
-    instanceBuffer_ = gl::Buffer::create("object instances");
-    glNamedBufferStorage(instanceBuffer_.id(), static_cast<GLsizeiptr>(capacity_ * kMaxViews * sizeof(ObjectInstance)),
-                         nullptr, GL_DYNAMIC_STORAGE_BIT);
-    for (GpuMesh& mesh : meshes_) mesh.attachInstances(instanceBuffer_.id(), sizeof(ObjectInstance));
-}
-
 void ScenePass::update(const Scene& scene, double timeS, std::span<const Object> transient) {
-    instances_.clear();
-    instanceDraws_.clear();
-    tracked_.clear();
-    auto add = [&](const Object& o) {
-        const ObjectInstance& inst = instances_.emplace_back(instanceOf(o, timeS));
-        const Sphere bounds{glm::vec3(inst.center), boundingRadius(o)};
-        // Planes are two-sided; boxes and spheres are closed, so culling
-        // their back faces is safe and halves their fill.
-        instanceDraws_.push_back({meshOf(o.shape), o.shape == Shape::Plane, bounds});
-        tracked_.push_back({bounds, hashBytes(&inst, sizeof(inst))});
-    };
-    for (const Object& o : scene.objects) add(o);
-    for (const Object& o : transient) add(o);
-    reserve(instances_.size());
+    frame_.clear();
+    addShapes(frame_, scene.objects, timeS);
+    addShapes(frame_, transient, timeS);
+    addLights(frame_, scene);
+    instances_.upload(std::span<const InstanceBlock>(frame_.instances));
+    materials_.upload(std::span<const MaterialBlock>(frame_.materials));
+    const LightListHeader header{glm::uvec4(std::uint32_t(frame_.lights.size()), 0, 0, 0)};
+    const std::size_t lightBytes = frame_.lights.size() * sizeof(LightBlock);
+    lights_.reserve(sizeof(header) + lightBytes);
+    lights_.write(0, &header, sizeof(header));
+    lights_.write(sizeof(header), frame_.lights.data(), lightBytes);
+    // Each view of the frame writes its own region, so no draw waits on a
+    // buffer another view's draw still reads.
+    regionSize_ = std::max(regionSize_, frame_.instances.size());
+    if (visible_.reserve(regionSize_ * kMaxViews * sizeof(std::uint32_t)))
+        for (GpuMesh& mesh : meshes_) mesh.attachInstanceIndices(visible_.id());
     nextRegion_ = 0;
 }
 
+std::uint64_t ScenePass::lightsLook() const {
+    return hashBytes(frame_.lights.data(), frame_.lights.size() * sizeof(LightBlock));
+}
+
 std::size_t ScenePass::stage(const View& lodView, std::span<const Frustum> visibleIn) {
-    // Each view of the frame writes its own region, so no draw waits on a
-    // buffer another view's draw still reads.
-    const std::size_t region = std::size_t(nextRegion_++ % kMaxViews) * capacity_;
-    draws_.build(instanceDraws_, lodView, visibleIn);
-    staging_.clear();
-    for (std::uint32_t i : draws_.visible()) staging_.push_back(instances_[i]);
-    if (!staging_.empty())
-        glNamedBufferSubData(instanceBuffer_.id(), static_cast<GLintptr>(region * sizeof(ObjectInstance)),
-                             static_cast<GLsizeiptr>(staging_.size() * sizeof(ObjectInstance)), staging_.data());
+    const std::size_t region = std::size_t(nextRegion_++ % kMaxViews) * regionSize_;
+    draws_.build(frame_.draws, lodView, visibleIn);
+    const std::vector<std::uint32_t>& visible = draws_.visible();
+    visible_.write(region * sizeof(std::uint32_t), visible.data(), visible.size() * sizeof(std::uint32_t));
     return region;
 }
 
@@ -90,6 +64,9 @@ void ScenePass::drawItems(const gl::Program& program, std::size_t first, int rep
     glDepthMask(GL_TRUE);
     glDisable(GL_BLEND);
     glUseProgram(program.id());
+    instances_.bindStorage(SSBO_INSTANCES);
+    materials_.bindStorage(SSBO_MATERIALS);
+    lights_.bindStorage(SSBO_LIGHTS);
     for (const DrawItem& item : draws_.items()) {
         if (item.doubleSided)
             glDisable(GL_CULL_FACE);
@@ -99,6 +76,9 @@ void ScenePass::drawItems(const gl::Program& program, std::size_t first, int rep
         const GLuint vao = meshes_[item.mesh].vao();
         glBindVertexArray(vao);
         if (repeat != 1) glVertexArrayBindingDivisor(vao, VBO_INSTANCES, GLuint(repeat));
+        // The base instance offsets the instance attribute, so each item
+        // reads its own run of the view's indices. (WebGL2 has no base
+        // instance: a port points the attribute at the run instead.)
         glDrawElementsInstancedBaseInstance(GL_TRIANGLES, GLsizei(range.count), GL_UNSIGNED_INT,
                                             reinterpret_cast<const void*>(std::uintptr_t(range.first) * 4),
                                             GLsizei(item.count) * repeat, GLuint(first + item.firstInstance));

@@ -3,27 +3,23 @@
 // face of the mirror's capture. Objects are instances of meshes, culled per
 // view on the CPU and drawn as draw items (render/draw_items.h), one
 // instanced draw each, so draw calls do not grow with the object count.
+//
+// The frame's instances, materials and lights are uploaded once, as shader
+// storage; each view uploads only the indices of the instances it sees,
+// which its draws read as an instance attribute.
 
 #include "core/capture_tracker.h"
+#include "gl/dynamic_buffer.h"
 #include "gl/object.h"
 #include "render/draw_items.h"
 #include "render/frame.h"
 #include "render/gpu_mesh.h"
 
-#include <array>
 #include <optional>
 #include <span>
 #include <vector>
 
 namespace dimple::render {
-
-struct ObjectInstance {
-    glm::vec4 center;  // xyz, w checker cell size (0: none)
-    glm::vec4 scale;   // xyz, w 1 when unlit
-    glm::vec4 color;   // linear
-    glm::vec4 checker; // linear
-};
-static_assert(sizeof(ObjectInstance) == 64);
 
 // Whether this GL can send a vertex to a layer (GL_ARB_shader_viewport_layer_array),
 // which the layered capture needs.
@@ -38,15 +34,18 @@ public:
     // while to compile), for a capture that may draw that way.
     explicit ScenePass(bool layered = false);
 
-    // Places every object at the frame's time; call once per frame.
+    // Places every object at the frame's time and uploads the frame's
+    // instances, materials and lights; call once per frame.
     void update(const Scene& scene, double timeS, std::span<const Object> transient = {});
 
     // Objects at their current places and looks, for the capture's change tracking.
-    const std::vector<TrackedObject>& tracked() const { return tracked_; }
+    const std::vector<TrackedObject>& tracked() const { return frame_.tracked; }
+    // Changes with anything in the light list, which lights every face.
+    std::uint64_t lightsLook() const;
 
     // Draws into the bound framebuffer, whose viewport is already set.
     void draw(const View& view, const gl::UniformSlots<ViewBlock>& views, FrameStats& stats);
-    // The objects of several cube faces in one draw per group, into the
+    // The objects of several cube faces in one draw per item, into the
     // bound layered framebuffer; UBO_CUBE_FACES must say which faces, in
     // this order. The sky is then drawn per face (drawSky). Only for a
     // pass built `layered`.
@@ -54,9 +53,8 @@ public:
     void drawSky(const View& view, const gl::UniformSlots<ViewBlock>& views, FrameStats& stats);
 
 private:
-    void reserve(std::size_t objects);
-    // Culls into draws_ and uploads the survivors, item after item, to the
-    // next region of the instance buffer; returns the region's first instance.
+    // Culls into draws_ and uploads the survivors' indices to the next
+    // region of the visible-index buffer; returns the region's first entry.
     std::size_t stage(const View& lodView, std::span<const Frustum> visibleIn);
     // Each instance drawn `repeat` times over (the layered capture's faces).
     void drawItems(const gl::Program& program, std::size_t first, int repeat, FrameStats& stats);
@@ -67,14 +65,14 @@ private:
     std::optional<gl::Program> layeredProgram_;
     gl::Program skyProgram_;
     gl::VertexArray emptyVao_;
-    gl::Buffer instanceBuffer_;
-    std::size_t capacity_ = 0; // instances per view region
+    gl::DynamicBuffer instances_{"object instances"};
+    gl::DynamicBuffer materials_{"object materials"};
+    gl::DynamicBuffer lights_{"lights"};
+    gl::DynamicBuffer visible_{"visible instance indices"};
+    std::size_t regionSize_ = 0; // indices per view region
     int nextRegion_ = 0;
 
-    std::vector<ObjectInstance> instances_;
-    std::vector<InstanceDraw> instanceDraws_; // parallel to instances_
-    std::vector<TrackedObject> tracked_;      // parallel to instances_
-    std::vector<ObjectInstance> staging_;
+    FrameObjects frame_;
 };
 
 } // namespace dimple::render

@@ -1,5 +1,11 @@
 #include "render/shapes.h"
 
+#include "bindings.h"
+#include "core/color.h"
+#include "core/hash.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+
 #include <array>
 
 namespace dimple::render {
@@ -17,6 +23,25 @@ constexpr float kSphereLod2BelowPx = 12.0f;
 LevelledMesh singleLevel(Mesh mesh) {
     const IndexRange all{0, std::uint32_t(mesh.indices.size())};
     return {std::move(mesh), {{all}, {}}};
+}
+
+// The unit mesh's scale for the object's size.
+glm::vec3 scaleOf(const Object& o) {
+    switch (o.shape) {
+    case Shape::Plane: return {o.size.x, 1.0f, o.size.z};
+    case Shape::Box: return o.size;
+    case Shape::Sphere: return glm::vec3(o.radius);
+    }
+    return o.size;
+}
+
+MaterialBlock materialOf(const Object& o) {
+    MaterialBlock m;
+    m.baseColor = glm::vec4(srgbToLinear(o.color), 1.0f);
+    m.checker =
+        o.checker ? glm::vec4(srgbToLinear(o.checker->color), o.checker->size) : glm::vec4(0.0f, 0.0f, 0.0f, 0.0f);
+    m.params = glm::uvec4(o.unlit ? MATERIAL_UNLIT : MATERIAL_LAMBERT, 0, 0, 0);
+    return m;
 }
 
 } // namespace
@@ -37,6 +62,33 @@ std::vector<LevelledMesh> builtinMeshes() {
     meshes.push_back(singleLevel(makeBox()));
     meshes.push_back({std::move(sphere.mesh), {std::move(sphere.lods), {kSphereLod1BelowPx, kSphereLod2BelowPx}}});
     return meshes;
+}
+
+void addShapes(FrameObjects& frame, std::span<const Object> objects, double timeS) {
+    for (const Object& o : objects) {
+        const glm::vec3 center = objectCenterAt(o, timeS), scale = scaleOf(o);
+        InstanceBlock instance;
+        instance.model = glm::scale(glm::translate(glm::mat4(1.0f), center), scale);
+        // A scale alone: the inverse transpose is the reciprocal scale.
+        instance.normal = glm::mat3x4(glm::vec4(1.0f / scale.x, 0, 0, 0), glm::vec4(0, 1.0f / scale.y, 0, 0),
+                                      glm::vec4(0, 0, 1.0f / scale.z, 0));
+        instance.params = glm::uvec4(std::uint32_t(frame.materials.size()), 0, 0, 0);
+        const MaterialBlock material = materialOf(o);
+        frame.materials.push_back(material);
+        frame.instances.push_back(instance);
+        const Sphere bounds{center, boundingRadius(o)};
+        // Planes are two-sided; boxes and spheres are closed, so culling
+        // their back faces is safe and halves their fill.
+        frame.draws.push_back({meshOf(o.shape), o.shape == Shape::Plane, bounds});
+        const std::uint64_t look =
+            hashBytes(&material, sizeof(material), hashBytes(&instance.model, sizeof(glm::mat4)));
+        frame.tracked.push_back({bounds, hashBytes(&frame.draws.back().mesh, sizeof(std::uint32_t), look)});
+    }
+}
+
+void addLights(FrameObjects& frame, const Scene& scene) {
+    frame.lights.push_back(
+        {glm::vec4(-glm::normalize(scene.light.direction), 0.0f), glm::vec4(srgbToLinear(scene.light.color), 1.0f)});
 }
 
 } // namespace dimple::render

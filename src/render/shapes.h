@@ -1,7 +1,8 @@
 #pragma once
-// The scene file's shapes as draw data: the plane, box and sphere are
-// built-in meshes, the first of every ScenePass's, and each Object is an
-// instance of one.
+// The scene file's shapes and light as draw data: the plane, box and
+// sphere are built-in meshes, the first of every ScenePass's, each Object
+// is an instance of one with a material of its own, and the light is the
+// first of the light list.
 
 #include "render/draw_items.h"
 #include "scene/scene.h"
@@ -21,5 +22,10 @@ struct LevelledMesh {
 // The unit plane, box and sphere (scene/mesh.h); the sphere with coarser
 // levels for spheres that cover few pixels.
 std::vector<LevelledMesh> builtinMeshes();
+
+// Appends each object, placed at time t, and its material.
+void addShapes(FrameObjects& frame, std::span<const Object> objects, double timeS);
+
+void addLights(FrameObjects& frame, const Scene& scene);
 
 } // namespace dimple::render

@@ -1,6 +1,8 @@
 #pragma once
-// C++ twins of the std140 blocks in shaders/common.glsl and mirror.glsl.
-// Only vec4 and mat4 members, so std140 adds no padding of its own.
+// C++ twins of the std140 blocks in shaders/common.glsl and mirror.glsl,
+// and of the std430 storage blocks' entries in shaders/object_instance.glsl
+// and lights.glsl. Only 4-component vectors and matrices of them, so
+// neither layout adds padding of its own.
 
 #include <glm/glm.hpp>
 
@@ -17,8 +19,34 @@ struct ViewBlock {
 struct SceneBlock {
     glm::vec4 skyTop;
     glm::vec4 skyBottom;
-    glm::vec4 toLight;
-    glm::vec4 lightColor; // w ambient
+    glm::vec4 ambient; // x: the ambient term; the lights are in LightList
+};
+
+// One instance of a mesh: its placement and its material.
+struct InstanceBlock {
+    glm::mat4 model;    // object -> world
+    glm::mat3x4 normal; // object -> world for normals (the inverse transpose of model's 3x3), w unused
+    glm::uvec4 params;  // x: index into the material list
+};
+
+// How an instance shades. `model` picks the shading (MATERIAL_*), so that
+// the glTF metallic-roughness BRDF joins as one more model.
+struct MaterialBlock {
+    glm::vec4 baseColor; // linear rgb, a unused
+    glm::vec4 checker;   // linear rgb of the odd cells, w their size in metres (0: no checker)
+    glm::uvec4 params;   // x: model
+};
+
+// A directional light. Point and spot lights will add a position, a range
+// and a kind.
+struct LightBlock {
+    glm::vec4 toLight; // xyz unit vector towards the light
+    glm::vec4 color;   // linear rgb
+};
+
+// The light list's header, before its entries.
+struct LightListHeader {
+    glm::uvec4 count; // x: entries
 };
 
 struct MirrorBlock {
@@ -29,7 +57,10 @@ struct MirrorBlock {
 };
 
 static_assert(sizeof(ViewBlock) == 3 * 64 + 16);
-static_assert(sizeof(SceneBlock) == 4 * 16);
+static_assert(sizeof(SceneBlock) == 3 * 16);
+static_assert(sizeof(InstanceBlock) == 64 + 48 + 16);
+static_assert(sizeof(MaterialBlock) == 3 * 16);
+static_assert(sizeof(LightBlock) == 2 * 16);
 static_assert(sizeof(MirrorBlock) == 64 + 2 * 16);
 
 } // namespace dimple::render
