@@ -9,7 +9,9 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
+#include <functional>
 #include <regex>
 
 namespace dimple::test {
@@ -289,6 +291,17 @@ TEST(Cli, NoDisplayRendersTheDemoToAFileAndSaysWhere) {
     EXPECT_EQ(image.height, 48);
 }
 
+// Every duration in the report, wherever it is nested: the keys with "_ms".
+void forEachDuration(const nlohmann::json& j, const std::string& path, bool inDuration,
+                     const std::function<void(const std::string&, const nlohmann::json&)>& f) {
+    if (j.is_object()) {
+        for (const auto& [key, value] : j.items())
+            forEachDuration(value, path + "." + key, inDuration || key.find("_ms") != std::string::npos, f);
+    } else if (inDuration) {
+        f(path, j);
+    }
+}
+
 TEST(Cli, BenchPrintsOneJsonObject) {
     const ProcessResult r = runDimple({"bench", "--frames", "3", "--size", "32x32"});
     ASSERT_EQ(r.status, 0) << r.err;
@@ -301,11 +314,61 @@ TEST(Cli, BenchPrintsOneJsonObject) {
     }
     const std::string renderer = out.value("gl_renderer", std::string{});
     EXPECT_FALSE(renderer.empty());
-    // The clock the passes were timed with, and the figures that chose it.
+    // The clock the passes were timed with, and the figures that chose it,
+    // kept apart from the run's own so that they are not read for them.
     const std::string timer = out.value("pass_timer", std::string{});
     EXPECT_TRUE(timer == "glfinish" || timer == "timer_query") << timer;
-    ASSERT_TRUE(out.contains("pass_timer_check"));
-    EXPECT_GT(out["pass_timer_check"]["fenced_ms"].value("main", 0.0), 0.0);
+    EXPECT_FALSE(out.contains("pass_timer_check"));
+    ASSERT_TRUE(out.contains("diagnostics") && out["diagnostics"].contains("pass_timer_check")) << r.out;
+    EXPECT_GT(out["diagnostics"]["pass_timer_check"]["fenced_ms"].value("main", 0.0), 0.0);
+}
+
+// What the run was asked to do, so that it can be run again from its report.
+TEST(Cli, BenchRecordsItsInputs) {
+    const ProcessResult demo = runDimple({"bench", "--frames", "1", "--size", "32x16"});
+    ASSERT_EQ(demo.status, 0) << demo.err;
+    const nlohmann::json d = nlohmann::json::parse(demo.out, nullptr, false);
+    ASSERT_TRUE(d.is_object()) << demo.out;
+    EXPECT_TRUE(d.contains("scene") && d["scene"].is_null()) << demo.out; // the built-in demo
+    EXPECT_EQ(d.value("size", std::string{}), "32x16");
+    EXPECT_EQ(d.value("orbit", -1.0), 0.0);
+    EXPECT_EQ(d.value("capture", std::string{}), "auto");
+    // The map the run used, with or without craters: the built-in one here.
+    EXPECT_TRUE(std::regex_match(d.value("normal_map_size", std::string{}), std::regex(R"(\d+x\d+)"))) << demo.out;
+
+    const TempDir dir;
+    writeText(dir.file("scene.json"), R"({"objects": [{"type": "box", "orbit": {}}]})");
+    const ProcessResult r = runDimple({"bench", "--frames", "1", "--size", "32x16", "--scene", dir.file("scene.json"),
+                                       "--orbit", "0.1", "--capture", "faces", "--normal-map-size", "64"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    const nlohmann::json out = nlohmann::json::parse(r.out, nullptr, false);
+    ASSERT_TRUE(out.is_object()) << r.out;
+    EXPECT_EQ(out.value("scene", std::string{}), dir.file("scene.json"));
+    EXPECT_EQ(out.value("orbit", 0.0), 0.1); // as written, not the float's 0.10000000149
+    EXPECT_EQ(out.value("capture", std::string{}), "faces");
+    EXPECT_EQ(out.value("capture_method", std::string{}), "faces");
+    EXPECT_EQ(out.value("normal_map_size", std::string{}), "64x32");
+}
+
+// Durations to the microsecond; counts whole; means of per-frame counts
+// (capture_faces_per_frame and the like) may be fractional.
+TEST(Cli, BenchRoundsDurationsAndCountsWhole) {
+    const ProcessResult r = runDimple({"bench", "--frames", "3", "--size", "32x32", "--craters", "3"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    const nlohmann::json out = nlohmann::json::parse(r.out, nullptr, false);
+    ASSERT_TRUE(out.is_object()) << r.out;
+    int durations = 0;
+    forEachDuration(out, "", false, [&](const std::string& path, const nlohmann::json& v) {
+        ASSERT_TRUE(v.is_number()) << path;
+        const double us = v.get<double>() * 1000.0;
+        // A double holds the rounded figure to far better than this.
+        EXPECT_NEAR(us, std::round(us), 1e-6) << path << " = " << v.dump();
+        ++durations;
+    });
+    EXPECT_GE(durations, 15); // the headline figures, crater_ms and the diagnostics
+    for (const char* key : {"frames", "objects", "craters", "crater_texels", "cube_size", "mirror_reused_frames"})
+        EXPECT_TRUE(out.contains(key) && out[key].is_number_integer())
+            << key << " = " << out.value(key, nlohmann::json()).dump();
 }
 
 // The bench takes its timer queries only where they agree with fences pass
@@ -316,14 +379,15 @@ TEST(Cli, BenchTimesWithQueriesOnlyWhereTheyAgreeWithFences) {
     ASSERT_EQ(r.status, 0) << r.err;
     const nlohmann::json out = nlohmann::json::parse(r.out, nullptr, false);
     ASSERT_TRUE(out.is_object()) << r.out;
+    const nlohmann::json& check = out["diagnostics"]["pass_timer_check"];
     std::vector<double> fenced, queried;
     for (const char* pass : {"capture", "main", "mirror", "present"}) {
-        fenced.push_back(out["pass_timer_check"]["fenced_ms"][pass].get<double>());
-        queried.push_back(out["pass_timer_check"]["queried_ms"][pass].get<double>());
+        fenced.push_back(check["fenced_ms"][pass].get<double>());
+        queried.push_back(check["queried_ms"][pass].get<double>());
     }
     EXPECT_EQ(out.value("pass_timer", std::string{}),
               timerQueriesBelievable(queried, fenced) ? "timer_query" : "glfinish")
-        << out["pass_timer_check"].dump();
+        << check.dump();
 }
 
 // --craters: each frame's share of craters is timed and measured in texels,

@@ -7,6 +7,7 @@
 #include "gl/fenced_time.h"
 #include "render/crater_stamp.h"
 #include "render/renderer.h"
+#include "scene/scene_json.h"
 #include "sim/picking.h"
 
 #include <epoxy/gl.h>
@@ -16,7 +17,9 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <random>
 
 namespace dimple::cli {
@@ -88,6 +91,15 @@ private:
     std::normal_distribution<float> normal_;
 };
 
+// Timers resolve no finer than a microsecond, and digits past it are noise.
+double roundedMs(double ms) { return std::round(ms * 1000.0) / 1000.0; }
+// A mean of per-frame counts is fractional; three decimals tell runs apart.
+double roundedMean(const std::vector<double>& counts) { return std::round(mean(counts) * 1000.0) / 1000.0; }
+
+// The float's shortest decimal as a double, so that 0.1 is not written
+// 0.10000000149011612.
+double asWritten(float x) { return std::strtod(fmt::format("{}", x).c_str(), nullptr); }
+
 // The scene's camera turned about the vertical through its target.
 render::CameraPose orbited(const render::CameraPose& start, glm::vec3 target, float degrees) {
     const glm::mat3 turn = glm::mat3(glm::rotate(glm::mat4(1.0f), glm::radians(degrees), glm::vec3(0, 1, 0)));
@@ -139,6 +151,9 @@ int runBench(const BenchCommand& command) {
     for (int i = -kWarmupFrames; i < command.frames; ++i) {
         if (i == kFirstQueryFrame) renderer.setTiming(render::Timing::Queries);
         if (i == 0) {
+            // Decided on the figures as the report prints them.
+            for (std::array<double, 4>* sums : {&fencedMs, &queriedMs})
+                for (double& ms : *sums) ms = roundedMs(ms);
             queries = timerQueriesBelievable(queriedMs, fencedMs);
             renderer.setTiming(queries ? render::Timing::Queries : render::Timing::Finish);
         }
@@ -173,44 +188,52 @@ int runBench(const BenchCommand& command) {
         return fail(Error{"GL errors during the benchmark: " + errors.front()});
 
     nlohmann::ordered_json out;
+    // What was asked: enough to run it again.
+    out["scene"] = nullptr; // the built-in demo
+    if (!command.scene.scenePath.empty()) out["scene"] = command.scene.scenePath;
+    out["size"] = fmt::format("{}x{}", command.scene.size.x, command.scene.size.y);
     out["frames"] = command.frames;
-    out["frame_ms_median"] = percentile(frameMs, 0.5);
-    out["frame_ms_p95"] = percentile(frameMs, 0.95);
-    out["capture_ms"] = percentile(captureMs, 0.5);
-    out["main_ms"] = percentile(mainMs, 0.5);
-    out["mirror_ms"] = percentile(mirrorMs, 0.5);
-    out["present_ms"] = percentile(presentMs, 0.5);
+    out["orbit"] = asWritten(command.orbitDegPerS);
+    out["capture"] = command.capture ? captureMethodName(*command.capture) : "auto";
+    out["normal_map_size"] = fmt::format("{}x{}", renderer.normalMap().width(), renderer.normalMap().height());
+    out["reflections"] = reflectionModeName(session.scene.ball.reflections);
+    out["ball"] = !command.noBall;
+    out["objects"] = session.scene.objects.size();
+
+    out["frame_ms_median"] = roundedMs(percentile(frameMs, 0.5));
+    out["frame_ms_p95"] = roundedMs(percentile(frameMs, 0.95));
+    out["capture_ms"] = roundedMs(percentile(captureMs, 0.5));
+    out["main_ms"] = roundedMs(percentile(mainMs, 0.5));
+    out["mirror_ms"] = roundedMs(percentile(mirrorMs, 0.5));
+    out["present_ms"] = roundedMs(percentile(presentMs, 0.5));
     out["pass_timer"] = queries ? "timer_query" : "glfinish";
-    // What decided it: each pass over the warm-up's two frames by each clock.
-    const char* const kPassNames[] = {"capture", "main", "mirror", "present"};
-    for (std::size_t p = 0; p < fencedMs.size(); ++p) {
-        out["pass_timer_check"]["fenced_ms"][kPassNames[p]] = fencedMs[p];
-        out["pass_timer_check"]["queried_ms"][kPassNames[p]] = queriedMs[p];
-    }
     if (command.craters > 0) {
-        out["crater_ms"] = percentile(craterMs, 0.5);
-        out["crater_texels"] = percentile(rain.texels(), 0.5);
+        out["crater_ms"] = roundedMs(percentile(craterMs, 0.5));
+        // Whole texels: the median of an even count falls between two craters'.
+        out["crater_texels"] = std::llround(percentile(rain.texels(), 0.5));
         out["craters"] = rain.stamped();
-        out["normal_map_size"] = fmt::format("{}x{}", renderer.normalMap().width(), renderer.normalMap().height());
     }
-    out["capture_faces_per_frame"] = mean(faces);
-    out["capture_texels_per_frame"] = mean(faceTexels);
+    out["capture_faces_per_frame"] = roundedMean(faces);
+    out["capture_texels_per_frame"] = roundedMean(faceTexels);
     // What the capture settled on, and what `auto` measured to choose it;
     // a scene that captured too few times to tell is "undecided".
     const auto method = renderer.captureMethod().chosen();
     out["capture_method"] = method ? captureMethodName(*method) : "undecided";
     if (const auto measured = renderer.captureMethod().measuredMsPerFace()) {
-        out["capture_method_ms_per_face"]["faces"] = (*measured)[0];
-        out["capture_method_ms_per_face"]["layered"] = (*measured)[1];
+        out["capture_method_ms_per_face"]["faces"] = roundedMs((*measured)[0]);
+        out["capture_method_ms_per_face"]["layered"] = roundedMs((*measured)[1]);
     }
     out["mirror_reused_frames"] = mirrorReused;
-    out["draw_calls_per_frame"] = mean(drawCalls);
+    out["draw_calls_per_frame"] = roundedMean(drawCalls);
     out["cube_size"] = renderer.cubeSize();
-    out["size"] = fmt::format("{}x{}", command.scene.size.x, command.scene.size.y);
-    out["reflections"] = session.scene.ball.reflections == ReflectionMode::Corrected ? "corrected" : "centre";
-    out["ball"] = !command.noBall;
-    out["objects"] = session.scene.objects.size();
     out["gl_renderer"] = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+    // What decided pass_timer: each pass over the warm-up's two frames by each
+    // clock. Apart from the figures above, which are the run's.
+    const char* const kPassNames[] = {"capture", "main", "mirror", "present"};
+    for (std::size_t p = 0; p < fencedMs.size(); ++p) {
+        out["diagnostics"]["pass_timer_check"]["fenced_ms"][kPassNames[p]] = fencedMs[p];
+        out["diagnostics"]["pass_timer_check"]["queried_ms"][kPassNames[p]] = queriedMs[p];
+    }
     std::printf("%s\n", out.dump(2).c_str());
     return 0;
 }
