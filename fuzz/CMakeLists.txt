@@ -21,7 +21,8 @@ dimple_fuzzer(scene_fuzz)
 dimple_fuzzer(png_fuzz)
 # The parser alone: it only names render and app types, so the fuzzer need
 # not build (or instrument) the GL layers.
-dimple_fuzzer(cli_fuzz ${PROJECT_SOURCE_DIR}/src/cli/command_line.cpp ${PROJECT_SOURCE_DIR}/src/cli/unexpected_arguments.cpp)
+dimple_fuzzer(cli_fuzz ${PROJECT_SOURCE_DIR}/src/cli/command_line.cpp ${PROJECT_SOURCE_DIR}/src/cli/option_values.cpp
+  ${PROJECT_SOURCE_DIR}/src/cli/unexpected_arguments.cpp)
 target_link_libraries(cli_fuzz PRIVATE dimple_version CLI11::CLI11 PkgConfig::EPOXY)
 
 add_custom_target(dimple_fuzzers DEPENDS scene_fuzz png_fuzz cli_fuzz)

@@ -202,10 +202,18 @@ TEST(Cli, VersionNamesTheProjectVersionAndTheCommit) {
     std::smatch m;
     ASSERT_TRUE(std::regex_match(r.out, m, std::regex(R"(dimple ([^ ]+)(?: \((.+)\))?\n)"))) << r.out;
     EXPECT_EQ(m[1], DIMPLE_PROJECT_VERSION);
-    const ProcessResult head = runProcess({"git", "-C", DIMPLE_SOURCE_DIR, "describe", "--always", "--tags"});
+    const ProcessResult head = runProcess({"git", "-C", DIMPLE_SOURCE_DIR, "rev-parse", "HEAD"});
     if (head.status != 0) GTEST_SKIP() << "the source is not a git checkout here: " << head.err;
-    // Built from this tree, with --dirty's suffix when it had changes.
-    EXPECT_TRUE(m[2].str().starts_with(head.out.substr(0, head.out.find('\n')))) << r.out << " vs " << head.out;
+    // `git describe` names a commit: a tag, "TAG-N-gHASH" or a bare hash, and
+    // "-dirty" for a tree with changes. It is HEAD or, committed to since the
+    // build, one of HEAD's ancestors.
+    std::string described = m[2].str();
+    if (described.ends_with("-dirty")) described.resize(described.size() - 6);
+    std::smatch hash;
+    if (std::regex_search(described, hash, std::regex(R"(-g([0-9a-f]+)$)"))) described = hash[1];
+    const ProcessResult ancestor =
+        runProcess({"git", "-C", DIMPLE_SOURCE_DIR, "merge-base", "--is-ancestor", described, "HEAD"});
+    EXPECT_EQ(ancestor.status, 0) << r.out << ancestor.err;
 }
 
 // A tree without git (a release tarball) still builds, with the version alone.

@@ -82,8 +82,4 @@ Status checkShootAt(glm::vec3 camera, const std::vector<glm::vec3>& shootAt);
 // args excludes the program name.
 Result<Command> parseCommandLine(const std::vector<std::string>& args);
 
-// "WxH", "X,Y,Z": exposed for the tests.
-Result<glm::ivec2> parseSize(const std::string& text);
-Result<glm::vec3> parseVec3(const std::string& text);
-
 } // namespace dimple::cli
