@@ -67,9 +67,14 @@ std::vector<std::string> baseArgs(const std::string& command) {
     return {command};
 }
 
-// What the *Given flags record is that the option was on the line, which here it was.
+// What the *Given flags and jpegQuality's 0 record is whether the option
+// was on the line, which here it was.
 Command withoutGivenFlags(Command c) {
-    if (auto* w = std::get_if<WindowCommand>(&c)) w->sizeGiven = w->craterRadiusGiven = w->craterDepthGiven = false;
+    if (auto* w = std::get_if<WindowCommand>(&c)) {
+        w->sizeGiven = w->craterRadiusGiven = w->craterDepthGiven = false;
+        w->jpegQuality = 0;
+    }
+    if (auto* r = std::get_if<RenderCommand>(&c)) r->jpegQuality = 0;
     return c;
 }
 
