@@ -87,7 +87,7 @@ TEST(CommandLine, AShownDefaultGivenExplicitlyChangesNothing) {
     int checked = 0;
     for (const HelpEntry& e : helpEntries()) {
         const auto value = shownDefault(e);
-        if (!value) continue;
+        if (!value || e.text.find("REQUIRED") != std::string::npos) continue; // --out has no default to give
         SCOPED_TRACE((e.command.empty() ? "window" : e.command) + " " + e.option + " " + *value);
         const Result<Command> left = parseCommandLine(baseArgs(e.command));
         ASSERT_TRUE(left.ok()) << left.error().message;
