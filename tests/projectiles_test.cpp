@@ -157,6 +157,26 @@ void fireVolley(Projectiles& sim) {
                  0.0137 * i);
 }
 
+// --shoot-at in the window and in `render`: one volley, so one answer to a
+// target at the muzzle.
+TEST(Volley, ATargetAtTheMuzzleFiresNothingAndSaysWhich) {
+    const Scene scene = emptyScene();
+    const glm::vec3 muzzle{0.0f, 1.6f, 6.0f};
+    const std::vector<glm::vec3> targets = {{0, 1, 0}, muzzle, {1, 1, 0}};
+    Projectiles refused(settings(20.0f, 0.0f));
+    const Status status = fireVolley(refused, muzzle, targets, 0.0);
+    ASSERT_FALSE(status);
+    EXPECT_NE(status.error().message.find("0,1.6,6 is the camera's position"), std::string::npos)
+        << status.error().message;
+    EXPECT_TRUE(run(refused, scene, 0.0, 1.0 / 60.0).empty());
+    EXPECT_EQ(refused.liveCount(), 0u) << "not even the targets before it";
+
+    Projectiles fired(settings(20.0f, 0.0f));
+    ASSERT_TRUE(fireVolley(fired, muzzle, {{targets[0], targets[2]}}, 0.0));
+    run(fired, scene, 0.0, 1.0 / 60.0);
+    EXPECT_EQ(fired.liveCount(), 2u);
+}
+
 TEST(Determinism, FrameRateChangesNothingBitForBit) {
     const Scene scene = emptyScene();
     std::vector<Impact> byRate[2];

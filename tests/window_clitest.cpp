@@ -151,6 +151,19 @@ TEST_F(Window, SavingIntoAMissingDirectoryExitsTwoBeforeOpening) {
     EXPECT_EQ(dir.entries(), std::vector<std::string>{});
 }
 
+TEST_F(Window, AShotAimedAtTheCameraIsRefusedAsRenderRefusesIt) {
+    const TempDir elsewhere;
+    const ProcessResult render =
+        runDimple({"render", "--out", elsewhere.file("x.png"), "--size", "8x8", "--shoot-at", "0,1.6,6"});
+    expectUsageError(render);
+    const ProcessResult r = runInWindow(
+        {"--frames", "2", "--screenshot", dir.file("shot.png"), "--shoot-at", "1,1,0", "--shoot-at", "0,1.6,6"},
+        dir.path());
+    expectUsageError(r);
+    EXPECT_EQ(r.errLines(), render.errLines());
+    EXPECT_EQ(dir.entries(), std::vector<std::string>{});
+}
+
 // Whether an 8192 cube can be made is the driver's to say; whatever it says,
 // the window says the same as render, and before it draws anything.
 TEST_F(Window, ACubeSizeTheGlCannotMakeIsRefusedAsRenderRefusesIt) {

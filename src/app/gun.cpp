@@ -2,24 +2,24 @@
 
 namespace dimple::app {
 
-Gun::Gun(const ProjectileSettings& settings, const std::vector<glm::vec3>& shootAt, const MeshBvh& mirror,
-         const render::CameraPose& start)
-    : projectiles_(settings), bvh_(mirror) {
-    fireVolley(projectiles_, start.position, shootAt, 0.0);
+Gun::Gun(const ProjectileSettings& settings, const render::Renderer& renderer)
+    : projectiles_(settings), renderer_(renderer) {}
+
+Status Gun::fireVolley(glm::vec3 muzzle, std::span<const glm::vec3> targets) {
+    return dimple::fireVolley(projectiles_, muzzle, targets, 0.0);
 }
 
-std::span<const Object> Gun::update(bool held, const render::CameraPose& camera, const Scene& scene, double timeS,
-                                    SurfaceEditor& editor) {
+Gun::Frame Gun::update(bool held, const render::CameraPose& camera, const Scene& scene, double timeS, CraterSize size) {
     if (trigger_.fires(held, timeS)) projectiles_.fire({camera.position, camera.forward}, timeS);
     impacts_.clear();
-    projectiles_.advanceTo(timeS, scene, {bvh_, render::Renderer::mirrorParams(scene).model}, impacts_);
-    // Shots dent with the size Space presses.
-    const CraterSize size = editor.craterSize();
+    projectiles_.advanceTo(timeS, scene, {renderer_.mirrorBvh(), render::Renderer::mirrorParams(scene).model},
+                           impacts_);
+    presses_.clear();
     for (const Impact& impact : impacts_)
-        editor.apply(edit::Press{0, craterFromImpact(impact, {.radius = size.radiusM, .depth = size.depthM})});
+        presses_.push_back(edit::Press{0, craterFromImpact(impact, {.radius = size.radiusM, .depth = size.depthM})});
     drawn_.clear();
     projectiles_.appendObjects(scene, timeS, drawn_);
-    return drawn_;
+    return {drawn_, presses_};
 }
 
 } // namespace dimple::app

@@ -1,10 +1,12 @@
 #pragma once
 // The left button fires from the camera along the view while the cursor is
-// captured, 8 shots a second while held. The shots step with the frame's
-// time; what lands dents the mirror through the editor, so it undoes like Space.
+// captured, 8 shots a second while held; --shoot-at fires a volley at time 0,
+// in the window and in `dimple render` alike. The shots step with the
+// frame's time; what lands becomes a Press for the caller to apply, so in
+// the window a shot undoes like Space.
 
 #include "app/surface_editor.h"
-#include "sim/mesh_bvh.h"
+#include "sim/edit_command.h"
 #include "sim/projectiles.h"
 
 #include <span>
@@ -14,13 +16,19 @@ namespace dimple::app {
 
 class Gun {
 public:
-    // Fires one shot at time 0 toward each of `shootAt` (world points).
-    Gun(const ProjectileSettings& settings, const std::vector<glm::vec3>& shootAt, const MeshBvh& mirror,
-        const render::CameraPose& start);
+    // The renderer's mirrors are what the shots can dent; it must outlive the gun.
+    Gun(const ProjectileSettings& settings, const render::Renderer& renderer);
 
-    // The shots in flight this frame, to draw.
-    std::span<const Object> update(bool held, const render::CameraPose& camera, const Scene& scene, double timeS,
-                                   SurfaceEditor& editor);
+    // One shot from `muzzle` at time 0 toward each of `targets` (world
+    // points); fails, firing nothing, as sim's fireVolley does.
+    Status fireVolley(glm::vec3 muzzle, std::span<const glm::vec3> targets);
+
+    struct Frame {
+        std::span<const Object> shots;        // in flight or resting, to draw
+        std::span<const EditCommand> presses; // the craters of those that landed
+    };
+    // Shots land with the size Space presses, scaled by their speed (CraterLaw).
+    Frame update(bool held, const render::CameraPose& camera, const Scene& scene, double timeS, CraterSize size);
 
     const ProjectileSettings& settings() const { return projectiles_.settings(); }
     // For the panel's sliders. A trajectory is one closed form from its
@@ -30,8 +38,9 @@ public:
 private:
     Projectiles projectiles_;
     Trigger trigger_;
-    const MeshBvh& bvh_;
+    const render::Renderer& renderer_;
     std::vector<Impact> impacts_;
+    std::vector<EditCommand> presses_;
     std::vector<Object> drawn_;
 };
 

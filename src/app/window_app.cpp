@@ -57,8 +57,7 @@ private:
 WindowApp::WindowApp(Window& window, Session session, const WindowSettings& settings, const StoredSettings& stored)
     : window_(window), session_(std::move(session)), settings_(settings), stored_(stored),
       renderer_({settings.cubeSize}, session_.normalMap), gui_(window.handle()), camera_(initialCamera(session_.scene)),
-      gun_(settings.projectiles, settings.shootAt, renderer_.mirrorBvh(), camera_.pose()),
-      appliedCubeSize_(settings.cubeSize) {
+      gun_(settings.projectiles, renderer_), appliedCubeSize_(settings.cubeSize) {
     values_.reflections = session_.scene.ball.reflections;
     values_.tint = session_.scene.ball.tint;
     values_.autoCubeSize = settings.cubeSize == 0;
@@ -77,6 +76,7 @@ WindowApp::WindowApp(Window& window, Session session, const WindowSettings& sett
 }
 
 Status WindowApp::start() {
+    if (auto fired = gun_.fireVolley(camera_.pose().position, settings_.shootAt); !fired) return fired;
     if (auto pressed = editor_->pressCraters(session_.scene, settings_.craterDirections); !pressed) return pressed;
     // After the command line's craters: the autosave is the whole map as it
     // was left, those craters included.
@@ -109,8 +109,9 @@ int WindowApp::run() {
         addScriptedInput(script_, frame, input);
         handleInput(input, dt);
         simTimeS_ += dt;
-        const std::span<const Object> shots = gun_.update(input.leftButton && window_.cursorCaptured(), camera_.pose(),
-                                                          session_.scene, simTimeS_, *editor_);
+        const Gun::Frame fired = gun_.update(input.leftButton && window_.cursorCaptured(), camera_.pose(),
+                                             session_.scene, simTimeS_, editor_->craterSize());
+        for (const EditCommand& press : fired.presses) editor_->apply(press);
         editor_->tickAutosave(frameStart);
 
         const glm::ivec2 size = input.framebufferSize;
@@ -123,7 +124,7 @@ int WindowApp::run() {
         renderer_.setTiming(panel_.panelOpen ? render::Timing::Finish : render::Timing::Off);
         editor_->setTimed(panel_.panelOpen);
         const render::FrameContext ctx{session_.scene,     simTimeS_,           camera_.pose(), size,
-                                       values_.mirrorView, values_.reflections, true,           shots};
+                                       values_.mirrorView, values_.reflections, true,           fired.shots};
         const render::RenderTarget backBuffer{0, size.x, size.y};
         renderer_.render(ctx, backBuffer);
         // A free cursor is for the panel: no crosshair to aim with.

@@ -24,7 +24,8 @@ struct WindowSettings {
     std::vector<glm::vec3> craterDirections;
     CraterSize craterSize;
     std::string saveNormalMapPath;
-    // Left-button shots, and those fired at time 0 toward these world points.
+    // Left-button shots, and those fired at time 0 toward these world points
+    // (a point at the camera fails the start, as in `dimple render`).
     ProjectileSettings projectiles;
     std::vector<glm::vec3> shootAt;
 };

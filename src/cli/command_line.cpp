@@ -1,7 +1,5 @@
 #include "cli/command_line.h"
 
-#include "sim/projectiles.h"
-
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
@@ -177,13 +175,6 @@ void addViewOption(CLI::App& app, render::MirrorView& view) {
 }
 
 } // namespace
-
-Status checkShootAt(glm::vec3 camera, const std::vector<glm::vec3>& shootAt) {
-    if (const auto at = targetAtMuzzle(camera, shootAt))
-        return Error{fmt::format("--shoot-at {},{},{} is the camera's position: there is no direction to fire in",
-                                 at->x, at->y, at->z)};
-    return Ok{};
-}
 
 Result<glm::ivec2> parseSize(const std::string& text) {
     const auto x = text.find('x');

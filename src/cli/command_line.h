@@ -69,10 +69,6 @@ struct HelpText {
 
 using Command = std::variant<WindowCommand, RenderCommand, BenchCommand, HelpText>;
 
-// --shoot-at's targets against the camera they are fired from, once the
-// scene (and so the camera) is known: a target there has no direction.
-Status checkShootAt(glm::vec3 camera, const std::vector<glm::vec3>& shootAt);
-
 // args excludes the program name.
 Result<Command> parseCommandLine(const std::vector<std::string>& args);
 

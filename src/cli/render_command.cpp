@@ -1,3 +1,4 @@
+#include "app/gun.h"
 #include "app/screenshot.h"
 #include "app/session.h"
 #include "app/surface_editor.h"
@@ -9,7 +10,6 @@
 #include "gl/limits.h"
 #include "render/renderer.h"
 #include "render/surface_edits.h"
-#include "sim/projectiles.h"
 
 #include <fmt/format.h>
 
@@ -23,21 +23,17 @@ using app::loadSession;
 
 namespace {
 
-// --shoot-at: fired together at time 0 from the camera. What has landed on
-// the mirror by --time dents it; what is still flying or resting is drawn.
-std::vector<Object> shoot(render::SurfaceEdits& edits, const render::Renderer& renderer, const Scene& scene,
-                          const RenderCommand& command) {
-    std::vector<Object> drawn;
-    if (command.craters.shootAt.empty()) return drawn;
-    Projectiles projectiles({.speed = command.craters.projectileSpeed, .gravity = command.craters.gravity});
-    fireVolley(projectiles, scene.camera.position, command.craters.shootAt, 0.0);
-    std::vector<Impact> impacts;
-    projectiles.advanceTo(command.timeS, scene, {renderer.mirrorBvh(), render::Renderer::mirrorParams(scene).model},
-                          impacts);
-    const CraterLaw law{.radius = command.craters.radius, .depth = command.craters.depth};
-    for (const Impact& impact : impacts) edits.apply(edit::Press{0, craterFromImpact(impact, law)});
-    projectiles.appendObjects(scene, command.timeS, drawn);
-    return drawn;
+// --shoot-at: fired together at time 0 from the camera, by the window's
+// gun. What has landed on the mirror by --time dents it; what is still
+// flying or resting is drawn.
+Result<std::vector<Object>> shoot(render::SurfaceEdits& edits, const render::Renderer& renderer, const Scene& scene,
+                                  const RenderCommand& command) {
+    const CraterOptions& o = command.craters;
+    app::Gun gun({.speed = o.projectileSpeed, .gravity = o.gravity}, renderer);
+    if (auto fired = gun.fireVolley(scene.camera.position, o.shootAt); !fired) return fired.error();
+    const app::Gun::Frame frame = gun.update(false, initialCamera(scene), scene, command.timeS, {o.radius, o.depth});
+    for (const EditCommand& press : frame.presses) edits.apply(press);
+    return std::vector<Object>(frame.shots.begin(), frame.shots.end());
 }
 
 // Neither file need exist yet: the paths are compared as the OS would resolve them.
@@ -78,8 +74,6 @@ int runRender(const RenderCommand& command) {
     auto headless = startHeadless(command.scene, command.cubeSize);
     if (!headless) return fail(headless.error());
     app::Session& session = headless->session;
-    if (auto aimed = checkShootAt(session.scene.camera.position, command.craters.shootAt); !aimed)
-        return fail(aimed.error());
 
     render::Renderer renderer({command.cubeSize}, session.normalMap);
     // The window's edits, without the history nobody here could use.
@@ -88,7 +82,8 @@ int runRender(const RenderCommand& command) {
     if (auto pressed = app::pressCraters(edits, renderer, session.scene, command.craters.directions, craterSize);
         !pressed)
         return fail(pressed.error());
-    const std::vector<Object> projectiles = shoot(edits, renderer, session.scene, command);
+    const auto projectiles = shoot(edits, renderer, session.scene, command);
+    if (!projectiles) return fail(projectiles.error());
     std::vector<std::uint8_t> mapBytes;
     if (!mapOut.empty()) {
         auto encoded = encodeNormalMap(mapOut, renderer.normalMap().download());
@@ -103,7 +98,7 @@ int runRender(const RenderCommand& command) {
                                      command.view,
                                      session.scene.ball.reflections,
                                      true,
-                                     projectiles};
+                                     *projectiles};
     renderer.render(frame, target.target());
     const auto picture = app::encodeScreenshot(command.outPath, target.target());
     if (!picture) return fail(picture.error());

@@ -37,8 +37,6 @@ int runWindow(const WindowCommand& command) {
     // Limits need a context; the window's own is checked when it opens.
     auto session = app::loadSession(command.scene, app::kWindowMaxTextureSize);
     if (!session) return fail(session.error());
-    if (auto aimed = checkShootAt(session->scene.camera.position, command.craters.shootAt); !aimed)
-        return fail(aimed.error());
     app::WindowSettings settings;
     settings.size = command.scene.size;
     settings.sizeGiven = command.sizeGiven;

@@ -3,6 +3,8 @@
 #include "core/view_math.h"
 #include "sim/collide.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -51,14 +53,13 @@ void Projectiles::fire(const Shot& shot, double timeS) {
     pending_.insert(after, {shot, at});
 }
 
-void fireVolley(Projectiles& projectiles, glm::vec3 muzzle, std::span<const glm::vec3> targets, double timeS) {
-    for (glm::vec3 at : targets) projectiles.fire({muzzle, at - muzzle}, timeS);
-}
-
-std::optional<glm::vec3> targetAtMuzzle(glm::vec3 muzzle, std::span<const glm::vec3> targets) {
+Status fireVolley(Projectiles& projectiles, glm::vec3 muzzle, std::span<const glm::vec3> targets, double timeS) {
     for (glm::vec3 at : targets)
-        if (at == muzzle) return at;
-    return std::nullopt;
+        if (at == muzzle)
+            return Error{fmt::format("--shoot-at {},{},{} is the camera's position: there is no direction to fire in",
+                                     at.x, at.y, at.z)};
+    for (glm::vec3 at : targets) projectiles.fire({muzzle, at - muzzle}, timeS);
+    return Ok{};
 }
 
 void Projectiles::spawnDue() {

@@ -7,6 +7,7 @@
 // through. The mirror arrives as its BVH and model matrix: sim/ knows
 // nothing of the renderer.
 
+#include "core/result.h"
 #include "scene/scene.h"
 #include "sim/crater.h"
 #include "sim/mesh_bvh.h"
@@ -103,11 +104,10 @@ private:
 };
 
 // A volley: one shot from `muzzle` toward each of `targets` (world points),
-// all fired at timeS, as --shoot-at fires them in the window and in
-// `dimple render`. A target at the muzzle gives no direction; check first.
-void fireVolley(Projectiles& projectiles, glm::vec3 muzzle, std::span<const glm::vec3> targets, double timeS);
-// The first of `targets` that lies at the muzzle, if any.
-std::optional<glm::vec3> targetAtMuzzle(glm::vec3 muzzle, std::span<const glm::vec3> targets);
+// all fired at timeS: --shoot-at, in the window and in `dimple render`
+// alike. A target at the muzzle gives no direction: then it fails, naming
+// it, and fires nothing.
+Status fireVolley(Projectiles& projectiles, glm::vec3 muzzle, std::span<const glm::vec3> targets, double timeS);
 
 // The crater an impact makes. Size follows the cube root of the impact
 // speed, relative to the crater `radius`/`depth` a head-on hit at
