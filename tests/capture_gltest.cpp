@@ -21,9 +21,10 @@ std::vector<std::uint16_t> cubeTexels(GLuint texture, GLenum format, int channel
 }
 
 bool sameCube(const render::Renderer& a, const render::Renderer& b, int size) {
-    return cubeTexels(a.capture().texture(), GL_RGBA, 4, size) == cubeTexels(b.capture().texture(), GL_RGBA, 4, size) &&
-           cubeTexels(a.capture().distanceTexture(), GL_RED, 1, size) ==
-               cubeTexels(b.capture().distanceTexture(), GL_RED, 1, size);
+    return cubeTexels(a.capture(0).texture(), GL_RGBA, 4, size) ==
+               cubeTexels(b.capture(0).texture(), GL_RGBA, 4, size) &&
+           cubeTexels(a.capture(0).distanceTexture(), GL_RED, 1, size) ==
+               cubeTexels(b.capture(0).distanceTexture(), GL_RED, 1, size);
 }
 
 // A cube made again holds nothing, even at a size the tracker last saw: here
@@ -105,7 +106,7 @@ TEST_F(IncrementalCapture, MovingTheMirrorRecapturesEveryFace) {
     render::Renderer tracking({256}, flatNormalMap(64, 32));
     const FrameRequest request = kSmall;
     renderFrame(tracking, scene, request);
-    scene.ball.center.x += 0.2f;
+    scene.mirrors[0].center.x += 0.2f;
     const RgbImage moved = renderFrame(tracking, scene, request);
     EXPECT_EQ(tracking.lastStats().captureFaces, 6);
     EXPECT_EQ(differingBytes(moved, renderFrame(scene, request)), 0u);
@@ -140,11 +141,11 @@ TEST_F(IncrementalCapture, LayeredCaptureWritesTheTexelsOnePassPerFaceDoes) {
         if (fs.captureFaces > 1) {
             EXPECT_LT(ls.drawCalls, fs.drawCalls) << "frame " << frame;
         }
-        EXPECT_TRUE(cubeTexels(faces.capture().texture(), GL_RGBA, 4, kCube) ==
-                    cubeTexels(layered.capture().texture(), GL_RGBA, 4, kCube))
+        EXPECT_TRUE(cubeTexels(faces.capture(0).texture(), GL_RGBA, 4, kCube) ==
+                    cubeTexels(layered.capture(0).texture(), GL_RGBA, 4, kCube))
             << "colour, frame " << frame;
-        EXPECT_TRUE(cubeTexels(faces.capture().distanceTexture(), GL_RED, 1, kCube) ==
-                    cubeTexels(layered.capture().distanceTexture(), GL_RED, 1, kCube))
+        EXPECT_TRUE(cubeTexels(faces.capture(0).distanceTexture(), GL_RED, 1, kCube) ==
+                    cubeTexels(layered.capture(0).distanceTexture(), GL_RED, 1, kCube))
             << "distance, frame " << frame;
         EXPECT_EQ(differingBytes(a, b), 0u) << "frame " << frame;
     }

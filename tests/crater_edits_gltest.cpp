@@ -26,9 +26,9 @@ bool sameMap(const NormalMapImage& a, const NormalMapImage& b) {
 struct Bench {
     render::Renderer renderer{{16}, paintedMap(kWidth, kHeight)};
     Crater toward(glm::vec3 direction) const {
-        return craterAt(*pickFromCentre(renderer.mirrorBvh(), direction, glm::mat4(1.0f)), 0.3f, 0.05f, 1.0f);
+        return craterAt(*pickFromCentre(renderer.mirrorBvh(0), direction, glm::mat4(1.0f)), 0.3f, 0.05f, 1.0f);
     }
-    NormalMapImage map() { return renderer.normalMap().download(); }
+    NormalMapImage map() { return renderer.normalMap(0).download(); }
     render::SurfaceEdits edits(render::EditLimits limits = {}) {
         return render::SurfaceEdits(renderer, render::History::Kept, limits);
     }
@@ -135,8 +135,8 @@ TEST_F(SurfaceEditsTest, StatesFollowTheTexels) {
 // Read back in bands of a few rows, the map is the one read at once.
 TEST_F(SurfaceEditsTest, BandedDownloadReadsTheWholeMap) {
     Bench bench;
-    const NormalMapImage whole = bench.renderer.normalMap().download();
-    const NormalMapImage banded = bench.renderer.normalMap().download(3 * kWidth * sizeof(glm::vec4) + 5);
+    const NormalMapImage whole = bench.renderer.normalMap(0).download();
+    const NormalMapImage banded = bench.renderer.normalMap(0).download(3 * kWidth * sizeof(glm::vec4) + 5);
     EXPECT_TRUE(sameMap(whole, banded));
     // And both are what was uploaded, to half-float precision (2^-11 of
     // values up to 1).
@@ -211,7 +211,7 @@ TEST_F(SurfaceEditsTest, SavedMapLoadsAndRendersTheSameBall) {
     const Result<NormalMapImage> loaded = loadNormalMap(path, 16384);
     ASSERT_TRUE(loaded) << loaded.error().message;
     render::Renderer reopened({16}, *loaded);
-    const NormalMapImage before = bench.map(), after = reopened.normalMap().download();
+    const NormalMapImage before = bench.map(), after = reopened.normalMap(0).download();
     for (std::size_t i = 0; i < before.texels.size(); ++i)
         // 16-bit file steps (3e-5) under half-float steps (5e-4 near 1).
         ASSERT_LT(glm::distance(before.texels[i], after.texels[i]), 1e-3f) << "texel " << i;

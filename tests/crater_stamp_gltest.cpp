@@ -22,7 +22,7 @@ struct Stamped {
 };
 
 Crater craterToward(const render::Renderer& renderer, glm::vec3 direction, float radius, float depth) {
-    const auto hit = pickFromCentre(renderer.mirrorBvh(), direction, glm::mat4(1.0f));
+    const auto hit = pickFromCentre(renderer.mirrorBvh(0), direction, glm::mat4(1.0f));
     EXPECT_TRUE(hit);
     return craterAt(*hit, radius, depth, 1.0f);
 }
@@ -31,9 +31,9 @@ Crater craterToward(const render::Renderer& renderer, glm::vec3 direction, float
 NormalMapImage press(const NormalMapImage& start, const std::vector<glm::vec3>& directions, float radius = 0.3f,
                      float depth = 0.05f) {
     render::Renderer renderer({64}, start);
-    render::CraterStamp stamp(renderer.mirrorBvh());
-    for (glm::vec3 d : directions) stamp.press(renderer.normalMap(), craterToward(renderer, d, radius, depth));
-    return renderer.normalMap().download();
+    render::CraterStamp stamp(renderer.mirrorBvh(0));
+    for (glm::vec3 d : directions) stamp.press(renderer.normalMap(0), craterToward(renderer, d, radius, depth));
+    return renderer.normalMap(0).download();
 }
 
 // The map as the GPU holds it (half floats), for bit comparisons.
@@ -166,11 +166,11 @@ TEST_F(CraterStampTest, OverlappingCratersCompose) {
 
 TEST_F(CraterStampTest, ACraterThatMissesTheMeshChangesNothing) {
     render::Renderer renderer({64}, paintedMap(kWidth, kHeight));
-    const NormalMapImage before = renderer.normalMap().download();
-    render::CraterStamp stamp(renderer.mirrorBvh());
-    const render::TexelPatch patch = stamp.press(renderer.normalMap(), {{0, 0, 3}, {0, 0, 1}, 0.2f, 0.05f});
+    const NormalMapImage before = renderer.normalMap(0).download();
+    render::CraterStamp stamp(renderer.mirrorBvh(0));
+    const render::TexelPatch patch = stamp.press(renderer.normalMap(0), {{0, 0, 3}, {0, 0, 1}, 0.2f, 0.05f});
     EXPECT_TRUE(patch.rects().empty());
-    const NormalMapImage after = renderer.normalMap().download();
+    const NormalMapImage after = renderer.normalMap(0).download();
     EXPECT_EQ(std::memcmp(before.texels.data(), after.texels.data(), before.texels.size() * sizeof(glm::vec4)), 0);
 }
 
@@ -178,8 +178,8 @@ TEST_F(CraterStampTest, ReleasesEveryGlObject) {
     const int live = gl::liveObjectCount();
     {
         render::Renderer renderer({64}, flatNormalMap(kWidth, kHeight));
-        render::CraterStamp stamp(renderer.mirrorBvh());
-        stamp.press(renderer.normalMap(), craterToward(renderer, {0, 0, -1}, 0.2f, 0.05f));
+        render::CraterStamp stamp(renderer.mirrorBvh(0));
+        stamp.press(renderer.normalMap(0), craterToward(renderer, {0, 0, -1}, 0.2f, 0.05f));
     }
     EXPECT_EQ(gl::liveObjectCount(), live);
 }

@@ -21,10 +21,10 @@ Scene headOnScene(glm::vec3 direction) {
     Scene scene;
     scene.sky.top = scene.sky.bottom = {0.5f, 0.5f, 0.5f};
     scene.objects.clear();
-    scene.ball.center = {0, 1, 0};
-    scene.ball.radius = 1.0f;
-    scene.camera.position = scene.ball.center + glm::normalize(direction) * 3.5f;
-    scene.camera.target = scene.ball.center;
+    scene.mirrors[0].center = {0, 1, 0};
+    scene.mirrors[0].radius = 1.0f;
+    scene.camera.position = scene.mirrors[0].center + glm::normalize(direction) * 3.5f;
+    scene.camera.target = scene.mirrors[0].center;
     scene.camera.fovYDeg = 30.0f;
     return scene;
 }
@@ -136,7 +136,7 @@ TEST_F(MirrorShading, FlatMapShowsTheGeometricNormals) {
             const glm::vec4 far = toWorld * glm::vec4(ndc, 1.0f, 1.0f);
             const glm::vec3 dir = glm::normalize(glm::vec3(far) / far.w - scene.camera.position);
             // Ray against the analytic sphere.
-            const glm::vec3 oc = scene.camera.position - scene.ball.center;
+            const glm::vec3 oc = scene.camera.position - scene.mirrors[0].center;
             const float b = glm::dot(oc, dir), c = glm::dot(oc, oc) - 1.0f;
             if (b * b - c < 0.0f) continue;
             const glm::vec3 n = glm::normalize(oc + (-b - std::sqrt(b * b - c)) * dir);
@@ -157,7 +157,7 @@ TEST_F(MirrorShading, FlatMapShowsTheGeometricNormals) {
 int nonRedPixels(float tint, bool crater) {
     Scene scene = headOnScene({0, 0.2f, 1});
     scene.sky.top = scene.sky.bottom = {1, 0, 0};
-    scene.ball.tint = tint;
+    scene.mirrors[0].tint = tint;
     render::Renderer renderer({16}, flatNormalMap(512, 256));
     if (crater) {
         render::SurfaceEdits edits(renderer, render::History::None);

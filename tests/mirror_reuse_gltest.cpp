@@ -74,8 +74,8 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(
         Change{"CameraMovesTwoCentimetres", [](Scene& s, FrameRequest&) { s.camera.position.x += 0.02f; }},
         Change{"CameraTurns", [](Scene& s, FrameRequest&) { s.camera.target.x += 0.05f; }},
-        Change{"BallMoves", [](Scene& s, FrameRequest&) { s.ball.center.x += 0.05f; }},
-        Change{"BallDims", [](Scene& s, FrameRequest&) { s.ball.reflectance *= 0.5f; }},
+        Change{"BallMoves", [](Scene& s, FrameRequest&) { s.mirrors[0].center.x += 0.05f; }},
+        Change{"BallDims", [](Scene& s, FrameRequest&) { s.mirrors[0].reflectance *= 0.5f; }},
         // Above and behind the camera: only the mirror sees it.
         Change{"ObjectOnlyTheMirrorSeesAppears",
                [](Scene& s, FrameRequest&) {
@@ -100,10 +100,11 @@ TEST_F(MirrorReuseTest, CraterAndItsUndoShowInTheNextFrame) {
     const RgbImage plain = renderFrame(renderer, scene, kSmall);
     renderFrame(renderer, scene, kSmall);
 
-    const glm::vec3 towardsCamera = scene.camera.position - scene.ball.center;
-    const auto hit = pickFromCentre(renderer.mirrorBvh(), towardsCamera, render::Renderer::mirrorParams(scene).model);
+    const glm::vec3 towardsCamera = scene.camera.position - scene.mirrors[0].center;
+    const auto hit =
+        pickFromCentre(renderer.mirrorBvh(0), towardsCamera, render::Renderer::mirrorParams(scene.mirrors[0]).model);
     ASSERT_TRUE(hit);
-    ASSERT_TRUE(edits.apply(edit::Press{0, craterAt(*hit, 0.3f, 0.1f, scene.ball.radius)}));
+    ASSERT_TRUE(edits.apply(edit::Press{0, craterAt(*hit, 0.3f, 0.1f, scene.mirrors[0].radius)}));
     const RgbImage dented = renderFrame(renderer, scene, kSmall);
     EXPECT_FALSE(renderer.lastStats().mirrorReused);
     EXPECT_GT(differingBytes(dented, plain), 0u) << "the crater shows";

@@ -85,6 +85,17 @@ TEST(PickMirror, DegenerateRaysNeverHit) {
     EXPECT_FALSE(pickMirror(bvh(), {{0, 0, INFINITY}, {0, 0, -1}}, kIdentity));
 }
 
+// Space picks among the scene's mirrors: with one, that one, and a miss is none.
+TEST(PickNearestMirror, AListOfOneGivesMirrorZeroWhereItsOwnPickWould) {
+    const MirrorBody mirrors[] = {{bvh(), kMoved}};
+    const Ray ray{{2, 1, 10}, {0, 0, -1}};
+    const auto pick = pickNearestMirror(mirrors, ray);
+    ASSERT_TRUE(pick);
+    EXPECT_EQ(pick->mirror, 0u);
+    EXPECT_EQ(pick->hit.t, pickMirror(bvh(), ray, kMoved)->t);
+    EXPECT_FALSE(pickNearestMirror(mirrors, {{2, 1, 10}, {0, 0, 1}}));
+}
+
 struct CentreCase {
     const char* name;
     glm::vec3 direction;

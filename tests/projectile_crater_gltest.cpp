@@ -17,20 +17,20 @@ namespace {
 // The renderer's mirror, map and a stamp, with shots stepped at a frame rate.
 struct Range {
     render::Renderer renderer{{16}, flatNormalMap(512, 256)};
-    render::CraterStamp stamp{renderer.mirrorBvh()};
+    render::CraterStamp stamp{renderer.mirrorBvh(0)};
 
     std::vector<Impact> run(Projectiles& sim, const Scene& scene, double untilS, double frameS) {
-        const MirrorBody mirror{renderer.mirrorBvh(), render::Renderer::mirrorParams(scene).model};
+        const std::vector<MirrorBody> mirror = renderer.mirrorBodies(scene);
         std::vector<Impact> impacts;
         for (double t = 0.0; t < untilS + 0.5 * frameS; t += frameS) {
             const std::size_t before = impacts.size();
             sim.advanceTo(t, scene, mirror, impacts);
             for (std::size_t i = before; i < impacts.size(); ++i)
-                stamp.press(renderer.normalMap(), craterFromImpact(impacts[i], {}));
+                stamp.press(renderer.normalMap(0), craterFromImpact(impacts[i], {}));
         }
         return impacts;
     }
-    NormalMapImage map() { return renderer.normalMap().download(); }
+    NormalMapImage map() { return renderer.normalMap(0).download(); }
 };
 
 bool sameBits(const NormalMapImage& a, const NormalMapImage& b) {
@@ -72,13 +72,13 @@ TEST_P(ProjectileCraterAt, DeepestWhereTheShotWasAimed) {
     Scene scene;
     scene.objects.clear();
     const glm::vec3 unit = glm::normalize(GetParam().direction);
-    const glm::vec3 target = scene.ball.center + scene.ball.radius * unit;
+    const glm::vec3 target = scene.mirrors[0].center + scene.mirrors[0].radius * unit;
     Projectiles sim(settings(0.0f));
     const glm::vec3 from = target + 5.0f * unit;
     sim.fire({from, target - from}, 0.0);
     ASSERT_EQ(range.run(sim, scene, 1.0, 1.0 / 60.0).size(), 1u);
 
-    const auto hit = range.renderer.mirrorBvh().firstHit({2.0f * unit, -unit});
+    const auto hit = range.renderer.mirrorBvh(0).firstHit({2.0f * unit, -unit});
     ASSERT_TRUE(hit);
     const NormalMapImage map = range.map();
     std::size_t deepest = 0;
@@ -103,7 +103,7 @@ void fireVolley(Projectiles& sim, const Scene& scene) {
     std::mt19937 rng(11);
     std::uniform_real_distribution<float> spread(-1.2f, 1.2f);
     for (int i = 0; i < 24; ++i) {
-        const glm::vec3 at = scene.ball.center + glm::vec3(spread(rng), spread(rng) + 0.4f, 0.0f);
+        const glm::vec3 at = scene.mirrors[0].center + glm::vec3(spread(rng), spread(rng) + 0.4f, 0.0f);
         sim.fire({scene.camera.position, at - scene.camera.position}, 0.021 * i);
     }
 }

@@ -24,15 +24,15 @@ const MeshBvh& mirrorBvh() { return test::fineSphereBvh(); }
 // 1 - cos(pi / 128)^2 = 6e-4 at its middle; the hit point is on the face.
 constexpr float kChordalError = 1e-3f;
 
-glm::mat4 ballModel(const Ball& ball) {
+glm::mat4 ballModel(const MirrorDesc& ball) {
     return glm::scale(glm::translate(glm::mat4(1.0f), ball.center), glm::vec3(ball.radius));
 }
 
 Scene emptyScene(glm::vec3 center = {0, 1, 0}, float radius = 1.0f) {
     Scene scene;
     scene.objects.clear();
-    scene.ball.center = center;
-    scene.ball.radius = radius;
+    scene.mirrors[0].center = center;
+    scene.mirrors[0].radius = radius;
     return scene;
 }
 
@@ -45,7 +45,7 @@ ProjectileSettings settings(float speed, float gravity) {
 
 std::vector<Impact> run(Projectiles& sim, const Scene& scene, double untilS, double frameS) {
     std::vector<Impact> impacts;
-    const MirrorBody mirror{mirrorBvh(), ballModel(scene.ball)};
+    const MirrorBody mirror[] = {{mirrorBvh(), ballModel(scene.mirrors[0])}};
     for (double t = 0.0; t < untilS + 0.5 * frameS; t += frameS) sim.advanceTo(t, scene, mirror, impacts);
     return impacts;
 }
@@ -69,7 +69,7 @@ TEST_P(StraightShot, WithoutGravityHitsTheAimedPoint) {
     const AimCase& c = GetParam();
     const Scene scene = emptyScene({0.5f, 1.0f, -0.5f}, 0.8f);
     const glm::vec3 unit = glm::normalize(c.direction);
-    const glm::vec3 target = scene.ball.center + scene.ball.radius * unit;
+    const glm::vec3 target = scene.mirrors[0].center + scene.mirrors[0].radius * unit;
     const auto impacts = shoot(scene, settings(20.0f, 0.0f), c.from, target);
     ASSERT_EQ(impacts.size(), 1u);
     const Impact& hit = impacts[0];
@@ -77,10 +77,10 @@ TEST_P(StraightShot, WithoutGravityHitsTheAimedPoint) {
     // shot's line that gap stretches by 1 / cos(incidence).
     const float tolerance = kChordalError / -glm::dot(glm::normalize(target - c.from), unit);
     EXPECT_LT(glm::distance(hit.objectPoint, unit), tolerance);
-    EXPECT_LT(glm::distance(hit.worldPoint, target), tolerance * scene.ball.radius);
+    EXPECT_LT(glm::distance(hit.worldPoint, target), tolerance * scene.mirrors[0].radius);
     EXPECT_GT(glm::dot(hit.objectNormal, unit), 0.999f);
     EXPECT_NEAR(glm::length(hit.velocity), 20.0f, 1e-3f);
-    EXPECT_NEAR(hit.metresPerUnit, scene.ball.radius, 1e-6f);
+    EXPECT_NEAR(hit.metresPerUnit, scene.mirrors[0].radius, 1e-6f);
 }
 
 INSTANTIATE_TEST_SUITE_P(Aims, StraightShot,
@@ -109,19 +109,20 @@ TEST(Ballistics, WithGravityLandsWhereTheArcMeetsTheSphere) {
     for (float speed : {12.0f, 20.0f, 40.0f}) {
         const ProjectileSettings s = settings(speed, 9.81f);
         // Aimed above the centre by the drop a flat shot would have, so it lands on the front.
-        const float flightS = glm::distance(from, scene.ball.center) / speed;
-        const glm::vec3 aim = scene.ball.center + glm::vec3(0, 0.5f * 9.81f * flightS * flightS, 0);
+        const float flightS = glm::distance(from, scene.mirrors[0].center) / speed;
+        const glm::vec3 aim = scene.mirrors[0].center + glm::vec3(0, 0.5f * 9.81f * flightS * flightS, 0);
         const auto impacts = shoot(scene, s, from, aim);
         ASSERT_EQ(impacts.size(), 1u) << speed;
         const glm::dvec3 v = glm::dvec3(speed * glm::normalize(aim - from));
-        const double t = analyticArrival(glm::dvec3(from), v, 9.81, glm::dvec3(scene.ball.center), scene.ball.radius);
+        const double t =
+            analyticArrival(glm::dvec3(from), v, 9.81, glm::dvec3(scene.mirrors[0].center), scene.mirrors[0].radius);
         const glm::vec3 expected = glm::vec3(glm::dvec3(from) + t * v - glm::dvec3(0, 0.5 * 9.81 * t * t, 0));
         // The mesh's chordal error in metres, stretched along the path by
         // 1 / cos(incidence), plus the chord between two steps departing from
         // the arc by g dt^2 / 8 = 2e-5 m.
-        const glm::vec3 normal = glm::normalize(expected - scene.ball.center);
+        const glm::vec3 normal = glm::normalize(expected - scene.mirrors[0].center);
         const float cosIncidence = -glm::dot(glm::normalize(impacts[0].velocity), normal);
-        const float tolerance = kChordalError * scene.ball.radius / cosIncidence + 2e-5f;
+        const float tolerance = kChordalError * scene.mirrors[0].radius / cosIncidence + 2e-5f;
         EXPECT_LT(glm::distance(impacts[0].worldPoint, expected), tolerance) << speed;
         EXPECT_NEAR(impacts[0].timeS, t, tolerance / speed) << speed;
         // The velocity at the arrival time found: the time is off by at most
@@ -177,6 +178,13 @@ TEST(Volley, ATargetAtTheMuzzleFiresNothingAndSaysWhich) {
     EXPECT_EQ(fired.liveCount(), 2u);
 }
 
+TEST(Impacts, NameTheMirrorTheyStruck) {
+    const Scene scene = emptyScene();
+    const auto impacts = shoot(scene, settings(20.0f, 0.0f), {0, 1, 6}, {0, 1, 0});
+    ASSERT_EQ(impacts.size(), 1u);
+    EXPECT_EQ(impacts[0].mirror, 0u);
+}
+
 TEST(Determinism, FrameRateChangesNothingBitForBit) {
     const Scene scene = emptyScene();
     std::vector<Impact> byRate[2];
@@ -204,7 +212,7 @@ TEST(Crowd, AThousandProjectilesFlyAndLandOrExpire) {
     std::uniform_real_distribution<float> spread(-4.0f, 4.0f);
     for (int i = 0; i < 1000; ++i)
         sim.fire({{0.0f, 1.6f, 6.0f}, glm::vec3(spread(rng), 2.0f + spread(rng), -10.0f)}, 0.0);
-    const MirrorBody mirror{mirrorBvh(), ballModel(scene.ball)};
+    const MirrorBody mirror[] = {{mirrorBvh(), ballModel(scene.mirrors[0])}};
     std::vector<Impact> impacts;
     sim.advanceTo(0.0, scene, mirror, impacts);
     EXPECT_EQ(sim.liveCount(), 1000u);

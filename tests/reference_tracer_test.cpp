@@ -28,7 +28,7 @@ Scene emptyScene(glm::vec3 cameraPos, glm::vec3 target) {
     scene.camera.position = cameraPos;
     scene.camera.target = target;
     scene.sky = {kSkyColor, kSkyColor};
-    scene.ball.center = {0.0f, -100.0f, 0.0f};
+    scene.mirrors[0].center = {0.0f, -100.0f, 0.0f};
     return scene;
 }
 
@@ -160,7 +160,7 @@ TEST(ReferenceTracerLit, PlaneIsTwoSided) {
 
 TEST(ReferenceTracerSky, ConstantSkyFillsEmptySceneAndTheBall) {
     Scene scene = emptyScene({0, 1, 6}, {0, 1, 0});
-    scene.ball.center = {0, 1, 0}; // in view: a full mirror of a constant sky shows that same colour
+    scene.mirrors[0].center = {0, 1, 0}; // in view: a full mirror of a constant sky shows that same colour
     const ReferenceFrame frame = traceReference(scene, 96, 64, 0.0);
     int ballPixels = 0;
     for (int y = 0; y < 64; ++y) {
@@ -202,15 +202,15 @@ class ReferenceTracerBall : public testing::TestWithParam<MirrorCase> {};
 TEST_P(ReferenceTracerBall, CentreShowsWhatIsBehindTheCamera) {
     const MirrorCase& c = GetParam();
     Scene scene = emptyScene({0, 1, 6}, {0, 1, 0});
-    scene.ball.center = {0, 1, 0};
-    scene.ball.reflectance = c.reflectance;
+    scene.mirrors[0].center = {0, 1, 0};
+    scene.mirrors[0].reflectance = c.reflectance;
     scene.light = {c.lightDirection, {1.0f, 1.0f, 0.8f}, 0.25f};
     Object box = unlitBox({0, 1, 9}, {3, 3, 0.5f}, {0.15f, 0.75f, 0.8f});
     box.unlit = !c.lit;
     scene.objects.push_back(box);
 
     const ReferenceFrame frame = traceReference(scene, 64, 48, 0.0);
-    const glm::ivec2 p = projectToPixel(scene.camera, scene.ball.center, 64, 48);
+    const glm::ivec2 p = projectToPixel(scene.camera, scene.mirrors[0].center, 64, 48);
     ASSERT_TRUE(ballAt(frame, p));
     EXPECT_EQ(idAt(frame, p), 0);
     glm::vec3 lin = srgbToLinear(box.color);
@@ -229,7 +229,7 @@ INSTANTIATE_TEST_SUITE_P(Cases, ReferenceTracerBall, testing::ValuesIn(kMirrorCa
 
 TEST(ReferenceTracerBall, NearestHitWins) {
     Scene scene = emptyScene({0, 1, 6}, {0, 1, 0});
-    scene.ball.center = {0, 1, 0};
+    scene.mirrors[0].center = {0, 1, 0};
     scene.objects.push_back(unlitBox({0, 1, 2}, {0.4f, 0.4f, 0.4f}, {1, 0, 0}));     // in front of the ball
     scene.objects.push_back(unlitBox({2.5f, 1, -3}, {0.5f, 0.5f, 0.5f}, {0, 1, 0})); // beside, behind it
     scene.objects.push_back(unlitBox({0, 1.6f, -3}, {0.3f, 0.3f, 0.3f}, {0, 0, 1})); // hidden by the ball
@@ -345,7 +345,7 @@ TEST(ReferenceTracerDemo, BallShowsTheBoxBehindTheViewer) {
     const Scene scene = demoScene();
     // At t = 0 the moon hangs between the viewer and the ball's centre; half a period on it is behind.
     const ReferenceFrame frame = traceReference(scene, 640, 360, 4.0);
-    const glm::ivec2 p = projectToPixel(scene.camera, scene.ball.center, 640, 360);
+    const glm::ivec2 p = projectToPixel(scene.camera, scene.mirrors[0].center, 640, 360);
     ASSERT_TRUE(ballAt(frame, p));
     const int id = idAt(frame, p);
     ASSERT_GE(id, 0);

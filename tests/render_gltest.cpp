@@ -53,7 +53,7 @@ class UnlitColour : public GlTest, public ::testing::WithParamInterface<UnlitCas
 TEST_P(UnlitColour, AppearsExactlyWhereTheCameraProjectsIt) {
     const UnlitCase& c = GetParam();
     Scene scene = emptyScene();
-    scene.ball.center = {0, -50, 0}; // out of sight
+    scene.mirrors[0].center = {0, -50, 0}; // out of sight
     scene.objects.push_back(unlitBox(c.center, glm::vec3(0.6f), c.color));
     const FrameRequest request{{320, 180}};
     const RgbImage image = renderFrame(scene, request);
@@ -78,7 +78,7 @@ TEST_F(Mirror, ShowsWhatIsBehindTheCameraAtItsCentre) {
         FrameRequest request;
         request.reflections = mode;
         const RgbImage image = renderFrame(scene, request);
-        expectColor(image, project(scene, scene.ball.center, request.size), color);
+        expectColor(image, project(scene, scene.mirrors[0].center, request.size), color);
     }
 }
 
@@ -122,7 +122,7 @@ TEST_P(CubeFaceOrientation, MarkersAppearWhereTheMirrorPutsThem) {
     const glm::vec3 u = std::abs(axis.y) > 0.5f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0);
     const glm::vec3 v = glm::cross(axis, u);
     Scene scene = emptyScene({0.5f, 0.5f, 0.5f});
-    scene.ball.center = {0, 0, 0};
+    scene.mirrors[0].center = {0, 0, 0};
     scene.camera = {3.0f * axis, {0, 0, 0}, 60};
     // Far away, so the centre approximation's parallax (radius / distance)
     // moves them by well under a pixel; this tests orientation alone.
@@ -207,8 +207,8 @@ TEST_F(Mirror, FillsTheViewUpCloseAndVanishesFromInside) {
             black += image.rgb[i] == 0 && image.rgb[i + 1] == 0 && image.rgb[i + 2] == 0;
         return double(black) / double(image.width * image.height);
     };
-    const glm::vec3 c = scene.ball.center;
-    const float r = scene.ball.radius;
+    const glm::vec3 c = scene.mirrors[0].center;
+    const float r = scene.mirrors[0].radius;
     scene.camera = {c + glm::vec3(0.3f, 0.2f, 1.0f) * (1.1f * r / glm::length(glm::vec3(0.3f, 0.2f, 1.0f))), c, 60};
     EXPECT_EQ(blackShare(renderFrame(scene, normals)), 0.0);
     scene.camera = {c + glm::vec3(0, 0, 0.5f * r), c + glm::vec3(0, 0, 2 * r), 60};

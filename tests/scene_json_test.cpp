@@ -171,12 +171,12 @@ void expectSettings(const Scene& scene, const Settings& s) {
     expectVec(scene.light.direction, s.lightDirection);
     expectVec(scene.light.color, s.lightColor);
     EXPECT_FLOAT_EQ(scene.light.ambient, s.ambient);
-    expectVec(scene.ball.center, s.ballCenter);
-    EXPECT_FLOAT_EQ(scene.ball.radius, s.radius);
-    EXPECT_FLOAT_EQ(scene.ball.reflectance, s.reflectance);
-    EXPECT_FLOAT_EQ(scene.ball.tint, s.tint);
-    EXPECT_EQ(scene.ball.normalMap, s.normalMap);
-    EXPECT_EQ(scene.ball.reflections, s.reflections);
+    expectVec(scene.mirrors[0].center, s.ballCenter);
+    EXPECT_FLOAT_EQ(scene.mirrors[0].radius, s.radius);
+    EXPECT_FLOAT_EQ(scene.mirrors[0].reflectance, s.reflectance);
+    EXPECT_FLOAT_EQ(scene.mirrors[0].tint, s.tint);
+    EXPECT_EQ(scene.mirrors[0].normalMap, s.normalMap);
+    EXPECT_EQ(scene.mirrors[0].reflections, s.reflections);
 }
 
 // The README's table of defaults, written out: compared with the code's own
@@ -262,8 +262,8 @@ TEST(SceneJson, TheDemoSceneHasTheDocumentedSettings) {
     expectVec(demo.camera.position, empty.camera.position);
     expectVec(demo.camera.target, empty.camera.target);
     expectVec(demo.sky.top, empty.sky.top);
-    expectVec(demo.ball.center, empty.ball.center);
-    EXPECT_FLOAT_EQ(demo.ball.radius, empty.ball.radius);
+    expectVec(demo.mirrors[0].center, empty.mirrors[0].center);
+    EXPECT_FLOAT_EQ(demo.mirrors[0].radius, empty.mirrors[0].radius);
     EXPECT_FALSE(demo.objects.empty());
 }
 
@@ -272,9 +272,9 @@ TEST(SceneJson, MissingKeysInsideASectionKeepTheirDefaults) {
     EXPECT_FLOAT_EQ(scene.camera.fovYDeg, 45);
     expectVec(scene.camera.position, {0, 1.6f, 6});
     expectVec(scene.camera.target, {0, 1, 0});
-    EXPECT_FLOAT_EQ(scene.ball.radius, 2);
-    expectVec(scene.ball.center, {0, 1, 0});
-    EXPECT_FLOAT_EQ(scene.ball.reflectance, 1);
+    EXPECT_FLOAT_EQ(scene.mirrors[0].radius, 2);
+    expectVec(scene.mirrors[0].center, {0, 1, 0});
+    EXPECT_FLOAT_EQ(scene.mirrors[0].reflectance, 1);
 }
 
 TEST(SceneJson, ObjectDefaultsDependOnTheShape) {
@@ -318,7 +318,7 @@ TEST(SceneJson, BracketsInsideStringsAreNotNesting) {
     // Escaped quotes must not end the string early and let the brackets count.
     const std::string name = std::string(100, '[') + "\\\"" + std::string(100, '{');
     const Scene scene = parseOk(R"({"ball": {"normal_map": ")" + name + R"("}})");
-    EXPECT_EQ(scene.ball.normalMap, std::string(100, '[') + "\"" + std::string(100, '{'));
+    EXPECT_EQ(scene.mirrors[0].normalMap, std::string(100, '[') + "\"" + std::string(100, '{'));
 }
 
 TEST(SceneJson, NestingOf64IsAllowed) {
@@ -344,9 +344,10 @@ TEST(SceneJson, TextOverTheSizeLimitIsRefused) {
 
 TEST(SceneJson, NormalMapResolvesAgainstTheSourceDirectory) {
     const std::string text = R"({"ball": {"normal_map": "maps/dimples.png"}})";
-    EXPECT_EQ(parseOk(text, "scenes/demo.json").ball.normalMap, "scenes/maps/dimples.png");
-    EXPECT_EQ(parseOk(text, "demo.json").ball.normalMap, "maps/dimples.png");
-    EXPECT_EQ(parseOk(R"({"ball": {"normal_map": "/abs/n.png"}})", "scenes/demo.json").ball.normalMap, "/abs/n.png");
+    EXPECT_EQ(parseOk(text, "scenes/demo.json").mirrors[0].normalMap, "scenes/maps/dimples.png");
+    EXPECT_EQ(parseOk(text, "demo.json").mirrors[0].normalMap, "maps/dimples.png");
+    EXPECT_EQ(parseOk(R"({"ball": {"normal_map": "/abs/n.png"}})", "scenes/demo.json").mirrors[0].normalMap,
+              "/abs/n.png");
 }
 
 // ---- Files ----
@@ -376,7 +377,7 @@ TEST(SceneFile, LoadsAndResolvesTheNormalMapBesideIt) {
         dir.write("scene.json", R"({"ball": {"normal_map": "n.png"}, "objects": [{"type": "box"}]})");
     const Result<Scene> scene = loadSceneFile(file);
     ASSERT_TRUE(scene.ok()) << scene.error().message;
-    EXPECT_EQ(scene->ball.normalMap, (dir.path / "n.png").string());
+    EXPECT_EQ(scene->mirrors[0].normalMap, (dir.path / "n.png").string());
     EXPECT_EQ(scene->objects.size(), 1u);
 }
 

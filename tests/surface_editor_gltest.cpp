@@ -27,7 +27,7 @@ protected:
     const render::CameraPose atBall{{0.5f, 1.4f, 4.0f}, glm::vec3(0, 1, 0) - glm::vec3(0.5f, 1.4f, 4.0f), 60.0f};
     const render::CameraPose pastBall{{0.5f, 1.4f, 4.0f}, {1, 0, 0}, 60.0f};
 
-    NormalMapImage map() { return renderer.normalMap().download(); }
+    NormalMapImage map() { return renderer.normalMap(0).download(); }
 };
 
 TEST_F(SurfaceEditorTest, ACraterLandsWhereTheCrosshairLooksAndAMissDoesNothing) {
@@ -41,7 +41,7 @@ TEST_F(SurfaceEditorTest, ACraterLandsWhereTheCrosshairLooksAndAMissDoesNothing)
     // the normal points back at the camera. In the map's layout (README: u
     // east from the seam at -Z, v north from the south pole) that is this
     // texel; the deepest texel is the one whose centre is nearest.
-    const glm::vec3 n = glm::normalize(atBall.position - scene.ball.center);
+    const glm::vec3 n = glm::normalize(atBall.position - scene.mirrors[0].center);
     const glm::vec2 uv{0.5f + std::atan2(n.x, n.z) / glm::two_pi<float>(), 0.5f + std::asin(n.y) / glm::pi<float>()};
     float deepest = 0.0f;
     int at = 0;
@@ -63,7 +63,7 @@ TEST_F(SurfaceEditorTest, TheCommandLinesCratersLeaveTheSameMapAsRendersOwn) {
     render::Renderer headless{{16}, flatNormalMap(512, 256)};
     render::SurfaceEdits edits(headless, render::History::None);
     ASSERT_TRUE(app::pressCraters(edits, headless, scene, directions, editor.craterSize()));
-    const NormalMapImage a = map(), b = headless.normalMap().download();
+    const NormalMapImage a = map(), b = headless.normalMap(0).download();
     EXPECT_GT(changedTexels(flatNormalMap(512, 256), a), 1000);
     EXPECT_EQ(changedTexels(a, b), 0);
     EXPECT_EQ(editor.undoSteps(), directions.size());
@@ -162,11 +162,11 @@ TEST_F(SurfaceEditorTest, KeptEditsComeBackInTheNextEditorAsOneUndoableStep) {
     const auto note = again.restoreAutosave(16384);
     ASSERT_TRUE(note);
     EXPECT_FALSE(note->error) << note->text;
-    EXPECT_LT(largestTexelDifference(dented, next.normalMap().download()), 1e-3f);
+    EXPECT_LT(largestTexelDifference(dented, next.normalMap(0).download()), 1e-3f);
     EXPECT_TRUE(again.unsaved());
     EXPECT_EQ(again.undoSteps(), 1u);
     ASSERT_TRUE(again.undo());
-    EXPECT_EQ(changedTexels(flatNormalMap(512, 256), next.normalMap().download()), 0);
+    EXPECT_EQ(changedTexels(flatNormalMap(512, 256), next.normalMap(0).download()), 0);
     EXPECT_FALSE(again.unsaved());
     // Only a save lets the autosave go.
     ASSERT_TRUE(again.keepUnsaved());
@@ -188,7 +188,7 @@ TEST_F(SurfaceEditorTest, AnAutosaveOfAnotherMapIsNeitherRestoredNorReplaced) {
     ASSERT_TRUE(note);
     EXPECT_TRUE(note->error);
     EXPECT_NE(note->text.find("another map"), std::string::npos) << note->text;
-    EXPECT_EQ(changedTexels(other, next.normalMap().download()), 0);
+    EXPECT_EQ(changedTexels(other, next.normalMap(0).download()), 0);
     ASSERT_TRUE(again.pressAtCrosshair(scene, atBall));
     EXPECT_FALSE(again.keepUnsaved());
     EXPECT_EQ(readFileBytes(dir.file("saved.autosave.png")), kept);

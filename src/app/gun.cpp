@@ -12,11 +12,11 @@ Status Gun::fireVolley(glm::vec3 muzzle, std::span<const glm::vec3> targets) {
 Gun::Frame Gun::update(bool held, const render::CameraPose& camera, const Scene& scene, double timeS, CraterSize size) {
     if (trigger_.fires(held, timeS)) projectiles_.fire({camera.position, camera.forward}, timeS);
     impacts_.clear();
-    projectiles_.advanceTo(timeS, scene, {renderer_.mirrorBvh(), render::Renderer::mirrorParams(scene).model},
-                           impacts_);
+    projectiles_.advanceTo(timeS, scene, renderer_.mirrorBodies(scene), impacts_);
     presses_.clear();
     for (const Impact& impact : impacts_)
-        presses_.push_back(edit::Press{0, craterFromImpact(impact, {.radius = size.radiusM, .depth = size.depthM})});
+        presses_.push_back(
+            edit::Press{impact.mirror, craterFromImpact(impact, {.radius = size.radiusM, .depth = size.depthM})});
     drawn_.clear();
     projectiles_.appendObjects(scene, timeS, drawn_);
     return {drawn_, presses_};

@@ -16,14 +16,14 @@ Result<Session> loadSession(const SceneOptions& options, int maxTextureSize) {
         session.scene = std::move(scene).value();
     }
     Scene& scene = session.scene;
-    if (options.reflections) scene.ball.reflections = *options.reflections;
+    if (options.reflections) scene.mirrors[0].reflections = *options.reflections;
     if (options.cameraPosition) scene.camera.position = *options.cameraPosition;
     if (options.cameraTarget) scene.camera.target = *options.cameraTarget;
     if (scene.camera.position == scene.camera.target)
         return Error{fmt::format("camera target equals its position ({}, {}, {}): there is no view direction",
                                  scene.camera.position.x, scene.camera.position.y, scene.camera.position.z)};
 
-    session.normalMapPath = options.normalMapPath.empty() ? scene.ball.normalMap : options.normalMapPath;
+    session.normalMapPath = options.normalMapPath.empty() ? scene.mirrors[0].normalMap : options.normalMapPath;
     if (session.normalMapPath.empty()) {
         session.normalMap = flatNormalMap(kDefaultNormalMapWidth, kDefaultNormalMapWidth / 2);
     } else {

@@ -22,12 +22,14 @@ constexpr const char* kBaseKey = "dimple base map";
 
 Result<edit::Press> craterFromCentre(const render::Renderer& renderer, const Scene& scene, glm::vec3 direction,
                                      CraterSize size) {
-    const glm::mat4 model = render::Renderer::mirrorParams(scene).model;
-    const auto hit = pickFromCentre(renderer.mirrorBvh(), direction, model);
+    // The first mirror's, until --crater can name another (issue 18's @NAME).
+    constexpr std::size_t kMirror = 0;
+    const MirrorDesc& mirror = scene.mirrors.at(kMirror);
+    const auto hit = pickFromCentre(renderer.mirrorBvh(kMirror), direction, mirrorModel(mirror));
     if (!hit)
         return Error{fmt::format("--crater {},{},{}: the ray from the ball's centre never meets its surface",
                                  direction.x, direction.y, direction.z)};
-    return edit::Press{0, craterAt(*hit, size.radiusM, size.depthM, scene.ball.radius)};
+    return edit::Press{kMirror, craterAt(*hit, size.radiusM, size.depthM, mirror.radius)};
 }
 
 Status pressCraters(render::SurfaceEdits& edits, const render::Renderer& renderer, const Scene& scene,
@@ -58,10 +60,10 @@ void SurfaceEditor::reset() {
 }
 
 bool SurfaceEditor::pressAtCrosshair(const Scene& scene, const render::CameraPose& camera) {
-    const glm::mat4 model = render::Renderer::mirrorParams(scene).model;
     // A miss does nothing.
-    const auto hit = pickMirror(renderer_.mirrorBvh(), {camera.position, camera.forward}, model);
-    return hit && edits_.apply(edit::Press{0, craterAt(*hit, size_.radiusM, size_.depthM, scene.ball.radius)});
+    const auto pick = pickNearestMirror(renderer_.mirrorBodies(scene), {camera.position, camera.forward});
+    return pick && edits_.apply(edit::Press{pick->mirror, craterAt(pick->hit, size_.radiusM, size_.depthM,
+                                                                   scene.mirrors[pick->mirror].radius)});
 }
 
 Status SurfaceEditor::save() {

@@ -58,8 +58,8 @@ WindowApp::WindowApp(Window& window, Session session, const WindowSettings& sett
     : window_(window), session_(std::move(session)), settings_(settings), stored_(stored),
       renderer_({settings.cubeSize}, session_.normalMap), gui_(window.handle()), camera_(initialCamera(session_.scene)),
       gun_(settings.projectiles, renderer_), appliedCubeSize_(settings.cubeSize) {
-    values_.reflections = session_.scene.ball.reflections;
-    values_.tint = session_.scene.ball.tint;
+    values_.reflections = session_.scene.mirrors[0].reflections;
+    values_.tint = session_.scene.mirrors[0].tint;
     values_.autoCubeSize = settings.cubeSize == 0;
     if (settings.cubeSize > 0) values_.fixedCubeSize = settings.cubeSize;
     values_.craterSize = stored.craterSize;
@@ -158,7 +158,7 @@ void WindowApp::handleInput(const InputState& input, float dtS) {
 
 void WindowApp::applyPanelValues() {
     editor_->setCraterSize(values_.craterSize);
-    session_.scene.ball.tint = values_.tint;
+    session_.scene.mirrors[0].tint = values_.tint;
     const int cubeSize = values_.autoCubeSize ? 0 : values_.fixedCubeSize;
     if (cubeSize != appliedCubeSize_) renderer_.setCubeSize(appliedCubeSize_ = cubeSize);
     renderer_.setRecaptureEverything(values_.recaptureEverything);

@@ -71,7 +71,7 @@ void WindowApp::loadNormalMap(const std::string& path) {
     auto map = dimple::loadNormalMap(path, kWindowMaxTextureSize);
     if (!map) return report(map.error().message, true);
     if (!keepEdits(path)) return;
-    renderer_.normalMap().upload(*map);
+    renderer_.normalMap(0).upload(*map);
     resetEditor(path);
     report("loaded the normal map " + path, false);
 }
@@ -83,11 +83,11 @@ void WindowApp::loadScene(const std::string& path) {
     if (!loaded) return report(loaded.error().message, true);
     if (!keepEdits(path)) return;
     session_ = std::move(loaded).value();
-    renderer_.normalMap().upload(session_.normalMap);
+    renderer_.normalMap(0).upload(session_.normalMap);
     resetEditor(session_.normalMapPath);
     camera_ = FlyCamera(initialCamera(session_.scene));
-    values_.reflections = session_.scene.ball.reflections;
-    values_.tint = session_.scene.ball.tint;
+    values_.reflections = session_.scene.mirrors[0].reflections;
+    values_.tint = session_.scene.mirrors[0].tint;
     // Shots resting on the old scene's objects would point at the wrong ones.
     gun_.setSettings(gun_.settings());
     renderer_.invalidateCapture();

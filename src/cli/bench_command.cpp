@@ -110,7 +110,7 @@ int runBench(const BenchCommand& command) {
                                     orbited(startCamera, session.scene.camera.target, float(t) * command.orbitDegPerS),
                                     command.scene.size,
                                     render::MirrorView::Shaded,
-                                    session.scene.ball.reflections,
+                                    session.scene.mirrors[0].reflections,
                                     !command.noBall};
     };
     // A frame that captures nothing (a static scene) ends it: no capture
@@ -183,7 +183,7 @@ int runBench(const BenchCommand& command) {
         out["crater_ms"] = percentile(craterMs, 0.5);
         out["crater_texels"] = percentile(rain.texels(), 0.5);
         out["craters"] = rain.stamped();
-        out["normal_map_size"] = fmt::format("{}x{}", renderer.normalMap().width(), renderer.normalMap().height());
+        out["normal_map_size"] = fmt::format("{}x{}", renderer.normalMap(0).width(), renderer.normalMap(0).height());
     }
     out["capture_faces_per_frame"] = mean(faces);
     out["capture_texels_per_frame"] = mean(faceTexels);
@@ -197,9 +197,9 @@ int runBench(const BenchCommand& command) {
     }
     out["mirror_reused_frames"] = mirrorReused;
     out["draw_calls_per_frame"] = mean(drawCalls);
-    out["cube_size"] = renderer.cubeSize();
+    out["cube_size"] = renderer.cubeSize(0);
     out["size"] = fmt::format("{}x{}", command.scene.size.x, command.scene.size.y);
-    out["reflections"] = session.scene.ball.reflections == ReflectionMode::Corrected ? "corrected" : "centre";
+    out["reflections"] = session.scene.mirrors[0].reflections == ReflectionMode::Corrected ? "corrected" : "centre";
     out["ball"] = !command.noBall;
     out["objects"] = session.scene.objects.size();
     out["gl_renderer"] = reinterpret_cast<const char*>(glGetString(GL_RENDERER));

@@ -86,7 +86,7 @@ int runRender(const RenderCommand& command) {
     if (!projectiles) return fail(projectiles.error());
     std::vector<std::uint8_t> mapBytes;
     if (!mapOut.empty()) {
-        auto encoded = encodeNormalMap(mapOut, renderer.normalMap().download());
+        auto encoded = encodeNormalMap(mapOut, renderer.normalMap(0).download());
         if (!encoded) return fail(encoded.error());
         mapBytes = std::move(encoded).value();
     }
@@ -96,7 +96,7 @@ int runRender(const RenderCommand& command) {
                                      initialCamera(session.scene),
                                      command.scene.size,
                                      command.view,
-                                     session.scene.ball.reflections,
+                                     session.scene.mirrors[0].reflections,
                                      true,
                                      *projectiles};
     renderer.render(frame, target.target());

@@ -48,9 +48,8 @@ Renderer::Mirror::Mirror(int cubeSize, const NormalMapImage& normalMap)
     : mesh(makeUvSphere(kMirrorSegments, kMirrorRings)), bvh(mesh), normalMap(normalMap),
       capture(std::make_unique<CubeCapture>(cubeSize)) {}
 
-Renderer::Renderer(const RendererOptions& options, const NormalMapImage& normalMap)
-    : mirror_(options.cubeSize > 0 ? options.cubeSize : kMinAutoCubeSize, normalMap),
-      views_("view uniforms", ScenePass::kMaxViews), sceneUniforms_(gl::Buffer::create("scene uniforms")),
+Renderer::Renderer(const RendererOptions& options, std::span<const NormalMapImage> normalMaps)
+    : views_("view uniforms", ScenePass::kMaxViews), sceneUniforms_(gl::Buffer::create("scene uniforms")),
       scene_(options.capture != CaptureMethod::Faces && layeredDrawSupported()),
       captureMethod_(chooserFor(options.capture, layeredDrawSupported())),
       autoCubeSize_(options.cubeSize <= 0), queries_{gl::Query::create(GL_TIME_ELAPSED, "capture time"),
@@ -61,39 +60,53 @@ Renderer::Renderer(const RendererOptions& options, const NormalMapImage& normalM
     // every cube seam shows in the mirror.
     glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
     glNamedBufferStorage(sceneUniforms_.id(), sizeof(SceneBlock), nullptr, GL_DYNAMIC_STORAGE_BIT);
+    mirrors_.reserve(normalMaps.size());
+    for (const NormalMapImage& map : normalMaps)
+        mirrors_.emplace_back(options.cubeSize > 0 ? options.cubeSize : kMinAutoCubeSize, map);
 }
 
-MirrorParams Renderer::mirrorParams(const Scene& scene) {
+MirrorParams Renderer::mirrorParams(const MirrorDesc& mirror) {
     MirrorParams m;
-    m.model = glm::scale(glm::translate(glm::mat4(1.0f), scene.ball.center), glm::vec3(scene.ball.radius));
-    m.captureCenter = scene.ball.center;
-    m.radius = scene.ball.radius;
-    m.reflectance = scene.ball.reflectance;
-    m.tint = scene.ball.tint;
+    m.model = mirrorModel(mirror);
+    m.captureCenter = mirror.center;
+    m.radius = mirror.radius;
+    m.reflectance = mirror.reflectance;
+    m.tint = mirror.tint;
     return m;
+}
+
+std::vector<MirrorBody> Renderer::mirrorBodies(const Scene& scene) const {
+    std::vector<MirrorBody> bodies;
+    for (std::size_t m = 0; m < mirrors_.size(); ++m)
+        bodies.push_back({mirrors_[m].bvh, mirrorModel(scene.mirrors.at(m))});
+    return bodies;
+}
+
+void Renderer::invalidateCapture() {
+    for (Mirror& mirror : mirrors_) mirror.tracker.invalidate();
 }
 
 void Renderer::setCubeSize(int size) {
     autoCubeSize_ = size <= 0;
-    if (size > 0 && size != mirror_.capture->size()) replaceCapture(size);
+    for (Mirror& mirror : mirrors_)
+        if (size > 0 && size != mirror.capture->size()) replaceCapture(mirror, size);
 }
 
-void Renderer::replaceCapture(int size) {
-    mirror_.capture = std::make_unique<CubeCapture>(size);
-    ++mirror_.environmentRevision;
+void Renderer::replaceCapture(Mirror& mirror, int size) {
+    mirror.capture = std::make_unique<CubeCapture>(size);
+    ++mirror.environmentRevision;
     // A new cube holds nothing yet. The tracker would see the size change at
     // the next capture, but not a size that went and came back in between
     // (auto sizing while the normals view skips the capture).
-    mirror_.tracker.invalidate();
+    mirror.tracker.invalidate();
 }
 
-void Renderer::chooseCubeSize(const FrameContext& frame) {
+void Renderer::chooseCubeSize(Mirror& mirror, const MirrorDesc& desc, const FrameContext& frame) {
     if (!autoCubeSize_) return;
-    const Ball& ball = frame.scene.ball;
-    const float radiusPx = projectedRadiusPx(frame.camera.position, ball.center, ball.radius,
+    const float radiusPx = projectedRadiusPx(frame.camera.position, desc.center, desc.radius,
                                              glm::radians(frame.camera.fovYDeg), frame.size.y);
-    const int size = autoCubeSize(radiusPx, mirror_.capture->size());
-    if (size != mirror_.capture->size()) replaceCapture(size);
+    const int size = autoCubeSize(radiusPx, mirror.capture->size());
+    if (size != mirror.capture->size()) replaceCapture(mirror, size);
 }
 
 void Renderer::ensureMainTarget(int width, int height) {
@@ -145,49 +158,66 @@ void Renderer::readQueries() {
     }
 }
 
+// The faces of the mirror's cube that changed, if any.
+void Renderer::capture(Mirror& m, const MirrorParams& mirror, std::uint64_t sceneHash) {
+    const CaptureSetup setup{mirror.captureCenter, CubeCapture::nearPlane(mirror.radius), m.capture->size(), sceneHash};
+    if (recaptureEverything_) m.tracker.invalidate();
+    const int stale = m.tracker.staleFaces(setup, scene_.tracked());
+    if (stale == 0) return;
+    const CaptureMethod method = captureMethod_.next();
+    // Fenced while the choice is open, whatever the timing mode: a few frames at the start.
+    const bool measure = captureMethod_.measuring();
+    const double ms = timed(
+        kCapture,
+        [&] {
+            m.capture->draw(mirror.captureCenter, mirror.radius, stale, m.tracker.staleTexels(), method, scene_, views_,
+                            stats_);
+        },
+        measure);
+    if (measure) {
+        // A face costs the texels that changed in it, which differ from
+        // frame to frame: compare per whole face's worth of them. Those
+        // the tracker asked for (empty for faces it did not), not those
+        // drawn: layered draws more, and that is its cost, not more work.
+        long long asked = 0;
+        for (const PixelRect& r : m.tracker.staleTexels()) asked += r.pixels();
+        const double wholeFaces = double(asked) / (double(m.capture->size()) * m.capture->size());
+        if (wholeFaces > 0.0) captureMethod_.record(method, ms / wholeFaces);
+    }
+    stats_.captureMethod = method;
+    ++m.environmentRevision;
+}
+
+// The mirror's surface, or its pixels of last frame when nothing it shows changed.
+void Renderer::drawMirror(Mirror& m, const MirrorParams& mirror, const FrameContext& frame, const View& camera,
+                          const ViewBlock& cameraBlock) {
+    const MirrorInputs inputs{cameraBlock, mirrorBlock(mirror, frame.reflections, frame.mirrorView), frame.size,
+                              m.environmentRevision, m.normalMap.revision()};
+    const bool reused = m.reuse.restore(inputs, mainColor_.id(), mainDepth_.id());
+    stats_.mirrorReused = stats_.mirrorReused && reused;
+    if (reused) return;
+    const bool drawn = mirrorPass_.draw(camera, views_, inputs.mirror, m.capture->texture(),
+                                        m.capture->distanceTexture(), m.normalMap.texture(), stats_);
+    const PixelRect rect =
+        drawn ? pixelBounds(camera.viewProj, {mirror.captureCenter, mirror.radius}, frame.size) : PixelRect{};
+    m.reuse.keep(inputs, rect, mainColor_.id(), mainDepth_.id());
+}
+
 void Renderer::render(const FrameContext& frame, const RenderTarget& target) {
     stats_ = {};
     queried_.fill(false);
-    chooseCubeSize(frame);
-    stats_.cubeSize = mirror_.capture->size();
     const Scene& scene = frame.scene;
+    for (std::size_t m = 0; m < mirrors_.size(); ++m) chooseCubeSize(mirrors_[m], scene.mirrors.at(m), frame);
+    stats_.cubeSize = mirrors_.front().capture->size();
     const SceneBlock block = sceneBlock(scene);
     glNamedBufferSubData(sceneUniforms_.id(), 0, sizeof(block), &block);
     glBindBufferBase(GL_UNIFORM_BUFFER, UBO_SCENE, sceneUniforms_.id());
     scene_.update(scene, frame.timeS, frame.transientObjects);
 
     const bool shaded = frame.mirrorView == MirrorView::Shaded;
-    const MirrorParams mirror = mirrorParams(scene);
-    if (frame.drawBall && shaded) {
-        const CaptureSetup setup{mirror.captureCenter, CubeCapture::nearPlane(mirror.radius), mirror_.capture->size(),
-                                 hashBytes(&block, sizeof(block))};
-        if (recaptureEverything_) mirror_.tracker.invalidate();
-        const int stale = mirror_.tracker.staleFaces(setup, scene_.tracked());
-        if (stale != 0) {
-            const CaptureMethod method = captureMethod_.next();
-            // Fenced while the choice is open, whatever the timing mode: a few frames at the start.
-            const bool measure = captureMethod_.measuring();
-            const double ms = timed(
-                kCapture,
-                [&] {
-                    mirror_.capture->draw(mirror.captureCenter, mirror.radius, stale, mirror_.tracker.staleTexels(),
-                                          method, scene_, views_, stats_);
-                },
-                measure);
-            if (measure) {
-                // A face costs the texels that changed in it, which differ from
-                // frame to frame: compare per whole face's worth of them. Those
-                // the tracker asked for (empty for faces it did not), not those
-                // drawn: layered draws more, and that is its cost, not more work.
-                long long asked = 0;
-                for (const PixelRect& r : mirror_.tracker.staleTexels()) asked += r.pixels();
-                const double wholeFaces = double(asked) / (double(mirror_.capture->size()) * mirror_.capture->size());
-                if (wholeFaces > 0.0) captureMethod_.record(method, ms / wholeFaces);
-            }
-            stats_.captureMethod = method;
-            ++mirror_.environmentRevision;
-        }
-    }
+    if (frame.drawBall && shaded)
+        for (std::size_t m = 0; m < mirrors_.size(); ++m)
+            capture(mirrors_[m], mirrorParams(scene.mirrors[m]), hashBytes(&block, sizeof(block)));
 
     ensureMainTarget(frame.size.x, frame.size.y);
     const View camera = cameraView(frame.camera, frame.size);
@@ -200,20 +230,13 @@ void Renderer::render(const FrameContext& frame, const RenderTarget& target) {
     static constexpr GLfloat kFarDepth = 1.0f;
     glClearNamedFramebufferfv(mainFramebuffer_.id(), GL_COLOR, 0, black);
     glClearNamedFramebufferfv(mainFramebuffer_.id(), GL_DEPTH, 0, &kFarDepth);
-    // The mirror first: the depth it leaves rejects every scene fragment
-    // behind it before shading, so the mirror's pixels are shaded once.
+    // The mirrors first: the depth they leave rejects every scene fragment
+    // behind them before shading, so their pixels are shaded once.
     if (frame.drawBall)
         timed(kMirror, [&] {
-            const MirrorInputs inputs{cameraBlock, mirrorBlock(mirror, frame.reflections, frame.mirrorView), frame.size,
-                                      mirror_.environmentRevision, mirror_.normalMap.revision()};
-            stats_.mirrorReused = mirror_.reuse.restore(inputs, mainColor_.id(), mainDepth_.id());
-            if (stats_.mirrorReused) return;
-            const bool drawn =
-                mirrorPass_.draw(camera, views_, inputs.mirror, mirror_.capture->texture(),
-                                 mirror_.capture->distanceTexture(), mirror_.normalMap.texture(), stats_);
-            const PixelRect rect =
-                drawn ? pixelBounds(camera.viewProj, {mirror.captureCenter, mirror.radius}, frame.size) : PixelRect{};
-            mirror_.reuse.keep(inputs, rect, mainColor_.id(), mainDepth_.id());
+            stats_.mirrorReused = true;
+            for (std::size_t m = 0; m < mirrors_.size(); ++m)
+                drawMirror(mirrors_[m], mirrorParams(scene.mirrors[m]), frame, camera, cameraBlock);
         });
     // The normals view shows the mirror alone, on black.
     if (shaded) timed(kMain, [&] { scene_.draw(camera, views_, stats_); });

@@ -15,10 +15,13 @@
 #include "render/present_pass.h"
 #include "render/scene_pass.h"
 #include "sim/mesh_bvh.h"
+#include "sim/picking.h"
 
 #include <array>
 #include <memory>
 #include <optional>
+#include <span>
+#include <vector>
 
 namespace dimple::render {
 
@@ -41,7 +44,12 @@ struct RendererOptions {
 
 class Renderer {
 public:
-    Renderer(const RendererOptions& options, const NormalMapImage& normalMap);
+    // One mirror for each map, in Scene::mirrors' order: each frame's scene
+    // must list as many.
+    Renderer(const RendererOptions& options, std::span<const NormalMapImage> normalMaps);
+    // A scene of one mirror.
+    Renderer(const RendererOptions& options, const NormalMapImage& normalMap)
+        : Renderer(options, std::span(&normalMap, 1)) {}
     // The BVH refers to the mesh beside it, and editors, stamps and guns
     // to the BVH: the renderer stays where it was made.
     Renderer(const Renderer&) = delete;
@@ -49,31 +57,38 @@ public:
 
     void render(const FrameContext& frame, const RenderTarget& target);
 
-    NormalMap& normalMap() { return mirror_.normalMap; }
-    // The mirror's mesh, through its BVH (mirrorBvh().mesh()), built once:
+    std::size_t mirrorCount() const { return mirrors_.size(); }
+    NormalMap& normalMap(std::size_t mirror) { return mirrors_.at(mirror).normalMap; }
+    // A mirror's mesh, through its BVH (mirrorBvh(m).mesh()), built once:
     // picking, projectiles and the crater stamp all query it.
-    const MeshBvh& mirrorBvh() const { return mirror_.bvh; }
+    const MeshBvh& mirrorBvh(std::size_t mirror) const { return mirrors_.at(mirror).bvh; }
+    // Every mirror as picking and projectiles take them, placed as in the scene.
+    std::vector<MirrorBody> mirrorBodies(const Scene& scene) const;
     const FrameStats& lastStats() const { return stats_; }
     const CaptureMethodChooser& captureMethod() const { return captureMethod_; }
     void setTiming(Timing timing) { timing_ = timing; }
     // 0: auto. A fixed size otherwise.
     void setCubeSize(int size);
-    int cubeSize() const { return mirror_.capture->size(); }
-    // What the mirror reflects, as last captured.
-    const CubeCapture& capture() const { return *mirror_.capture; }
-    // Every face is captured again next frame (after edits the tracker cannot see).
-    void invalidateCapture() { mirror_.tracker.invalidate(); }
+    int cubeSize(std::size_t mirror) const { return mirrors_.at(mirror).capture->size(); }
+    // What a mirror reflects, as last captured.
+    const CubeCapture& capture(std::size_t mirror) const { return *mirrors_.at(mirror).capture; }
+    // Every face of every cube is captured again next frame (after edits the tracker cannot see).
+    void invalidateCapture();
     // Every face, every texel, every frame: the cost that capturing only
     // what changed saves, for a person to compare in the panel.
     void setRecaptureEverything(bool everything) { recaptureEverything_ = everything; }
 
-    // The mirror's placement in the frame's scene.
-    static MirrorParams mirrorParams(const Scene& scene);
+    // A mirror's placement and look, from its scene entry.
+    static MirrorParams mirrorParams(const MirrorDesc& mirror);
 
 private:
     void ensureMainTarget(int width, int height);
-    void chooseCubeSize(const FrameContext& frame);
-    void replaceCapture(int size);
+    struct Mirror;
+    void chooseCubeSize(Mirror& mirror, const MirrorDesc& desc, const FrameContext& frame);
+    void capture(Mirror& mirror, const MirrorParams& params, std::uint64_t sceneHash);
+    void drawMirror(Mirror& mirror, const MirrorParams& params, const FrameContext& frame, const View& camera,
+                    const ViewBlock& cameraBlock);
+    void replaceCapture(Mirror& mirror, int size);
     enum Pass { kCapture, kMain, kMirror, kPresent, kPasses };
     // Milliseconds between fences, when fenced (Timing::Finish, or alwaysFence).
     template <typename F> double timed(Pass pass, F&& draw, bool alwaysFence = false);
@@ -82,7 +97,7 @@ private:
     // What one mirror owns: its surface (mesh, BVH, normal map), the
     // environment captured around it and what decides when to capture it
     // again, and its shaded pixels kept for reuse. The passes and the frame
-    // are shared; a scene of several mirrors would hold one of these each.
+    // are shared: each mirror of the scene holds one of these.
     struct Mirror {
         Mirror(int cubeSize, const NormalMapImage& normalMap);
         Mesh mesh;
@@ -94,7 +109,8 @@ private:
         MirrorReuse reuse;
     };
 
-    Mirror mirror_;
+    // Never reallocated once made: each BVH refers to the mesh beside it.
+    std::vector<Mirror> mirrors_;
     gl::UniformSlots<ViewBlock> views_;
     gl::Buffer sceneUniforms_;
     ScenePass scene_;

@@ -19,7 +19,9 @@ SurfaceEdits::Surface::Surface(NormalMap& map, const MeshBvh& bvh, History histo
 
 SurfaceEdits::SurfaceEdits(Renderer& renderer, History history, EditLimits limits)
     : history_(history), limits_(limits) {
-    surfaces_.emplace_back(renderer.normalMap(), renderer.mirrorBvh(), history);
+    surfaces_.reserve(renderer.mirrorCount());
+    for (std::size_t m = 0; m < renderer.mirrorCount(); ++m)
+        surfaces_.emplace_back(renderer.normalMap(m), renderer.mirrorBvh(m), history);
 }
 
 bool SurfaceEdits::apply(const EditCommand& command) {

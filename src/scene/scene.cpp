@@ -1,11 +1,16 @@
 #include "scene/scene.h"
 
 #include <glm/gtc/constants.hpp>
+#include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
 
 #include <cmath>
 
 namespace dimple {
+
+glm::mat4 mirrorModel(const MirrorDesc& mirror) {
+    return glm::scale(glm::translate(glm::mat4(1.0f), mirror.center), glm::vec3(mirror.radius));
+}
 
 glm::vec3 objectCenterAt(const Object& object, double timeS) {
     if (!object.orbit) return object.center;

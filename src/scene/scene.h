@@ -30,7 +30,8 @@ struct Light {
     float ambient = 0.25f;
 };
 
-struct Ball {
+// One mirror: a sphere, its surface and how it reflects.
+struct MirrorDesc {
     glm::vec3 center{0.0f, 1.0f, 0.0f};
     float radius = 1.0f;
     float reflectance = 1.0f;
@@ -68,9 +69,15 @@ struct Scene {
     Camera camera;
     Sky sky;
     Light light;
-    Ball ball;
+    // Always at least one; the JSON `ball` fills the first. The renderer,
+    // picking and projectiles walk the list, and an index into it names a
+    // mirror everywhere (EditCommand, Impact).
+    std::vector<MirrorDesc> mirrors{MirrorDesc{}};
     std::vector<Object> objects;
 };
+
+// Object -> world for the mirror's unit-sphere mesh.
+glm::mat4 mirrorModel(const MirrorDesc& mirror);
 
 // Where an object's centre is at time t: orbits turn counter-clockwise seen
 // from the axis tip, one turn per period, starting at `center`.

@@ -305,9 +305,9 @@ Light readLight(const json& v) {
     return light;
 }
 
-Ball readBall(const json& v) {
+MirrorDesc readBall(const json& v) {
     const Fields f(v, "ball", {"center", "radius", "reflectance", "normal_map", "tint", "reflections"});
-    Ball ball;
+    MirrorDesc ball;
     f.read("center", ball.center, anyValue);
     f.read("radius", ball.radius, positive);
     f.read("reflectance", ball.reflectance, unitRange);
@@ -393,7 +393,8 @@ Scene readScene(const json& root) {
     if (const json* v = f.find("camera")) scene.camera = readCamera(*v);
     if (const json* v = f.find("sky")) scene.sky = readSky(*v);
     if (const json* v = f.find("light")) scene.light = readLight(*v);
-    if (const json* v = f.find("ball")) scene.ball = readBall(*v);
+    // `ball` is the one mirror's entry.
+    if (const json* v = f.find("ball")) scene.mirrors[0] = readBall(*v);
     if (const json* v = f.find("objects")) {
         if (!v->is_array()) fail("objects", "expected an array, got " + describe(*v));
         for (std::size_t i = 0; i < v->size(); ++i) scene.objects.push_back(readObject((*v)[i], element("objects", i)));
@@ -419,8 +420,9 @@ Result<Scene> parseScene(std::string_view text, const std::string& source) {
         Scene scene = readScene(builder.document);
         // parent_path() of a bare name is empty, and joining an absolute path
         // replaces the base: both keep the path as written.
-        if (!scene.ball.normalMap.empty())
-            scene.ball.normalMap = (std::filesystem::path(source).parent_path() / scene.ball.normalMap).string();
+        for (MirrorDesc& mirror : scene.mirrors)
+            if (!mirror.normalMap.empty())
+                mirror.normalMap = (std::filesystem::path(source).parent_path() / mirror.normalMap).string();
         return scene;
     } catch (const Invalid& invalid) {
         return Error{fmt::format("{}: {}", source, invalid.message)};

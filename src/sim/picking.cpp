@@ -29,6 +29,15 @@ std::optional<MirrorHit> pickMirror(const MeshBvh& bvh, const Ray& world, const 
     return std::nullopt;
 }
 
+std::optional<MirrorPick> pickNearestMirror(std::span<const MirrorBody> mirrors, const Ray& world) {
+    std::optional<MirrorPick> nearest;
+    for (std::size_t m = 0; m < mirrors.size(); ++m) {
+        const auto hit = pickMirror(mirrors[m].bvh, world, mirrors[m].model);
+        if (hit && (!nearest || hit->t < nearest->hit.t)) nearest = MirrorPick{m, *hit};
+    }
+    return nearest;
+}
+
 std::optional<MirrorHit> pickFromCentre(const MeshBvh& bvh, glm::vec3 direction, const glm::mat4& model) {
     const glm::vec3 along = glm::inverse(glm::mat3(model)) * direction;
     if (!(glm::length(along) > 0.0f) || !std::isfinite(glm::length(along))) return std::nullopt;

@@ -23,24 +23,30 @@ bool isFinite(glm::vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && 
 
 } // namespace
 
-// What a step tests against: the mirror, fixed for one advanceTo, and the
+// What a step tests against: the mirrors, fixed for one advanceTo, and the
 // scene's objects where they are at the end of the step.
 struct Projectiles::Obstacles {
-    const MeshBvh& bvh;
-    glm::mat4 model, toObject;
-    glm::vec3 boundCenter; // world
-    float boundRadius;     // world
-    float metresPerUnit;
+    struct Mirror {
+        const MeshBvh& bvh;
+        glm::mat4 model, toObject;
+        glm::vec3 boundCenter; // world
+        float boundRadius;     // world
+        float metresPerUnit;
+
+        explicit Mirror(const MirrorBody& body)
+            : bvh(body.bvh), model(body.model), toObject(glm::inverse(body.model)),
+              metresPerUnit(glm::length(glm::vec3(body.model[0]))) {
+            const glm::vec3 lo = bvh.boundsMin(), hi = bvh.boundsMax();
+            boundCenter = glm::vec3(model * glm::vec4(0.5f * (lo + hi), 1.0f));
+            // A hair larger, so rounding in the transform cannot cull a grazing hit.
+            boundRadius = 0.5f * glm::length(hi - lo) * metresPerUnit * 1.0001f;
+        }
+    };
+    std::vector<Mirror> mirrors;
     const std::vector<glm::vec3>& centres;
 
-    Obstacles(const MirrorBody& mirror, const std::vector<glm::vec3>& objectCentres)
-        : bvh(mirror.bvh), model(mirror.model), toObject(glm::inverse(mirror.model)),
-          metresPerUnit(glm::length(glm::vec3(mirror.model[0]))), centres(objectCentres) {
-        const glm::vec3 lo = bvh.boundsMin(), hi = bvh.boundsMax();
-        boundCenter = glm::vec3(model * glm::vec4(0.5f * (lo + hi), 1.0f));
-        // A hair larger, so rounding in the transform cannot cull a grazing hit.
-        boundRadius = 0.5f * glm::length(hi - lo) * metresPerUnit * 1.0001f;
-    }
+    Obstacles(std::span<const MirrorBody> bodies, const std::vector<glm::vec3>& objectCentres)
+        : mirrors(bodies.begin(), bodies.end()), centres(objectCentres) {}
 };
 
 Projectiles::Projectiles(const ProjectileSettings& settings) : settings_(settings) {}
@@ -73,9 +79,10 @@ void Projectiles::spawnDue() {
     pending_.erase(pending_.begin(), due);
 }
 
-void Projectiles::advanceTo(double timeS, const Scene& scene, const MirrorBody& mirror, std::vector<Impact>& impacts) {
+void Projectiles::advanceTo(double timeS, const Scene& scene, std::span<const MirrorBody> mirrors,
+                            std::vector<Impact>& impacts) {
     const auto target = static_cast<std::int64_t>(std::floor(stepsIn(timeS)));
-    const Obstacles obstacles(mirror, centres_);
+    const Obstacles obstacles(mirrors, centres_);
     while (step_ < target) {
         spawnDue();
         if (live_.empty()) {
@@ -106,16 +113,16 @@ bool Projectiles::moveOne(Projectile& p, const Scene& scene, const Obstacles& ob
     const glm::vec3 p0 = p.position, p1 = positionAt(p, ageS + kProjectileStepS);
     float nearest = INFINITY;
     std::optional<MeshHit> mirrorHit;
-    if (segmentNearSphere(p0, p1, obstacles.boundCenter, obstacles.boundRadius)) {
+    std::size_t hitMirror = 0;
+    for (std::size_t m = 0; m < obstacles.mirrors.size(); ++m) {
+        const Obstacles::Mirror& mirror = obstacles.mirrors[m];
+        if (!segmentNearSphere(p0, p1, mirror.boundCenter, mirror.boundRadius)) continue;
         // The direction moves with the origin, so t stays the segment's parameter.
-        const Ray ray{glm::vec3(obstacles.toObject * glm::vec4(p0, 1.0f)),
-                      glm::vec3(obstacles.toObject * glm::vec4(p1 - p0, 0.0f))};
+        const Ray ray{glm::vec3(mirror.toObject * glm::vec4(p0, 1.0f)),
+                      glm::vec3(mirror.toObject * glm::vec4(p1 - p0, 0.0f))};
         // A back face is met only from inside the mirror: the shot leaves unhindered.
-        mirrorHit = obstacles.bvh.firstHit(ray, 0.0f, 1.0f);
-        if (mirrorHit && mirrorHit->frontFacing)
-            nearest = mirrorHit->t;
-        else
-            mirrorHit.reset();
+        const auto hit = mirror.bvh.firstHit(ray, 0.0f, 1.0f);
+        if (hit && hit->frontFacing && hit->t < nearest) nearest = hit->t, mirrorHit = hit, hitMirror = m;
     }
     int object = -1;
     SegmentHit objectHit{};
@@ -133,14 +140,16 @@ bool Projectiles::moveOne(Projectile& p, const Scene& scene, const Obstacles& ob
     }
     if (mirrorHit) {
         const double hitAgeS = ageS + double(mirrorHit->t) * kProjectileStepS;
+        const Obstacles::Mirror& mirror = obstacles.mirrors[hitMirror];
         Impact impact;
+        impact.mirror = hitMirror;
         impact.timeS = (double(step_) + double(mirrorHit->t)) * kProjectileStepS;
-        impact.worldPoint = glm::vec3(obstacles.model * glm::vec4(mirrorHit->position, 1.0f));
+        impact.worldPoint = glm::vec3(mirror.model * glm::vec4(mirrorHit->position, 1.0f));
         impact.velocity = velocityAt(p, hitAgeS);
         impact.objectPoint = mirrorHit->position;
         impact.objectNormal = mirrorHit->normal;
-        impact.objectDirection = glm::normalize(glm::vec3(obstacles.toObject * glm::vec4(impact.velocity, 0.0f)));
-        impact.metresPerUnit = obstacles.metresPerUnit;
+        impact.objectDirection = glm::normalize(glm::vec3(mirror.toObject * glm::vec4(impact.velocity, 0.0f)));
+        impact.metresPerUnit = mirror.metresPerUnit;
         impacts.push_back(impact);
         return false;
     }

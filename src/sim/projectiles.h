@@ -4,13 +4,14 @@
 // boundaries, so the same shots land on the same points, bit for bit, at 30
 // or 300 frames a second. Each step sweeps the segment a projectile travels
 // against the mirror's mesh and the scene's shapes, so no speed passes
-// through. The mirror arrives as its BVH and model matrix: sim/ knows
+// through. The mirrors arrive as their BVHs and model matrices: sim/ knows
 // nothing of the renderer.
 
 #include "core/result.h"
 #include "scene/scene.h"
 #include "sim/crater.h"
 #include "sim/mesh_bvh.h"
+#include "sim/picking.h"
 
 #include <cstdint>
 #include <optional>
@@ -38,8 +39,9 @@ struct Shot {
     glm::vec3 direction; // need not be unit; zero or non-finite: no shot
 };
 
-// Where a projectile struck the mirror.
+// Where a projectile struck a mirror.
 struct Impact {
+    std::size_t mirror; // which: an index into the mirrors it was advanced against
     double timeS;
     glm::vec3 worldPoint;      // on the mesh, moved to world space
     glm::vec3 velocity;        // world, m/s, at the moment of impact
@@ -47,11 +49,6 @@ struct Impact {
     glm::vec3 objectNormal;    // unit, outward (the mesh's interpolated normal)
     glm::vec3 objectDirection; // unit, the direction of travel in object space
     float metresPerUnit;       // the mirror's (uniform) scale
-};
-
-struct MirrorBody {
-    const MeshBvh& bvh;
-    glm::mat4 model; // object -> world: a similarity (uniform scale, rotation, translation)
 };
 
 class Projectiles {
@@ -63,8 +60,9 @@ public:
     void fire(const Shot& shot, double timeS);
 
     // Runs every step that ends at or before timeS. Appends the hits on the
-    // mirror in the order they happened; the projectiles that made them are gone.
-    void advanceTo(double timeS, const Scene& scene, const MirrorBody& mirror, std::vector<Impact>& impacts);
+    // mirrors in the order they happened (a shot hits the first mirror on
+    // its way); the projectiles that made them are gone.
+    void advanceTo(double timeS, const Scene& scene, std::span<const MirrorBody> mirrors, std::vector<Impact>& impacts);
 
     // Small lit spheres where the projectiles are at timeS (no later than one
     // step past the last one run), for FrameContext::transientObjects.

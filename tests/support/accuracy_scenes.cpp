@@ -39,8 +39,8 @@ Scene baseScene(Camera camera) {
     Scene scene;
     scene.camera = camera;
     scene.sky = {kSky, kSky};
-    scene.ball = Ball{};
-    scene.ball.reflectance = 1.0f;
+    scene.mirrors[0] = MirrorDesc{};
+    scene.mirrors[0].reflectance = 1.0f;
     scene.objects.clear();
     return scene;
 }
@@ -68,7 +68,7 @@ AccuracyScene spheresAround() {
 
 AccuracyScene aboveBelow() {
     Scene s = baseScene({{0.3f, 1.9f, 4.0f}, {0.0f, 2.0f, 0.0f}, 55.0f});
-    s.ball.center = {0.0f, 2.0f, 0.0f};
+    s.mirrors[0].center = {0.0f, 2.0f, 0.0f};
     s.objects = {checkerFloor(0.0f), unlitBox({0.0f, 3.6f, 0.0f}, {2.6f, 0.3f, 2.6f}, kCyan),
                  unlitBox({0.0f, 0.5f, 0.0f}, {0.8f, 1.0f, 0.8f}, kOrange),
                  unlitBox({1.5f, 3.0f, 1.2f}, {0.6f, 0.6f, 0.6f}, kGreen)};
@@ -77,7 +77,7 @@ AccuracyScene aboveBelow() {
 
 AccuracyScene room() {
     Scene s = baseScene({{0.6f, 1.7f, 2.6f}, {0.0f, 1.2f, 0.0f}, 65.0f});
-    s.ball.center = {0.0f, 1.2f, 0.0f};
+    s.mirrors[0].center = {0.0f, 1.2f, 0.0f};
     const float half = 3.0f, height = 3.5f, wall = 0.2f;
     s.objects = {checkerFloor(0.0f),
                  unlitBox({half, 0.5f * height, 0.0f}, {wall, height, 2.0f * half}, kRed),

@@ -166,7 +166,7 @@ struct Tracer {
         const Ray reflected{point + kSurfaceOffset * n, ray.dir - 2.0 * glm::dot(ray.dir, n) * n};
         const Seen seen = traceObjects(reflected);
         id = seen.id;
-        const double reflectance = scene.ball.reflectance;
+        const double reflectance = scene.mirrors[0].reflectance;
         // A full mirror passes sRGB through untouched: a round trip through
         // linear could tip a colour sitting on .5 of a byte the other way.
         if (!seen.linear && reflectance == 1.0) return toBytes(seen.color);
@@ -220,13 +220,13 @@ ReferenceFrame traceReference(const Scene& scene, int width, int height, double 
 
     const Tracer tracer(scene, timeS);
     const CameraRays camera(scene.camera, width, height);
-    const bool ballPresent = includeBall && scene.ball.radius > 0.0f;
+    const bool ballPresent = includeBall && scene.mirrors[0].radius > 0.0f;
     for (int y = 0; y < height; ++y) {
         for (int x = 0; x < width; ++x) {
             const std::size_t i = static_cast<std::size_t>(y) * width + x;
             const Ray ray = camera.through(x, y);
             const std::optional<Hit> ball =
-                ballPresent ? hitSphere(ray, dvec3(scene.ball.center), scene.ball.radius) : std::nullopt;
+                ballPresent ? hitSphere(ray, dvec3(scene.mirrors[0].center), scene.mirrors[0].radius) : std::nullopt;
             const std::optional<SceneHit> object = nearestObject(tracer.placed, ray);
             glm::u8vec3 rgb;
             int id = -1;
