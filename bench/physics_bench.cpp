@@ -8,7 +8,6 @@
 #include "sim/projectiles.h"
 
 #include <benchmark/benchmark.h>
-#include <glm/gtc/matrix_transform.hpp>
 
 #include <random>
 #include <vector>
@@ -38,8 +37,8 @@ std::vector<Shot> missingShots(const Scene& scene) {
     std::uniform_real_distribution<float> offset(1.1f, 3.0f), angle(0.0f, 3.14159f);
     std::vector<Shot> shots;
     for (int i = 0; i < kProjectiles; ++i) {
-        const float a = angle(rng), r = offset(rng) * scene.ball.radius;
-        const glm::vec3 past = scene.ball.center + r * glm::vec3(std::cos(a), std::sin(a), 0.0f);
+        const float a = angle(rng), r = offset(rng) * scene.mirrors[0].radius;
+        const glm::vec3 past = scene.mirrors[0].center + r * glm::vec3(std::cos(a), std::sin(a), 0.0f);
         shots.push_back({scene.camera.position, past - scene.camera.position});
     }
     return shots;
@@ -54,17 +53,15 @@ std::vector<Shot> convergingShots(const Scene& scene) {
     for (int i = 0; i < kProjectiles; ++i) {
         glm::vec3 dir = randomUnit(rng);
         dir.y = std::abs(dir.y); // above the floor
-        const glm::vec3 from = scene.ball.center + distance(rng) * dir;
-        shots.push_back({from, scene.ball.center - from});
+        const glm::vec3 from = scene.mirrors[0].center + distance(rng) * dir;
+        shots.push_back({from, scene.mirrors[0].center - from});
     }
     return shots;
 }
 
 void runSecond(benchmark::State& state, const std::vector<Shot>& shots, float gravity) {
     const Scene scene = demoScene();
-    const glm::mat4 model =
-        glm::scale(glm::translate(glm::mat4(1.0f), scene.ball.center), glm::vec3(scene.ball.radius));
-    const MirrorBody mirror{mirrorBvh(), model};
+    const MirrorBody mirror{mirrorBvh(), mirrorModel(scene.mirrors[0])};
     ProjectileSettings settings;
     settings.gravity = gravity;
     std::vector<Impact> impacts;
@@ -73,7 +70,8 @@ void runSecond(benchmark::State& state, const std::vector<Shot>& shots, float gr
         Projectiles sim(settings);
         for (const Shot& shot : shots) sim.fire(shot, 0.0);
         impacts.clear();
-        for (int step = 1; step <= 240; ++step) sim.advanceTo(step * kProjectileStepS, scene, mirror, impacts);
+        for (int step = 1; step <= 240; ++step)
+            sim.advanceTo(step * kProjectileStepS, scene, std::span(&mirror, 1), impacts);
         hits += impacts.size();
         benchmark::DoNotOptimize(impacts.data());
     }

@@ -57,10 +57,9 @@ private:
 WindowApp::WindowApp(Window& window, Session session, const WindowSettings& settings, const StoredSettings& stored)
     : window_(window), session_(std::move(session)), settings_(settings), stored_(stored),
       renderer_({settings.cubeSize}, session_.normalMap), gui_(window.handle()), camera_(initialCamera(session_.scene)),
-      gun_(settings.projectiles, settings.shootAt, renderer_.mirrorBvh(), camera_.pose()),
-      appliedCubeSize_(settings.cubeSize) {
-    values_.reflections = session_.scene.ball.reflections;
-    values_.tint = session_.scene.ball.tint;
+      gun_(settings.projectiles, renderer_), appliedCubeSize_(settings.cubeSize) {
+    values_.reflections = session_.scene.mirrors[0].reflections;
+    values_.tint = session_.scene.mirrors[0].tint;
     values_.autoCubeSize = settings.cubeSize == 0;
     if (settings.cubeSize > 0) values_.fixedCubeSize = settings.cubeSize;
     values_.craterSize = stored.craterSize;
@@ -79,6 +78,7 @@ WindowApp::WindowApp(Window& window, Session session, const WindowSettings& sett
 }
 
 Status WindowApp::start() {
+    if (auto fired = gun_.fireVolley(camera_.pose().position, settings_.shootAt); !fired) return fired;
     if (auto pressed = editor_->pressCraters(session_.scene, settings_.craterDirections); !pressed) return pressed;
     // After the command line's craters: the autosave is the whole map as it
     // was left, those craters included.
@@ -112,7 +112,8 @@ int WindowApp::run() {
         addScriptedInput(script_, frame, input);
         handleInput(input, dt);
         simTimeS_ += dt;
-        const std::span<const Object> shots = gun_.update(camera_.pose(), session_.scene, simTimeS_, *editor_);
+        const Gun::Frame fired = gun_.update(camera_.pose(), session_.scene, simTimeS_, editor_->craterSize());
+        for (const EditCommand& press : fired.presses) editor_->apply(press);
         editor_->tickAutosave(frameStart);
 
         const glm::ivec2 size = input.framebufferSize;
@@ -125,7 +126,7 @@ int WindowApp::run() {
         renderer_.setTiming(panel_.panelOpen ? render::Timing::Finish : render::Timing::Off);
         editor_->setTimed(panel_.panelOpen);
         const render::FrameContext ctx{session_.scene,     simTimeS_,           camera_.pose(), size,
-                                       values_.mirrorView, values_.reflections, true,           shots};
+                                       values_.mirrorView, values_.reflections, true,           fired.shots};
         const render::RenderTarget backBuffer{0, size.x, size.y};
         renderer_.render(ctx, backBuffer);
         // A free cursor is for the panel: no crosshair to aim with.
@@ -170,7 +171,7 @@ void WindowApp::handleInput(const InputState& input, float dtS) {
 
 void WindowApp::applyPanelValues() {
     editor_->setCraterSize(values_.craterSize);
-    session_.scene.ball.tint = values_.tint;
+    session_.scene.mirrors[0].tint = values_.tint;
     const int cubeSize = values_.autoCubeSize ? 0 : values_.fixedCubeSize;
     if (cubeSize != appliedCubeSize_) renderer_.setCubeSize(appliedCubeSize_ = cubeSize);
     renderer_.setRecaptureEverything(values_.recaptureEverything);

@@ -122,7 +122,7 @@ int runBench(const BenchCommand& command) {
                                     orbited(startCamera, session.scene.camera.target, float(t) * command.orbitDegPerS),
                                     command.scene.size,
                                     render::MirrorView::Shaded,
-                                    session.scene.ball.reflections,
+                                    session.scene.mirrors[0].reflections,
                                     !command.noBall};
     };
     // A frame that captures nothing (a static scene) ends it: no capture
@@ -187,8 +187,8 @@ int runBench(const BenchCommand& command) {
     out["frames"] = command.frames;
     out["orbit"] = asWritten(command.orbitDegPerS);
     out["capture"] = command.capture ? captureMethodName(*command.capture) : "auto";
-    out["normal_map_size"] = fmt::format("{}x{}", renderer.normalMap().width(), renderer.normalMap().height());
-    out["reflections"] = reflectionModeName(session.scene.ball.reflections);
+    out["normal_map_size"] = fmt::format("{}x{}", renderer.normalMap(0).width(), renderer.normalMap(0).height());
+    out["reflections"] = reflectionModeName(session.scene.mirrors[0].reflections);
     out["ball"] = !command.noBall;
     out["objects"] = session.scene.objects.size();
 
@@ -217,7 +217,7 @@ int runBench(const BenchCommand& command) {
     }
     out["mirror_reused_frames"] = mirrorReused;
     out["draw_calls_per_frame"] = roundedMean(drawCalls);
-    out["cube_size"] = renderer.cubeSize();
+    out["cube_size"] = renderer.cubeSize(0);
     out["gl_renderer"] = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
     // What decided pass_timer: each pass over the warm-up's two frames by each
     // clock. Apart from the figures above, which are the run's.

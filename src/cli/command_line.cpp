@@ -6,7 +6,6 @@
 #include "cli/version.h"
 #include "scene/jpeg_image.h"
 #include "scene/scene_json.h"
-#include "sim/projectiles.h"
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -181,13 +180,6 @@ void addQualityOption(CLI::App& command, int& quality) {
 }
 
 } // namespace
-
-Status checkShootAt(glm::vec3 camera, const std::vector<glm::vec3>& shootAt) {
-    if (const auto at = targetAtMuzzle(camera, shootAt))
-        return Error{fmt::format("--shoot-at {},{},{} is the camera's position: there is no direction to fire in",
-                                 at->x, at->y, at->z)};
-    return Ok{};
-}
 
 Result<Command> parseCommandLine(const std::vector<std::string>& args) {
     CLI::App app{"dimple: a mirror ball in a live scene that you can dent", "dimple"};
