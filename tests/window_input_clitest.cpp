@@ -46,9 +46,10 @@ TEST_F(WindowInput, AClickQuickerThanAFrameShoots) {
         sleep 1.5
         xdotool key Escape)");
     ASSERT_EQ(r.status, 0) << r.err;
-    EXPECT_NE(r.out.find("unsaved edits kept in normal_map.autosave.png"), std::string::npos)
-        << "no shot dented the ball: " << r.out;
-    const Result<NormalMapImage> kept = loadNormalMap(dir.file("normal_map.autosave.png"), 16384);
+    EXPECT_NE(r.out.find("unsaved edits kept in "), std::string::npos) << "no shot dented the ball: " << r.out;
+    const std::vector<std::string> autosaves = autosavesIn(dir.path());
+    ASSERT_EQ(autosaves.size(), 1u) << r.out;
+    const Result<NormalMapImage> kept = loadNormalMap(autosaves[0], 16384);
     ASSERT_TRUE(kept) << kept.error().message;
     // A default crater (0.15 m on the 1 m ball) changes thousands of texels.
     EXPECT_GT(changedTexels(*kept, flatNormalMap(kept->width, kept->height)), 1000);
