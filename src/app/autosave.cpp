@@ -1,5 +1,6 @@
 #include "app/autosave.h"
 
+#include "app/xdg_dirs.h"
 #include "core/atomic_file.h"
 #include "core/hash.h"
 #include "core/read_file.h"
@@ -34,13 +35,7 @@ Status writeAutosave(const std::string& path, const NormalMapImage& image) {
 
 } // namespace
 
-std::string autosaveDirectory() {
-    const char* state = std::getenv("XDG_STATE_HOME");
-    if (state && *state) return std::string(state) + "/dimple";
-    const char* home = std::getenv("HOME");
-    if (home && *home) return std::string(home) + "/.local/state/dimple";
-    return {};
-}
+std::string autosaveDirectory() { return xdgDirectory("XDG_STATE_HOME", ".local/state"); }
 
 std::string autosavePathFor(const std::string& directory, const std::string& origin, const std::string& workingDir,
                             const std::string& savePath) {

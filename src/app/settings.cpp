@@ -1,5 +1,6 @@
 #include "app/settings.h"
 
+#include "app/xdg_dirs.h"
 #include "core/read_file.h"
 
 #include "core/atomic_file.h"
@@ -57,11 +58,8 @@ StoredSettings fromJson(const json& j) {
 } // namespace
 
 std::string settingsFilePath() {
-    const char* config = std::getenv("XDG_CONFIG_HOME");
-    if (config && *config) return std::string(config) + "/dimple/settings.json";
-    const char* home = std::getenv("HOME");
-    if (home && *home) return std::string(home) + "/.config/dimple/settings.json";
-    return {};
+    const std::string dir = xdgDirectory("XDG_CONFIG_HOME", ".config");
+    return dir.empty() ? dir : dir + "/settings.json";
 }
 
 Result<StoredSettings> readSettings(const std::string& path) {
