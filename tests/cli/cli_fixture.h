@@ -6,11 +6,13 @@
 #include "scene/png_image.h"
 #include "support/child_process.h"
 #include "support/image_compare.h"
+#include "support/temp_dir.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -45,21 +47,44 @@ inline std::vector<std::string> onXvfb(const std::string& workingDir, const std:
     argv.insert(argv.end(), {"xvfb-run", "-a", "-s", "-screen 0 1280x800x24"});
     return argv;
 }
+// Runs `command` under xvfb-run, reporting the command's own exit status.
+// xvfb-run replaces a status with 5 when removing its temporary folder fails
+// after the command has finished (seen once on a loaded CI machine), so the
+// command writes its status to a file of its own, and xvfb-run's line about
+// its folder is dropped from err.
+inline ProcessResult underXvfb(const std::string& workingDir, const std::string& events,
+                               const std::vector<std::string>& env, const std::vector<std::string>& command) {
+    const TempDir statusDir;
+    const std::string statusFile = statusDir.file("status");
+    std::vector<std::string> argv = onXvfb(workingDir, events, env);
+    argv.insert(argv.end(), {"sh", "-c", "\"$@\"; s=$?; echo $s >\"" + statusFile + "\"; exit $s", "sh"});
+    argv.insert(argv.end(), command.begin(), command.end());
+    ProcessResult result = runProcess(argv, {workingDir, kDisplayVariables});
+    std::ifstream status(statusFile);
+    if (int own = 0; status >> own && own != result.status) {
+        result.status = own;
+        std::string kept;
+        for (const std::string& line : result.errLines()) {
+            const bool aboutItsFolder = line.starts_with("xvfb-run: error: problem while cleaning up") ||
+                                        (line.starts_with("rm: ") && line.find("xvfb-run.") != std::string::npos);
+            if (!aboutItsFolder) kept += line + "\n";
+        }
+        result.err = kept;
+    }
+    return result;
+}
 inline ProcessResult runInWindow(const std::vector<std::string>& args, const std::string& workingDir,
                                  const std::string& events = {}, const std::vector<std::string>& env = {}) {
-    std::vector<std::string> argv = onXvfb(workingDir, events, env);
-    argv.push_back(DIMPLE_BIN);
-    argv.insert(argv.end(), args.begin(), args.end());
-    return runProcess(argv, {workingDir, kDisplayVariables});
+    std::vector<std::string> command = {DIMPLE_BIN};
+    command.insert(command.end(), args.begin(), args.end());
+    return underXvfb(workingDir, events, env, command);
 }
 // The same display for a bash script that starts "$DIMPLE" itself, for what
 // one process cannot do alone: read the window's stdout while it runs, or
 // click it with xdotool.
 inline ProcessResult runScriptOnXvfb(const std::string& script, const std::string& workingDir,
                                      const std::string& events = {}) {
-    std::vector<std::string> argv = onXvfb(workingDir, events);
-    argv.insert(argv.end(), {"bash", "-c", script});
-    return runProcess(argv, {workingDir, kDisplayVariables});
+    return underXvfb(workingDir, events, {}, {"bash", "-c", script});
 }
 // The autosaves runInWindow's dimple keeps, sorted: full paths of the
 // *.autosave.png files in workingDir/state/dimple.
