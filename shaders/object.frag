@@ -27,7 +27,7 @@ void main() {
         vec3 n = normalize(v_normal);
         // Two-sided materials are seen from behind too.
         if (!gl_FrontFacing) n = -n;
-        color = lambert(albedo, n);
+        color = lambert(albedo, n, v_world);
     }
     o_distance = distance(v_world, u_view.eye.xyz);
     o_color = vec4(color, 1.0);

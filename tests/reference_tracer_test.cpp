@@ -125,10 +125,11 @@ TEST_P(ReferenceTracerLit, FollowsTheLightingFormula) {
     Object box = unlitBox({0, 1, 0}, {2, 2, 1}, {0.8f, 0.5f, 0.3f});
     box.unlit = false;
     scene.objects.push_back(box);
-    scene.light = {c.lightDirection, {1.0f, 0.9f, 0.7f}, 0.2f};
+    scene.lights = {{LightType::Directional, c.lightDirection, {1.0f, 0.9f, 0.7f}}};
+    scene.ambient = 0.2f;
 
     const ReferenceFrame frame = traceReference(scene, 64, 48, 0.0);
-    const glm::vec3 lin = srgbToLinear(box.color) * (scene.light.ambient + srgbToLinear(scene.light.color) * c.cosine);
+    const glm::vec3 lin = srgbToLinear(box.color) * (scene.ambient + srgbToLinear(scene.lights[0].color) * c.cosine);
     const glm::ivec3 expected(bytes(linearToSrgb(glm::clamp(lin, 0.0f, 1.0f))));
     const glm::ivec3 got(frame.image.at(32, 24));
     // One unit: the test's float sRGB may round to the other side of the tracer's double.
@@ -147,7 +148,8 @@ TEST(ReferenceTracerLit, PlaneIsTwoSided) {
     plane.size = {10, 0, 10};
     plane.color = {0.6f, 0.6f, 0.6f};
     scene.objects.push_back(plane);
-    scene.light = {{0, -1, 0}, {1, 1, 1}, 0.3f};
+    scene.lights = {{LightType::Directional, {0, -1, 0}, {1, 1, 1}}};
+    scene.ambient = 0.3f;
     const ReferenceFrame below = traceReference(scene, 32, 32, 0.0);
     const glm::vec3 ambientOnly = linearToSrgb(srgbToLinear(plane.color) * 0.3f);
     EXPECT_NEAR(below.image.at(16, 16).x, bytes(ambientOnly).x, 1);
@@ -204,7 +206,8 @@ TEST_P(ReferenceTracerBall, CentreShowsWhatIsBehindTheCamera) {
     Scene scene = emptyScene({0, 1, 6}, {0, 1, 0});
     scene.mirrors[0].center = {0, 1, 0};
     scene.mirrors[0].reflectance = c.reflectance;
-    scene.light = {c.lightDirection, {1.0f, 1.0f, 0.8f}, 0.25f};
+    scene.lights = {{LightType::Directional, c.lightDirection, {1.0f, 1.0f, 0.8f}}};
+    scene.ambient = 0.25f;
     Object box = unlitBox({0, 1, 9}, {3, 3, 0.5f}, {0.15f, 0.75f, 0.8f});
     box.unlit = !c.lit;
     scene.objects.push_back(box);
@@ -214,7 +217,7 @@ TEST_P(ReferenceTracerBall, CentreShowsWhatIsBehindTheCamera) {
     ASSERT_TRUE(ballAt(frame, p));
     EXPECT_EQ(idAt(frame, p), 0);
     glm::vec3 lin = srgbToLinear(box.color);
-    if (c.lit) lin *= scene.light.ambient + srgbToLinear(scene.light.color) * c.cosine;
+    if (c.lit) lin *= scene.ambient + srgbToLinear(scene.lights[0].color) * c.cosine;
     const glm::ivec3 want(bytes(linearToSrgb(glm::clamp(c.reflectance * lin, 0.0f, 1.0f))));
     const glm::ivec3 got(frame.image.at(p.x, p.y));
     if (!c.lit && c.reflectance == 1.0f) {

@@ -183,9 +183,10 @@ void expectSettings(const Scene& scene, const Settings& s) {
     EXPECT_FLOAT_EQ(scene.camera.fovYDeg, s.fovYDeg);
     expectVec(scene.sky.top, s.skyTop);
     expectVec(scene.sky.bottom, s.skyBottom);
-    expectVec(scene.light.direction, s.lightDirection);
-    expectVec(scene.light.color, s.lightColor);
-    EXPECT_FLOAT_EQ(scene.light.ambient, s.ambient);
+    ASSERT_EQ(scene.lights.size(), 1u);
+    expectVec(scene.lights[0].direction, s.lightDirection);
+    expectVec(scene.lights[0].color, s.lightColor);
+    EXPECT_FLOAT_EQ(scene.ambient, s.ambient);
     expectVec(scene.mirrors[0].center, s.ballCenter);
     EXPECT_FLOAT_EQ(scene.mirrors[0].radius, s.radius);
     EXPECT_FLOAT_EQ(scene.mirrors[0].reflectance, s.reflectance);

@@ -23,7 +23,7 @@ SceneBlock sceneBlock(const Scene& scene) {
     SceneBlock b;
     b.skyTop = glm::vec4(scene.sky.top, 1.0f);
     b.skyBottom = glm::vec4(scene.sky.bottom, 1.0f);
-    b.ambient = glm::vec4(scene.light.ambient, 0.0f, 0.0f, 0.0f);
+    b.ambient = glm::vec4(scene.ambient, 0.0f, 0.0f, 0.0f);
     return b;
 }
 

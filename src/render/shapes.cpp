@@ -7,6 +7,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <array>
+#include <cassert>
 
 namespace dimple::render {
 
@@ -31,6 +32,7 @@ glm::vec3 scaleOf(const Object& o) {
     case Shape::Plane: return {o.size.x, 1.0f, o.size.z};
     case Shape::Box: return o.size;
     case Shape::Sphere: return glm::vec3(o.radius);
+    case Shape::Model: return o.scale;
     }
     return o.size;
 }
@@ -51,7 +53,9 @@ std::uint32_t meshOf(Shape shape) {
     case Shape::Plane: return kPlaneMesh;
     case Shape::Box: return kBoxMesh;
     case Shape::Sphere: return kSphereMesh;
+    case Shape::Model: break; // drawn from its asset's meshes, not a built-in one
     }
+    assert(false && "meshOf: no built-in mesh for a model");
     return kBoxMesh;
 }
 
@@ -66,6 +70,7 @@ std::vector<LevelledMesh> builtinMeshes() {
 
 void addShapes(FrameObjects& frame, std::span<const Object> objects, double timeS) {
     for (const Object& o : objects) {
+        if (o.shape == Shape::Model) continue;
         const glm::vec3 center = objectCenterAt(o, timeS), scale = scaleOf(o);
         InstanceBlock instance;
         instance.model = glm::scale(glm::translate(glm::mat4(1.0f), center), scale);
@@ -87,8 +92,10 @@ void addShapes(FrameObjects& frame, std::span<const Object> objects, double time
 }
 
 void addLights(FrameObjects& frame, const Scene& scene) {
-    frame.lights.push_back(
-        {glm::vec4(-glm::normalize(scene.light.direction), 0.0f), glm::vec4(srgbToLinear(scene.light.color), 1.0f)});
+    for (const Light& light : scene.lights)
+        if (light.type == LightType::Directional)
+            frame.lights.push_back({glm::vec4(-glm::normalize(light.direction), 0.0f),
+                                    glm::vec4(srgbToLinear(light.color) * light.intensity, 1.0f)});
 }
 
 } // namespace dimple::render

@@ -1,9 +1,12 @@
 #include "scene/scene.h"
 
+#include "scene/gltf_asset.h"
+
 #include <glm/gtc/constants.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 namespace dimple {
@@ -23,11 +26,29 @@ glm::vec3 objectCenterAt(const Object& object, double timeS) {
     return orbit.center + spin * (object.center - orbit.center);
 }
 
-float boundingRadius(const Object& object) {
+glm::mat4 objectPlacement(const Object& object, double timeS) {
+    const glm::vec3 r = glm::radians(object.rotationDeg);
+    const glm::mat4 turn = glm::rotate(glm::mat4(1.0f), r.z, glm::vec3(0, 0, 1)) *
+                           glm::rotate(glm::mat4(1.0f), r.y, glm::vec3(0, 1, 0)) *
+                           glm::rotate(glm::mat4(1.0f), r.x, glm::vec3(1, 0, 0));
+    return glm::translate(glm::mat4(1.0f), objectCenterAt(object, timeS)) * turn *
+           glm::scale(glm::mat4(1.0f), object.scale);
+}
+
+float boundingRadius(const Object& object, const std::vector<SceneModel>& models) {
     switch (object.shape) {
     case Shape::Plane: return 0.5f * std::hypot(object.size.x, object.size.z);
     case Shape::Box: return 0.5f * glm::length(object.size);
     case Shape::Sphere: return object.radius;
+    case Shape::Model: {
+        if (object.model >= models.size() || !models[object.model].asset) return 0.0f;
+        const GltfAsset& asset = *models[object.model].asset;
+        // The farthest corner of the asset's box from the object's origin,
+        // scaled by the largest axis scale: rotation cannot take it farther.
+        const glm::vec3 far = glm::max(glm::abs(asset.boundsMin), glm::abs(asset.boundsMax));
+        const glm::vec3 s = glm::abs(object.scale);
+        return glm::length(far) * std::max({s.x, s.y, s.z});
+    }
     }
     return 0.0f;
 }

@@ -5,6 +5,8 @@
 
 #include <glm/glm.hpp>
 
+#include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -24,10 +26,22 @@ struct Sky {
     glm::vec3 bottom{0.9f, 0.9f, 0.85f};
 };
 
+enum class LightType { Directional, Point, Spot };
+
+// The scene file's `light` (one directional light) or an entry of `lights`,
+// or a glTF file's KHR_lights_punctual light once placed. Units are the
+// scene's: a white Lambert surface square on to a directional light of
+// colour c and intensity 1 shows c, as it always has; a glTF light's lux or
+// candela are divided by pi on the way in, which is the same convention
+// under the glTF BRDF's diffuse albedo / pi.
 struct Light {
-    glm::vec3 direction{-0.4f, -1.0f, -0.3f}; // the way the light travels; not normalised
-    glm::vec3 color{1.0f, 1.0f, 1.0f};
-    float ambient = 0.25f;
+    LightType type = LightType::Directional;
+    glm::vec3 direction{-0.4f, -1.0f, -0.3f}; // directional and spot: the way the light travels; not normalised
+    glm::vec3 color{1.0f, 1.0f, 1.0f};        // sRGB, as every colour of the scene file
+    float intensity = 1.0f;
+    glm::vec3 position{0.0f}; // point and spot
+    float range = 0.0f;       // point and spot: where the glTF falloff window reaches zero; 0: no window
+    float innerConeDeg = 0.0f, outerConeDeg = 45.0f; // spot only, half-angles
 };
 
 // One mirror: a sphere, its surface and how it reflects.
@@ -40,7 +54,8 @@ struct MirrorDesc {
     ReflectionMode reflections = ReflectionMode::Corrected;
 };
 
-enum class Shape { Plane, Box, Sphere };
+// A Model is a glTF file's default scene, placed as one object.
+enum class Shape { Plane, Box, Sphere, Model };
 
 struct Checker {
     glm::vec3 color{0.2f, 0.2f, 0.2f};
@@ -63,17 +78,31 @@ struct Object {
     std::optional<Checker> checker; // plane only
     bool unlit = false;
     std::optional<Orbit> orbit;
+    // Model only: which of Scene::models, placed by objectPlacement.
+    std::uint32_t model = 0;
+    glm::vec3 rotationDeg{0.0f}; // about world X, then world Y, then world Z
+    glm::vec3 scale{1.0f};
+};
+
+struct GltfAsset;
+
+// A glTF file the scene draws: loaded once, however many objects name it.
+struct SceneModel {
+    std::string path; // as resolved against the scene file's folder
+    std::shared_ptr<const GltfAsset> asset;
 };
 
 struct Scene {
     Camera camera;
     Sky sky;
-    Light light;
+    float ambient = 0.25f; // the light every lit surface gets from all around, a fraction of its colour
+    std::vector<Light> lights{Light{}};
     // Always at least one; the JSON `ball` fills the first. The renderer,
     // picking and projectiles walk the list, and an index into it names a
     // mirror everywhere (EditCommand, Impact).
     std::vector<MirrorDesc> mirrors{MirrorDesc{}};
     std::vector<Object> objects;
+    std::vector<SceneModel> models;
 };
 
 // Object -> world for the mirror's unit-sphere mesh.
@@ -83,8 +112,13 @@ glm::mat4 mirrorModel(const MirrorDesc& mirror);
 // from the axis tip, one turn per period, starting at `center`.
 glm::vec3 objectCenterAt(const Object& object, double timeS);
 
+// Object -> world for a Model at time t: scale, then the rotations, then the
+// move to its centre at t.
+glm::mat4 objectPlacement(const Object& object, double timeS);
+
 // Radius of a sphere that bounds the object around its centre (for culling).
-float boundingRadius(const Object& object);
+// A Model's comes from its asset's bounds: pass the scene's models.
+float boundingRadius(const Object& object, const std::vector<SceneModel>& models = {});
 
 // The built-in demo scene: no files needed.
 Scene demoScene();

@@ -34,13 +34,14 @@ Sky readSky(const json& v) {
     return sky;
 }
 
-Light readLight(const json& v) {
+// `light`: the one directional light, and the ambient term.
+Light readLight(const json& v, float& ambient) {
     const Fields f(v, "light", {"direction", "color", "ambient"});
     Light light;
     f.read("direction", light.direction, anyValue);
     requireNonZero(light.direction, f.path("direction"));
     f.read("color", light.color, unitRange);
-    f.read("ambient", light.ambient, unitRange);
+    f.read("ambient", ambient, unitRange);
     return light;
 }
 
@@ -129,7 +130,7 @@ Scene readScene(const json& root) {
     Scene scene;
     if (const json* v = f.find("camera")) scene.camera = readCamera(*v);
     if (const json* v = f.find("sky")) scene.sky = readSky(*v);
-    if (const json* v = f.find("light")) scene.light = readLight(*v);
+    if (const json* v = f.find("light")) scene.lights = {readLight(*v, scene.ambient)};
     // `ball` is the one mirror's entry.
     if (const json* v = f.find("ball")) scene.mirrors[0] = readBall(*v);
     if (const json* v = f.find("objects")) {

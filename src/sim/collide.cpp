@@ -58,6 +58,7 @@ std::optional<SegmentHit> segmentHitsObject(glm::vec3 p0, glm::vec3 p1, const Ob
     case Shape::Plane: return segmentHitsRectangle(p0, p1, center, {object.size.x, object.size.z});
     case Shape::Box: return segmentHitsBox(p0, p1, center, object.size);
     case Shape::Sphere: return segmentHitsSphere(p0, p1, center, object.radius);
+    case Shape::Model: return std::nullopt;
     }
     return std::nullopt;
 }

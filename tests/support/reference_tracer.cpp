@@ -107,6 +107,7 @@ std::optional<SceneHit> nearestObject(const std::vector<Placed>& placed, const R
         case Shape::Plane: hit = hitPlane(ray, placed[i].center, dvec3(o.size)); break;
         case Shape::Box: hit = hitBox(ray, placed[i].center, dvec3(o.size)); break;
         case Shape::Sphere: hit = hitSphere(ray, placed[i].center, o.radius); break;
+        case Shape::Model: break;
         }
         if (hit && (!best || hit->t < best->hit.t)) best = SceneHit{*hit, i};
     }
@@ -137,9 +138,10 @@ struct Tracer {
 
     Tracer(const Scene& s, double timeS) : scene(s) {
         for (const Object& o : s.objects) placed.push_back({&o, dvec3(objectCenterAt(o, timeS))});
-        const dvec3 dir(s.light.direction);
+        const Light& light = s.lights.front();
+        const dvec3 dir(light.direction);
         if (glm::length(dir) > 0.0) toLight = -glm::normalize(dir);
-        lightLinear = dvec3(srgbToLinear(dvec3(s.light.color)));
+        lightLinear = dvec3(srgbToLinear(dvec3(light.color))) * double(light.intensity);
     }
 
     dvec3 sky(dvec3 dir) const { return glm::mix(dvec3(scene.sky.bottom), dvec3(scene.sky.top), (dir.y + 1.0) * 0.5); }
@@ -155,7 +157,7 @@ struct Tracer {
         // Two-sided: light the face the ray sees.
         const dvec3 n = glm::dot(hit->hit.normal, ray.dir) > 0.0 ? -hit->hit.normal : hit->hit.normal;
         const double diffuse = std::max(0.0, glm::dot(n, toLight));
-        const dvec3 lin = srgbToLinear(albedo) * (static_cast<double>(scene.light.ambient) + lightLinear * diffuse);
+        const dvec3 lin = srgbToLinear(albedo) * (static_cast<double>(scene.ambient) + lightLinear * diffuse);
         return {lin, true, hit->id};
     }
 
