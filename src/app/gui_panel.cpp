@@ -36,7 +36,7 @@ const char* const kHelp[][2] = {
     {"Home", "put the camera back where it started"},
     {"P", "print the camera as --camera-position/--camera-target flags"},
     {"Drop a .png", "load it as the normal map"},
-    {"Drop a .json", "load it as the scene"},
+    {"Drop a .json, .glb or .gltf", "load it as the scene (a glTF keeps the ball's dents)"},
     {"Escape", "quit (settings are remembered)"},
 };
 
@@ -178,7 +178,7 @@ void GuiPanel::drawFiles(const PanelReadout& r, std::vector<Command>& out) {
         const std::string label = "load " + r.offeredMap + ", left by an earlier session (L)";
         if (ImGui::Button(label.c_str())) out.push_back({Action::LoadOffered});
     }
-    ImGui::TextDisabled("or drop a .png or .json on the window");
+    ImGui::TextDisabled("or drop a .png, .json, .glb or .gltf on the window");
     ImGui::InputText("##map", normalMapPath_.data(), normalMapPath_.size());
     ImGui::SameLine();
     if (ImGui::Button("load normal map") && normalMapPath_[0])

@@ -1,5 +1,6 @@
 #include "app/session.h"
 
+#include "scene/gltf_world.h"
 #include "scene/scene_json.h"
 
 #include <fmt/format.h>
@@ -8,10 +9,13 @@ namespace dimple::app {
 
 Result<Session> loadSession(const SceneOptions& options, int maxTextureSize) {
     Session session;
+    const bool gltf = isGltfPath(options.scenePath);
+    if (options.cameraIndex >= 0 && !gltf)
+        return Error{"--camera-index picks one of a glTF file's cameras: --scene must name a .glb or .gltf"};
     if (options.scenePath.empty()) {
         session.scene = demoScene();
     } else {
-        auto scene = loadSceneFile(options.scenePath);
+        auto scene = gltf ? loadGltfWorld(options.scenePath, options.cameraIndex) : loadSceneFile(options.scenePath);
         if (!scene) return scene.error();
         session.scene = std::move(scene).value();
     }
@@ -32,6 +36,19 @@ Result<Session> loadSession(const SceneOptions& options, int maxTextureSize) {
         session.normalMap = std::move(map).value();
     }
     return session;
+}
+
+std::vector<std::string> sessionWarnings(const Session& session) {
+    std::vector<std::string> warnings = modelWarnings(session.scene);
+    if (!session.normalMap.warning.empty()) warnings.insert(warnings.begin(), session.normalMap.warning);
+    return warnings;
+}
+
+std::vector<std::string> modelWarnings(const Scene& scene) {
+    std::vector<std::string> warnings;
+    for (const SceneModel& model : scene.models)
+        for (const std::string& warning : model.asset->warnings) warnings.push_back(model.path + ": " + warning);
+    return warnings;
 }
 
 render::CameraPose initialCamera(const Scene& scene) {

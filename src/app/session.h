@@ -8,6 +8,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace dimple::app {
 
@@ -19,6 +20,7 @@ struct SceneOptions {
     std::optional<ReflectionMode> reflections;
     std::optional<glm::vec3> cameraPosition;
     std::optional<glm::vec3> cameraTarget;
+    int cameraIndex = -1; // --camera-index, a glTF scene's camera; -1: its first, else framed on the model
     bool operator==(const SceneOptions&) const = default;
 };
 
@@ -32,7 +34,15 @@ struct Session {
     NormalMapImage normalMap;
 };
 
+// A scenePath ending .glb or .gltf (any case) opens that file as the whole
+// world (scene/gltf_world.h); anything else is a scene file.
 Result<Session> loadSession(const SceneOptions& options, int maxTextureSize);
+
+// What a run tells the person once it has loaded: the normal map's warning
+// (a photo loaded as one), then modelWarnings.
+std::vector<std::string> sessionWarnings(const Session& session);
+// Each glTF file's warnings, once per file: "FILE: what was ignored".
+std::vector<std::string> modelWarnings(const Scene& scene);
 
 // The camera the scene (and any override) asks for.
 render::CameraPose initialCamera(const Scene& scene);

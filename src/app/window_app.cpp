@@ -84,7 +84,7 @@ Status WindowApp::start() {
     // was left, those craters included.
     editor_->takeAsStart();
     reportRestore();
-    warnAbout(session_.normalMap);
+    for (const std::string& warning : sessionWarnings(session_)) warn(warning);
     if (const char* events = std::getenv("DIMPLE_TEST_EVENTS")) {
         auto parsed = parseTestEvents(events);
         if (!parsed) return parsed.error();

@@ -1,5 +1,7 @@
 #include "app/window_state.h"
 
+#include "scene/gltf_world.h"
+
 #include <fmt/format.h>
 
 #include <cstdio>
@@ -71,10 +73,10 @@ void WindowApp::apply(const Command& command) {
     case Action::LoadDropped:
         if (command.path.ends_with(".png"))
             loadNormalMap(command.path);
-        else if (command.path.ends_with(".json"))
+        else if (command.path.ends_with(".json") || isGltfPath(command.path))
             loadScene(command.path);
         else
-            report(command.path + ": drop a .png normal map or a .json scene", true);
+            report(command.path + ": drop a .png normal map, a .json scene or a .glb or .gltf model", true);
         break;
     }
 }
@@ -86,10 +88,11 @@ void WindowApp::loadNormalMap(const std::string& path) {
     renderer_.normalMap(0).upload(*map);
     resetEditor(path);
     report("loaded the normal map " + path, false);
-    warnAbout(*map);
+    if (!map->warning.empty()) warn(map->warning);
 }
 
 void WindowApp::loadScene(const std::string& path) {
+    if (isGltfPath(path)) return loadWorld(path);
     SceneOptions options;
     options.scenePath = path;
     auto loaded = loadSession(options, kWindowMaxTextureSize);
@@ -106,7 +109,27 @@ void WindowApp::loadScene(const std::string& path) {
     renderer_.invalidateCapture();
     stored_.lastScene = path;
     report("loaded the scene " + path, false);
-    warnAbout(session_.normalMap);
+    for (const std::string& warning : sessionWarnings(session_)) warn(warning);
+}
+
+// A glTF file becomes the world around the ball as it is: the mirror keeps
+// its map, its dents and their history, and only moves to where the rule
+// for a file's view (scene/model_view.h) places it.
+void WindowApp::loadWorld(const std::string& path) {
+    auto world = loadGltfWorld(path);
+    if (!world) return report(world.error().message, true);
+    MirrorDesc mirror = session_.scene.mirrors[0];
+    mirror.center = world->mirrors[0].center;
+    mirror.radius = world->mirrors[0].radius;
+    session_.scene = std::move(world).value();
+    session_.scene.mirrors[0] = mirror;
+    camera_ = FlyCamera(initialCamera(session_.scene));
+    gun_.setSettings(gun_.settings());
+    renderer_.invalidateCapture();
+    stored_.lastScene = path;
+    panel_.setPaths(stored_.lastNormalMap, stored_.lastScene);
+    report("loaded the scene " + path, false);
+    for (const std::string& warning : modelWarnings(session_.scene)) warn(warning);
 }
 
 // A new map starts a new history: the old steps hold texels of the old map.
@@ -233,10 +256,9 @@ void WindowApp::report(const std::string& text, bool error) {
     panel_.note(text, error, simTimeS_);
 }
 
-void WindowApp::warnAbout(const NormalMapImage& map) {
-    if (map.warning.empty()) return;
-    std::fprintf(stderr, "dimple: warning: %s\n", map.warning.c_str());
-    panel_.note("warning: " + map.warning, true, simTimeS_);
+void WindowApp::warn(const std::string& text) {
+    std::fprintf(stderr, "dimple: warning: %s\n", text.c_str());
+    panel_.note("warning: " + text, true, simTimeS_);
 }
 
 } // namespace dimple::app

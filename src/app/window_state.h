@@ -34,6 +34,7 @@ private:
     void apply(const Command& command);
     void loadNormalMap(const std::string& path);
     void loadScene(const std::string& path);
+    void loadWorld(const std::string& path);
     void resetEditor(const std::string& mapPath);
     AutosavePlace autosavePlace(const std::string& origin) const;
     void reportRestore();
@@ -45,9 +46,9 @@ private:
     bool keepEdits(const std::string& incoming);
     bool mayClose(int& status);
     void report(const std::string& text, bool error);
-    // The map's warning (a photo loaded as a normal map), if it has one: on
-    // stderr and on screen, after the note that it loaded.
-    void warnAbout(const NormalMapImage& map);
+    // A warning about what was loaded (a photo as the normal map, parts of a
+    // glTF file ignored): on stderr and on screen, after the note that it loaded.
+    void warn(const std::string& text);
     void applyPanelValues();
     void drawGui(const render::FrameStats& stats);
     bool takeScreenshot(const render::RenderTarget& target, bool lastFrame);

@@ -55,7 +55,9 @@ CLI::Option* addBoundedInt(CLI::App& app, const std::string& name, int& out, int
 }
 
 void addSceneOptions(CLI::App& app, SceneOptions& o, bool camera) {
-    app.add_option("--scene", o.scenePath, withDefault("Scene file (JSON)", "the built-in demo scene"))
+    app.add_option("--scene", o.scenePath,
+                   withDefault("Scene file (JSON), or a glTF 2.0 file (.glb, .gltf) as the whole world",
+                               "the built-in demo scene"))
         ->check(kFilePath);
     app.add_option("--normal-map", o.normalMapPath,
                    withDefault("Normal map PNG (8 or 16 bit, RGB or RGBA)", "the scene's ball.normal_map, else flat"))
@@ -81,6 +83,9 @@ void addSceneOptions(CLI::App& app, SceneOptions& o, bool camera) {
     app.add_option_function<std::string>(
         "--camera-target", [&o](const std::string& s) { o.cameraTarget = orThrow(parseVec3(s), "--camera-target"); },
         withDefault("Camera target X,Y,Z", "the scene's"));
+    addBoundedInt(app, "--camera-index", o.cameraIndex, 0, std::numeric_limits<int>::max(),
+                  "Which of a glTF --scene's perspective cameras to view from, counted from 0",
+                  "the file's first, else framed on the model");
 }
 
 struct FloatRange {

@@ -54,8 +54,8 @@ Result<Headless> startHeadless(const SceneOptions& scene, int cubeSize) {
     if (auto ok = gl::checkCubeSize(cubeSize, limits); !ok) return ok.error();
     auto session = loadSession(scene, limits.maxTextureSize);
     if (!session) return session.error();
-    if (const std::string& odd = session->normalMap.warning; !odd.empty())
-        std::fprintf(stderr, "dimple: warning: %s\n", odd.c_str());
+    for (const std::string& warning : app::sessionWarnings(*session))
+        std::fprintf(stderr, "dimple: warning: %s\n", warning.c_str());
     return Headless{std::move(context).value(), std::move(session).value()};
 }
 
