@@ -107,9 +107,9 @@ std::vector<BadScene> badScenes() {
         // Objects.
         {"ObjectWithoutType", oneObject(R"("radius": 1)"), R"(objects[0]: missing "type")"},
         {"ObjectOfUnknownType", oneObject(R"("type": "cone")"),
-         R"(objects[0].type: expected "plane", "box" or "sphere", got "cone")"},
+         R"(objects[0].type: expected "plane", "box", "sphere" or "gltf", got "cone")"},
         {"ObjectTypeNotAString", oneObject(R"("type": 3)"),
-         R"(objects[0].type: expected "plane", "box" or "sphere", got 3)"},
+         R"(objects[0].type: expected "plane", "box", "sphere" or "gltf", got 3)"},
         {"NegativeSphereRadius", R"({"objects": [{"type": "box"}, {"type": "box"}, {"type": "sphere", "radius": -1}]})",
          "scene.json: objects[2].radius: must be > 0, got -1"},
         {"FlatBox", oneObject(R"("type": "box", "size": [1, 0, 1])"), "objects[0].size[1]: must be > 0, got 0"},
