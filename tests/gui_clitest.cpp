@@ -5,6 +5,7 @@
 // input of the frames it names.
 
 #include "cli/cli_fixture.h"
+#include "support/gltf_shapes.h"
 #include "support/map_compare.h"
 #include "support/temp_dir.h"
 
@@ -266,6 +267,42 @@ TEST_F(Gui, DroppingAMapKeepsTheDentsOfTheOneItReplaces) {
     ASSERT_EQ(autosaves.size(), 1u) << "the new map has no edits yet";
     EXPECT_NE(r.out.find("unsaved edits kept in " + autosaves[0]), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("loaded the normal map " + other), std::string::npos) << r.out;
+}
+
+// A glTF dropped on the window is the new world around the same ball: the
+// dent made before it stays, and so does the history that takes it off. The
+// ball moves to the file's view (off the crosshair), so a press after the
+// drop misses; a broken file changes nothing, and the press still lands.
+TEST_F(Gui, ADroppedGltfBecomesTheWorldAndTheBallKeepsItsDents) {
+    GltfBuilder b;
+    b.addRootNode({{"mesh", addBoxMesh(b, glm::vec3(1.0f))}});
+    const std::string box = dir.file("box.glb"), broken = dir.file("broken.glb");
+    b.write(box, true);
+    std::ofstream(broken, std::ios::binary) << "glTF but not really";
+    const auto savedMap = [this](const std::string& events, const std::string& name) {
+        const ProcessResult r = run({"--size", "320x200", "--save-normal-map", dir.file(name)}, events);
+        EXPECT_EQ(r.status, 0) << r.err;
+        Result<NormalMapImage> map = loadNormalMap(dir.file(name), 16384);
+        EXPECT_TRUE(map) << name << ": " << (map ? "" : map.error().message);
+        return std::make_pair(r, map ? std::move(map).value() : NormalMapImage{});
+    };
+    const auto [plain, oneDent] = savedMap("Space@2,Ctrl+S@3", "one.png");
+    const NormalMapImage flat = flatNormalMap(oneDent.width, oneDent.height);
+    ASSERT_GT(changedTexels(oneDent, flat), 1000) << "the press dents the demo's ball";
+
+    const auto [dropped, kept] = savedMap("Space@2,drop=" + box + "@3,Space@4,Ctrl+S@5", "kept.png");
+    EXPECT_NE(dropped.out.find("loaded the scene " + box), std::string::npos) << dropped.out;
+    EXPECT_EQ(dropped.err, "");
+    // 16-bit PNGs of the same texels: see map_compare.h.
+    EXPECT_LT(largestTexelDifference(kept, oneDent), 1e-3f) << "the dent kept, and no second one";
+
+    const auto [undone, undoneMap] = savedMap("Space@2,drop=" + box + "@3,Ctrl+Z@4,Ctrl+S@5", "undone.png");
+    EXPECT_LT(largestTexelDifference(undoneMap, flat), 1e-3f) << "the dent's undo survives the drop";
+
+    const auto [bad, badMap] = savedMap("drop=" + broken + "@2,Space@3,Ctrl+S@4", "bad.png");
+    EXPECT_NE(bad.err.find("dimple: error: " + broken + ": GLB: "), std::string::npos) << bad.err;
+    EXPECT_EQ(bad.out.find("loaded the scene"), std::string::npos) << bad.out;
+    EXPECT_LT(largestTexelDifference(badMap, oneDent), 1e-3f) << "the ball still under the crosshair";
 }
 
 } // namespace
