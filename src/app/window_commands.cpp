@@ -101,14 +101,9 @@ void WindowApp::loadScene(const std::string& path) {
     session_ = std::move(loaded).value();
     renderer_.normalMap(0).upload(session_.normalMap);
     resetEditor(session_.normalMapPath);
-    camera_ = FlyCamera(initialCamera(session_.scene));
     values_.reflections = session_.scene.mirrors[0].reflections;
     values_.tint = session_.scene.mirrors[0].tint;
-    // Shots resting on the old scene's objects would point at the wrong ones.
-    gun_.setSettings(gun_.settings());
-    renderer_.invalidateCapture();
-    stored_.lastScene = path;
-    report("loaded the scene " + path, false);
+    sceneLoaded(path);
     for (const std::string& warning : sessionWarnings(session_)) warn(warning);
 }
 
@@ -123,13 +118,20 @@ void WindowApp::loadWorld(const std::string& path) {
     mirror.radius = world->mirrors[0].radius;
     session_.scene = std::move(world).value();
     session_.scene.mirrors[0] = mirror;
+    sceneLoaded(path);
+    for (const std::string& warning : modelWarnings(session_.scene)) warn(warning);
+}
+
+// Whatever kind of file the new scene came from, the view starts from its
+// camera again.
+void WindowApp::sceneLoaded(const std::string& path) {
     camera_ = FlyCamera(initialCamera(session_.scene));
+    // Shots resting on the old scene's objects would point at the wrong ones.
     gun_.setSettings(gun_.settings());
     renderer_.invalidateCapture();
     stored_.lastScene = path;
     panel_.setPaths(stored_.lastNormalMap, stored_.lastScene);
     report("loaded the scene " + path, false);
-    for (const std::string& warning : modelWarnings(session_.scene)) warn(warning);
 }
 
 // A new map starts a new history: the old steps hold texels of the old map.

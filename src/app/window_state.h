@@ -35,6 +35,7 @@ private:
     void loadNormalMap(const std::string& path);
     void loadScene(const std::string& path);
     void loadWorld(const std::string& path);
+    void sceneLoaded(const std::string& path);
     void resetEditor(const std::string& mapPath);
     AutosavePlace autosavePlace(const std::string& origin) const;
     void reportRestore();
