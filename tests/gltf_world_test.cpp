@@ -152,6 +152,18 @@ TEST(GltfWorld, ABoxSeenByTheFilesCameraHasTheBallClearOfIt) {
     for (float aspect : kAspects) EXPECT_TRUE(wholeInFrame(scene.camera, {ball.center, ball.radius}, aspect));
 }
 
+// At a field of view this wide the share of the frame alone would push the
+// ball past a square frame's right edge; the frame's sides hold it in.
+TEST(GltfWorld, AWideCameraStillSeesTheWholeBall) {
+    GltfBuilder b;
+    b.addRootNode({{"mesh", test::addBoxMesh(b, {10, 4, 10}, true)}, {"translation", {0, 2, 0}}});
+    test::addCamera(b, 2.0f, {0, 1.6f, 4});
+    const Scene scene = loadWorld(b);
+    const MirrorDesc& ball = scene.mirrors[0];
+    EXPECT_GT(ball.radius, 0.2f);
+    for (float aspect : kAspects) EXPECT_TRUE(wholeInFrame(scene.camera, {ball.center, ball.radius}, aspect));
+}
+
 TEST(GltfWorld, CameraIndexPicksAnotherCameraAndOnePastThemIsAnError) {
     GltfBuilder b;
     b.addRootNode({{"mesh", test::addBoxMesh(b, glm::vec3(1.0f))}});

@@ -107,8 +107,15 @@ MirrorDesc placeBall(const GltfAsset& asset, const Camera& camera) {
     if (distance == 0.0f) distance = 1.0f; // no triangles, and the camera at their bounds: anywhere is free
     MirrorDesc ball;
     ball.center = camera.position + aim * distance;
-    const float depth = distance * glm::dot(aim, forward);
-    ball.radius = std::min(kBallShare * tanHalf * depth, kBallClearance * distanceToTriangles(asset, ball.center));
+    // In the camera's axes: how far the ball's centre is inside the sides
+    // of a square frame, which only a field of view wider than about 80
+    // degrees brings nearer than kBallShare.
+    const glm::vec3 c = ball.center - camera.position;
+    const float depth = glm::dot(c, forward);
+    const float side = std::max(std::abs(glm::dot(c, right)), std::abs(glm::dot(c, up)));
+    const float inFrame = (tanHalf * depth - side) / std::sqrt(1.0f + tanHalf * tanHalf);
+    ball.radius =
+        std::min({kBallShare * tanHalf * depth, inFrame, kBallClearance * distanceToTriangles(asset, ball.center)});
     return ball;
 }
 

@@ -9,8 +9,9 @@
 //     right of the frame's centre (kBallAim), at half the distance to the
 //     first triangle that line meets or, when it meets none, as far as the
 //     model's bounds centre. Its radius is kBallShare of the half-frame at
-//     that distance, and at most kBallClearance of the distance from its
-//     centre to the nearest triangle.
+//     that distance, at most kBallClearance of the distance from its
+//     centre to the nearest triangle, and no more than fits in a square
+//     frame (which binds only at fields of view over about 80 degrees).
 // Half-way to the first surface keeps the ball in the free space the camera
 // is in (a room's inside, or the air before a box), and the clearance keeps
 // it out of every triangle, so neither holds the other; off the centre line
