@@ -34,6 +34,10 @@ std::string describe(const json& v) {
 
 std::string show(glm::vec3 v) { return fmt::format("[{}, {}, {}]", v.x, v.y, v.z); }
 
+void requireNonZero(glm::vec3 v, const std::string& path) {
+    if (v == glm::vec3(0.0f)) fail(path, "must not be zero, got " + show(v));
+}
+
 float readNumber(const json& v, const std::string& path, NumberRule rule) {
     if (!v.is_number()) fail(path, "expected a number, got " + describe(v));
     const double x = v.get<double>();

@@ -43,6 +43,8 @@ constexpr NumberRule fovRange = [](float x) -> const char* {
     return x > 0 && x < 180 ? nullptr : "must be in (0, 180)";
 };
 
+void requireNonZero(glm::vec3 v, const std::string& path);
+
 float readNumber(const json& v, const std::string& path, NumberRule rule);
 
 template <glm::length_t N> glm::vec<N, float> readVector(const json& v, const std::string& path, NumberRule rule) {

@@ -3,6 +3,7 @@
 #include "core/read_file.h"
 #include "scene/json_document.h"
 #include "scene/json_read.h"
+#include "scene/light_json.h"
 
 #include <filesystem>
 
@@ -10,10 +11,6 @@ namespace dimple {
 namespace {
 
 using namespace json_read;
-
-void requireNonZero(glm::vec3 v, const std::string& path) {
-    if (v == glm::vec3(0.0f)) fail(path, "must not be zero, got " + show(v));
-}
 
 Camera readCamera(const json& v) {
     const Fields f(v, "camera", {"position", "target", "fov_y_deg"});
@@ -32,17 +29,6 @@ Sky readSky(const json& v) {
     f.read("top", sky.top, unitRange);
     f.read("bottom", sky.bottom, unitRange);
     return sky;
-}
-
-// `light`: the one directional light, and the ambient term.
-Light readLight(const json& v, float& ambient) {
-    const Fields f(v, "light", {"direction", "color", "ambient"});
-    Light light;
-    f.read("direction", light.direction, anyValue);
-    requireNonZero(light.direction, f.path("direction"));
-    f.read("color", light.color, unitRange);
-    f.read("ambient", ambient, unitRange);
-    return light;
 }
 
 MirrorDesc readBall(const json& v) {
@@ -126,11 +112,11 @@ Object readObject(const json& v, const std::string& path) {
 
 Scene readScene(const json& root) {
     if (!root.is_object()) fail("", "the top level must be an object, got " + describe(root));
-    const Fields f(root, "", {"camera", "sky", "light", "ball", "objects"});
+    const Fields f(root, "", {"camera", "sky", "light", "lights", "ambient", "ball", "objects"});
     Scene scene;
     if (const json* v = f.find("camera")) scene.camera = readCamera(*v);
     if (const json* v = f.find("sky")) scene.sky = readSky(*v);
-    if (const json* v = f.find("light")) scene.lights = {readLight(*v, scene.ambient)};
+    readLights(f, scene);
     // `ball` is the one mirror's entry.
     if (const json* v = f.find("ball")) scene.mirrors[0] = readBall(*v);
     if (const json* v = f.find("objects")) {
