@@ -32,6 +32,11 @@
 #define MATERIAL_LAMBERT 0 // diffuse under the lights, plus ambient
 #define MATERIAL_UNLIT 1   // the base colour exactly
 
+// Light kinds (LightBlock::params.x).
+#define LIGHT_DIRECTIONAL 0
+#define LIGHT_POINT 1
+#define LIGHT_SPOT 2
+
 // Texture units.
 #define TEX_ENVIRONMENT 0 // cube map captured around the mirror: rgb linear, a unused
 #define TEX_NORMAL_MAP 1  // tangent-space normals (rgb) and height (a)

@@ -6,8 +6,10 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <algorithm>
 #include <array>
 #include <cassert>
+#include <cmath>
 
 namespace dimple::render {
 
@@ -44,6 +46,34 @@ MaterialBlock materialOf(const Object& o) {
         o.checker ? glm::vec4(srgbToLinear(o.checker->color), o.checker->size) : glm::vec4(0.0f, 0.0f, 0.0f, 0.0f);
     m.params = glm::uvec4(o.unlit ? MATERIAL_UNLIT : MATERIAL_LAMBERT, 0, 0, 0);
     return m;
+}
+
+std::uint32_t lightKind(LightType type) {
+    switch (type) {
+    case LightType::Directional: return LIGHT_DIRECTIONAL;
+    case LightType::Point: return LIGHT_POINT;
+    case LightType::Spot: return LIGHT_SPOT;
+    }
+    return LIGHT_DIRECTIONAL;
+}
+
+// Zero where a kind has no use for a field, so that the bytes the capture
+// hashes change only with what lights the scene.
+LightBlock lightBlockOf(const Light& light) {
+    LightBlock b{};
+    b.color = glm::vec4(srgbToLinear(light.color) * light.intensity, 1.0f);
+    b.params = glm::uvec4(lightKind(light.type), 0, 0, 0);
+    if (light.type != LightType::Point) b.toLight = glm::vec4(-glm::normalize(light.direction), 0.0f);
+    if (light.type != LightType::Directional) b.position = glm::vec4(light.position, light.range);
+    if (light.type == LightType::Spot) {
+        // KHR_lights_punctual's smooth cone; the floor keeps equal cones (a
+        // glTF file may give them) a hard edge rather than a division by zero.
+        const float cosOuter = std::cos(glm::radians(light.outerConeDeg));
+        const float cosInner = std::cos(glm::radians(light.innerConeDeg));
+        const float scale = 1.0f / std::max(0.001f, cosInner - cosOuter);
+        b.cone = glm::vec4(scale, -cosOuter * scale, 0.0f, 0.0f);
+    }
+    return b;
 }
 
 } // namespace
@@ -92,10 +122,7 @@ void addShapes(FrameObjects& frame, std::span<const Object> objects, double time
 }
 
 void addLights(FrameObjects& frame, const Scene& scene) {
-    for (const Light& light : scene.lights)
-        if (light.type == LightType::Directional)
-            frame.lights.push_back({glm::vec4(-glm::normalize(light.direction), 0.0f),
-                                    glm::vec4(srgbToLinear(light.color) * light.intensity, 1.0f)});
+    for (const Light& light : scene.lights) frame.lights.push_back(lightBlockOf(light));
 }
 
 } // namespace dimple::render

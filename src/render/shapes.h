@@ -1,8 +1,8 @@
 #pragma once
-// The scene file's shapes and light as draw data: the plane, box and
+// The scene file's shapes and lights as draw data: the plane, box and
 // sphere are built-in meshes, the first of every ScenePass's, each Object
-// is an instance of one with a material of its own, and the light is the
-// first of the light list.
+// is an instance of one with a material of its own, and each of the
+// scene's lights, of any kind, is an entry of the light list.
 
 #include "render/draw_items.h"
 #include "scene/scene.h"
@@ -26,6 +26,7 @@ std::vector<LevelledMesh> builtinMeshes();
 // Appends each object, placed at time t, and its material.
 void addShapes(FrameObjects& frame, std::span<const Object> objects, double timeS);
 
+// Appends every light of the scene, in its order.
 void addLights(FrameObjects& frame, const Scene& scene);
 
 } // namespace dimple::render

@@ -37,11 +37,15 @@ struct MaterialBlock {
     glm::uvec4 params;   // x: model
 };
 
-// A directional light. Point and spot lights will add a position, a range
-// and a kind.
+// One light of any kind; lights.glsl's lightSample() reads it.
 struct LightBlock {
-    glm::vec4 toLight; // xyz unit vector towards the light
-    glm::vec4 color;   // linear rgb
+    glm::vec4 toLight;  // directional and spot: xyz unit vector against the light's travel
+    glm::vec4 color;    // linear rgb, times the intensity
+    glm::vec4 position; // point and spot: xyz; w the range, 0 for no range window
+    // Spot: x, y scale and offset the cosine between the axis and the way to
+    // the light, so that it runs from 0 at the outer cone to 1 at the inner.
+    glm::vec4 cone;
+    glm::uvec4 params; // x: kind (LIGHT_*)
 };
 
 // The light list's header, before its entries.
@@ -60,7 +64,7 @@ static_assert(sizeof(ViewBlock) == 3 * 64 + 16);
 static_assert(sizeof(SceneBlock) == 3 * 16);
 static_assert(sizeof(InstanceBlock) == 64 + 48 + 16);
 static_assert(sizeof(MaterialBlock) == 3 * 16);
-static_assert(sizeof(LightBlock) == 2 * 16);
+static_assert(sizeof(LightBlock) == 5 * 16);
 static_assert(sizeof(MirrorBlock) == 64 + 2 * 16);
 
 } // namespace dimple::render

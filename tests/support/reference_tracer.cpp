@@ -130,18 +130,52 @@ struct Seen {
     int id = -1;
 };
 
+// What one light brings to a point: KHR_lights_punctual's inverse square,
+// range window and smooth cone, from the formulas rather than from the
+// renderer's shader. Zero for a degenerate light and at a light's own position.
+struct Arriving {
+    dvec3 toLight{0.0}; // unit
+    dvec3 radiance{0.0};
+};
+
+Arriving arriving(const Light& light, dvec3 point) {
+    const dvec3 linear = srgbToLinear(dvec3(light.color)) * double(light.intensity);
+    const dvec3 axis(light.direction);
+    if (light.type == LightType::Directional)
+        return glm::length(axis) > 0.0 ? Arriving{-glm::normalize(axis), linear} : Arriving{};
+    const dvec3 offset = dvec3(light.position) - point;
+    const double d = glm::length(offset);
+    if (!(d > 0.0)) return {};
+    const dvec3 toLight = offset / d;
+    double falloff = 1.0 / (d * d);
+    if (light.range > 0.0f) falloff *= std::clamp(1.0 - std::pow(d / light.range, 4.0), 0.0, 1.0);
+    if (light.type == LightType::Spot) {
+        if (!(glm::length(axis) > 0.0)) return {};
+        const double cosOuter = std::cos(glm::radians(double(light.outerConeDeg)));
+        const double cosInner = std::cos(glm::radians(double(light.innerConeDeg)));
+        const double cosAxis = glm::dot(-glm::normalize(axis), toLight);
+        const double cone = std::clamp((cosAxis - cosOuter) / std::max(0.001, cosInner - cosOuter), 0.0, 1.0);
+        falloff *= cone * cone;
+    }
+    return {toLight, linear * falloff};
+}
+
 struct Tracer {
     const Scene& scene;
     std::vector<Placed> placed;
-    dvec3 toLight{0.0}; // unit vector against the light's travel; zero for a degenerate light
-    dvec3 lightLinear{0.0};
 
     Tracer(const Scene& s, double timeS) : scene(s) {
         for (const Object& o : s.objects) placed.push_back({&o, dvec3(objectCenterAt(o, timeS))});
-        const Light& light = s.lights.front();
-        const dvec3 dir(light.direction);
-        if (glm::length(dir) > 0.0) toLight = -glm::normalize(dir);
-        lightLinear = dvec3(srgbToLinear(dvec3(light.color))) * double(light.intensity);
+    }
+
+    // Lambert under every light of the scene, plus ambient; n faces the viewer.
+    dvec3 lightAt(dvec3 point, dvec3 n) const {
+        dvec3 sum(static_cast<double>(scene.ambient));
+        for (const Light& light : scene.lights) {
+            const Arriving a = arriving(light, point);
+            sum += a.radiance * std::max(0.0, glm::dot(n, a.toLight));
+        }
+        return sum;
     }
 
     dvec3 sky(dvec3 dir) const { return glm::mix(dvec3(scene.sky.bottom), dvec3(scene.sky.top), (dir.y + 1.0) * 0.5); }
@@ -152,13 +186,12 @@ struct Tracer {
     Seen shade(const Ray& ray, const std::optional<SceneHit>& hit) const {
         if (!hit) return {sky(ray.dir), false, -1};
         const Placed& p = placed[hit->id];
-        const dvec3 albedo = albedoAt(p, ray.origin + hit->hit.t * ray.dir);
+        const dvec3 point = ray.origin + hit->hit.t * ray.dir;
+        const dvec3 albedo = albedoAt(p, point);
         if (p.object->unlit) return {albedo, false, hit->id};
         // Two-sided: light the face the ray sees.
         const dvec3 n = glm::dot(hit->hit.normal, ray.dir) > 0.0 ? -hit->hit.normal : hit->hit.normal;
-        const double diffuse = std::max(0.0, glm::dot(n, toLight));
-        const dvec3 lin = srgbToLinear(albedo) * (static_cast<double>(scene.ambient) + lightLinear * diffuse);
-        return {lin, true, hit->id};
+        return {srgbToLinear(albedo) * lightAt(point, n), true, hit->id};
     }
 
     glm::u8vec3 mirrorPixel(const Ray& ray, const Hit& ballHit, int& id) const {
