@@ -231,28 +231,14 @@ TEST_F(Mirror, LitSceneOutsideTheMirrorMatchesTheRayTracer) {
     const RgbImage gpu = renderFrame(scene, request);
     const ReferenceFrame ref = traceReference(scene, request.size.x, request.size.y, request.timeS);
     // Two pixels around every silhouette (the mirror's and the objects')
-    // differ by the meshes' polygon error and by checker aliasing.
-    std::vector<std::uint8_t> interior(ref.objectId.size());
-    for (int y = 0; y < ref.image.height; ++y)
-        for (int x = 0; x < ref.image.width; ++x) {
-            const std::size_t i = std::size_t(y) * std::size_t(ref.image.width) + std::size_t(x);
-            interior[i] = ref.ballMask[i] ? 0 : 1;
-        }
-    interior = erode(interior, ref.image.width, ref.image.height, 2);
-    int compared = 0, close = 0;
-    for (int y = 0; y < ref.image.height; ++y)
-        for (int x = 0; x < ref.image.width; ++x) {
-            if (!interior[std::size_t(y) * std::size_t(ref.image.width) + std::size_t(x)]) continue;
-            ++compared;
-            const glm::ivec3 d = glm::abs(glm::ivec3(gpu.at(x, y)) - glm::ivec3(ref.image.at(x, y)));
-            // Eight levels: interpolated mesh normals against analytic ones
-            // shift diffuse shading by a few levels on the spheres.
-            close += glm::all(glm::lessThanEqual(d, glm::ivec3(8)));
-        }
-    ASSERT_GT(compared, 100000);
+    // differ by the meshes' polygon error and by checker aliasing. Eight
+    // levels: interpolated mesh normals against analytic ones shift diffuse
+    // shading by a few levels on the spheres.
+    const MatchStats stats = closeMatch(gpu, ref.image, invert(ref.ballMask), 2, 8);
+    ASSERT_GT(stats.pixels, 100000);
     // Object and checker edges (one pixel wide, a few percent of the frame)
     // may land on either side in the two renderers.
-    EXPECT_GT(double(close) / compared, 0.97) << close << " of " << compared;
+    EXPECT_GT(stats.share(), 0.97) << stats.matching << " of " << stats.pixels;
 }
 
 } // namespace

@@ -98,22 +98,42 @@ int nearestPaletteIndex(glm::u8vec3 c, const std::vector<glm::u8vec3>& palette) 
 
 double MatchStats::share() const { return pixels > 0 ? static_cast<double>(matching) / pixels : 0.0; }
 
-MatchStats snappedMatch(const RgbImage& a, const RgbImage& b, const std::vector<std::uint8_t>& mask,
-                        const std::vector<glm::u8vec3>& palette, int erodePixels) {
+namespace {
+
+// The pixels of the eroded mask where `same` holds for a's and b's colours.
+template <typename Same>
+MatchStats countMatching(const char* name, const RgbImage& a, const RgbImage& b, const std::vector<std::uint8_t>& mask,
+                         int erodePixels, Same same) {
     const std::size_t pixels = static_cast<std::size_t>(a.width) * a.height;
     if (a.width != b.width || a.height != b.height || mask.size() != pixels || a.rgb.size() != 3 * pixels ||
         b.rgb.size() != 3 * pixels)
-        throw std::invalid_argument("snappedMatch: images and mask differ in size");
+        throw std::invalid_argument(std::string(name) + ": images and mask differ in size");
     const std::vector<std::uint8_t> kept = erode(mask, a.width, a.height, erodePixels);
     MatchStats stats;
     for (int y = 0; y < a.height; ++y) {
         for (int x = 0; x < a.width; ++x) {
             if (!kept[static_cast<std::size_t>(y) * a.width + x]) continue;
             ++stats.pixels;
-            stats.matching += nearestPaletteIndex(a.at(x, y), palette) == nearestPaletteIndex(b.at(x, y), palette);
+            stats.matching += same(a.at(x, y), b.at(x, y));
         }
     }
     return stats;
+}
+
+} // namespace
+
+MatchStats snappedMatch(const RgbImage& a, const RgbImage& b, const std::vector<std::uint8_t>& mask,
+                        const std::vector<glm::u8vec3>& palette, int erodePixels) {
+    return countMatching("snappedMatch", a, b, mask, erodePixels, [&](glm::u8vec3 p, glm::u8vec3 q) {
+        return nearestPaletteIndex(p, palette) == nearestPaletteIndex(q, palette);
+    });
+}
+
+MatchStats closeMatch(const RgbImage& a, const RgbImage& b, const std::vector<std::uint8_t>& mask, int erodePixels,
+                      int levels) {
+    return countMatching("closeMatch", a, b, mask, erodePixels, [&](glm::u8vec3 p, glm::u8vec3 q) {
+        return glm::all(glm::lessThanEqual(glm::abs(glm::ivec3(p) - glm::ivec3(q)), glm::ivec3(levels)));
+    });
 }
 
 std::vector<std::uint8_t> erode(const std::vector<std::uint8_t>& mask, int width, int height, int pixels) {

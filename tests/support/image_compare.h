@@ -44,6 +44,11 @@ struct MatchStats {
 MatchStats snappedMatch(const RgbImage& a, const RgbImage& b, const std::vector<std::uint8_t>& mask,
                         const std::vector<glm::u8vec3>& palette, int erodePixels);
 
+// Compares a and b as snappedMatch does, but for a lit scene's gradients:
+// a pixel matches when no channel differs by more than `levels`.
+MatchStats closeMatch(const RgbImage& a, const RgbImage& b, const std::vector<std::uint8_t>& mask, int erodePixels,
+                      int levels);
+
 // Keeps a pixel only if every pixel within `pixels` of it (a square, so the
 // band removed is at least that wide in every direction) is in the mask.
 // Pixels beyond the image border do not count as outside the mask: the frame's
