@@ -7,7 +7,8 @@ namespace {
 
 using namespace json_read;
 
-// KHR_lights_punctual's limits: a cone wider than a half turn is no spot.
+// KHR_lights_punctual's limit: past 90 degrees off its axis a spot would
+// light more than a hemisphere.
 constexpr NumberRule coneRange = [](float x) -> const char* {
     return x >= 0 && x <= 90 ? nullptr : "must be in [0, 90]";
 };

@@ -33,7 +33,9 @@ enum class LightType { Directional, Point, Spot };
 // scene's: a white Lambert surface square on to a directional light of
 // colour c and intensity 1 shows c, as it always has; a glTF light's lux or
 // candela are divided by pi on the way in, which is the same convention
-// under the glTF BRDF's diffuse albedo / pi.
+// under the glTF BRDF's diffuse albedo / pi. A point or spot light's
+// radiance is that over d^2, d in metres, times KHR_lights_punctual's range
+// window and cone (shaders/lights.glsl; the README's Lights).
 struct Light {
     LightType type = LightType::Directional;
     glm::vec3 direction{-0.4f, -1.0f, -0.3f}; // directional and spot: the way the light travels; not normalised
