@@ -211,9 +211,9 @@ TEST_F(Lights, SpotConeIsBrightInsideDarkOutsideAndSmoothBetween) {
     EXPECT_GE(ramp.size(), 12u);
 }
 
-// A scene under a point light, a spot and a weak sun, against the reference
-// tracer: the same objects shaded by the same formulas, pixel for pixel
-// away from silhouettes.
+// A scene under a point light whose range ends inside the view, a spot and
+// a weak sun, against the reference tracer: the same objects shaded by the
+// same formulas, pixel for pixel away from silhouettes.
 TEST_F(Lights, ReferenceTracerAgreesWithTheRendererUnderPointAndSpotLights) {
     Scene scene = floorUnder({});
     scene.camera.position = {0.0f, 3.0f, 6.0f};
@@ -232,7 +232,7 @@ TEST_F(Lights, ReferenceTracerAgreesWithTheRendererUnderPointAndSpotLights) {
     ball.color = {0.2f, 0.7f, 0.9f};
     scene.objects.push_back(box);
     scene.objects.push_back(ball);
-    Light bulb = pointLight({0.0f, 2.0f, 1.0f}, 2.0f, 6.0f);
+    Light bulb = pointLight({0.0f, 2.0f, 1.0f}, 2.0f, 4.0f);
     bulb.color = {1.0f, 0.9f, 0.7f};
     Light spot = pointLight({1.5f, 3.0f, 0.5f}, 4.0f);
     spot.type = LightType::Spot;
@@ -247,16 +247,24 @@ TEST_F(Lights, ReferenceTracerAgreesWithTheRendererUnderPointAndSpotLights) {
     request.drawBall = false;
     const RgbImage gpu = renderFrame(scene, request);
     const ReferenceFrame ref = traceReference(scene, request.size.x, request.size.y, 0.0, false);
-    // Two pixels around silhouettes and checker edges are left out, where a
-    // pixel centre may fall on either side in the two renderers. Eight
-    // levels, as for the directional light: the sphere's interpolated mesh
-    // normals against the tracer's analytic ones.
-    std::vector<std::uint8_t> objects(ref.objectId.size());
-    for (std::size_t i = 0; i < objects.size(); ++i) objects[i] = ref.objectId[i] >= 0 ? 1 : 0;
-    const MatchStats stats = closeMatch(gpu, ref.image, objects, 2, 8);
-    ASSERT_GT(stats.pixels, 50000);
-    // Checker edges inside the floor are not eroded away: a few percent.
-    EXPECT_GT(stats.share(), 0.97) << stats.matching << " of " << stats.pixels;
+    // Two pixels around silhouettes are left out, where a pixel centre may
+    // fall on either side in the two renderers.
+    std::vector<std::uint8_t> flat(ref.objectId.size()), sphere(ref.objectId.size());
+    for (std::size_t i = 0; i < flat.size(); ++i) {
+        flat[i] = ref.objectId[i] == 0 || ref.objectId[i] == 1;
+        sphere[i] = ref.objectId[i] == 2;
+    }
+    // On the floor and the box both take the light at the same point with
+    // the same normal: two levels, one for each side's rounding. Checker
+    // edges, not eroded away, are a few percent of the pixels.
+    const MatchStats flatStats = closeMatch(gpu, ref.image, flat, 2, 2);
+    ASSERT_GT(flatStats.pixels, 50000);
+    EXPECT_GT(flatStats.share(), 0.97) << flatStats.matching << " of " << flatStats.pixels;
+    // Eight levels on the sphere, as for the directional light: its
+    // interpolated mesh normals against the tracer's analytic ones.
+    const MatchStats sphereStats = closeMatch(gpu, ref.image, sphere, 2, 8);
+    ASSERT_GT(sphereStats.pixels, 2000);
+    EXPECT_GT(sphereStats.share(), 0.97) << sphereStats.matching << " of " << sphereStats.pixels;
 }
 
 } // namespace
