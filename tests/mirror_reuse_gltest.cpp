@@ -81,6 +81,16 @@ INSTANTIATE_TEST_SUITE_P(
                [](Scene& s, FrameRequest&) {
                    s.objects.push_back(unlitBox({0, 4.5f, 8}, glm::vec3(1.5f), {1, 0, 0}));
                }},
+        // Lights shade what the mirror reflects, wherever they are.
+        Change{"PointLightAppears",
+               [](Scene& s, FrameRequest&) {
+                   Light bulb;
+                   bulb.type = LightType::Point;
+                   bulb.position = {0, 3, 3};
+                   bulb.intensity = 4;
+                   s.lights.push_back(bulb);
+               }},
+        Change{"AmbientDims", [](Scene& s, FrameRequest&) { s.ambient *= 0.5f; }},
         Change{"CentreReflections", [](Scene&, FrameRequest& r) { r.reflections = ReflectionMode::Centre; }},
         Change{"NormalsView", [](Scene&, FrameRequest& r) { r.view = render::MirrorView::Normals; }},
         Change{"LargerCube", [](Scene&, FrameRequest& r) { r.cubeSize = 128; }},
