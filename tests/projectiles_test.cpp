@@ -242,6 +242,28 @@ TEST(Crowd, TheOldestGoesWhenTooManyLive) {
     EXPECT_EQ(sim.liveCount(), 100u);
 }
 
+// The capture tracks a projectile by its serial: when the oldest goes, the
+// others keep theirs, so the ones that did not move are not drawn again.
+TEST(Crowd, SerialsStayWithTheirProjectilesWhenTheOldestGoes) {
+    const Scene scene = emptyScene();
+    ProjectileSettings s = settings(20.0f, 0.0f);
+    s.maxLive = 3;
+    Projectiles sim(s);
+    for (int i = 0; i < 3; ++i) sim.fire({{float(i), 1, 6}, {0, 0, 1}}, 0.0);
+    run(sim, scene, 0.1, 1.0 / 60.0);
+    std::vector<Object> drawn;
+    std::vector<std::uint64_t> serials;
+    sim.appendObjects(scene, 0.1, drawn, &serials);
+    EXPECT_EQ(serials, (std::vector<std::uint64_t>{0, 1, 2}));
+    sim.fire({{5, 1, 6}, {0, 0, 1}}, 0.1);
+    run(sim, scene, 0.2, 1.0 / 60.0);
+    drawn.clear();
+    serials.clear();
+    sim.appendObjects(scene, 0.2, drawn, &serials);
+    ASSERT_EQ(serials, (std::vector<std::uint64_t>{1, 2, 3})) << "the first shot made room for the fourth";
+    EXPECT_EQ(drawn[0].center.x, 1.0f) << "serial 1 is still the second shot";
+}
+
 struct StopCase {
     const char* name;
     Object object;

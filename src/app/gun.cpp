@@ -19,8 +19,9 @@ Gun::Frame Gun::update(const render::CameraPose& camera, const Scene& scene, dou
         presses_.push_back(
             edit::Press{impact.mirror, craterFromImpact(impact, {.radius = size.radiusM, .depth = size.depthM})});
     drawn_.clear();
-    projectiles_.appendObjects(scene, timeS, drawn_);
-    return {drawn_, presses_};
+    drawnIds_.clear();
+    projectiles_.appendObjects(scene, timeS, drawn_, &drawnIds_);
+    return {drawn_, drawnIds_, presses_};
 }
 
 } // namespace dimple::app

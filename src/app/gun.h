@@ -29,6 +29,7 @@ public:
 
     struct Frame {
         std::span<const Object> shots;        // in flight or resting, to draw
+        std::span<const std::uint64_t> ids;   // one per shot, its own from frame to frame
         std::span<const EditCommand> presses; // the craters of those that landed
     };
     // Shots land with the size Space presses, scaled by their speed (CraterLaw).
@@ -46,6 +47,7 @@ private:
     std::vector<Impact> impacts_;
     std::vector<EditCommand> presses_;
     std::vector<Object> drawn_;
+    std::vector<std::uint64_t> drawnIds_;
 };
 
 } // namespace dimple::app

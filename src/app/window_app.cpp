@@ -125,8 +125,8 @@ int WindowApp::run() {
         // Per-pass times stall the pipeline, so only while someone can read them.
         renderer_.setTiming(panel_.panelOpen ? render::Timing::Finish : render::Timing::Off);
         editor_->setTimed(panel_.panelOpen);
-        const render::FrameContext ctx{session_.scene,     simTimeS_,           camera_.pose(), size,
-                                       values_.mirrorView, values_.reflections, true,           fired.shots};
+        const render::FrameContext ctx{session_.scene,      simTimeS_, camera_.pose(), size,     values_.mirrorView,
+                                       values_.reflections, true,      fired.shots,    fired.ids};
         const render::RenderTarget backBuffer{0, size.x, size.y};
         renderer_.render(ctx, backBuffer);
         // A free cursor is for the panel: no crosshair to aim with.

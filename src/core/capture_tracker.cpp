@@ -37,7 +37,8 @@ int touch(const std::array<Frustum, 6>& faces, const std::array<glm::mat4, 6>& v
 int CaptureTracker::staleFaces(const CaptureSetup& setup, std::span<const TrackedObject> objects) {
     int mask = 0;
     staleTexels_.fill({});
-    if (!valid_ || !sameSetup(setup, setup_)) {
+    const bool everything = !valid_ || !sameSetup(setup, setup_);
+    if (everything) {
         mask = kAllFaces;
         setup_ = setup;
         for (std::size_t f = 0; f < 6; ++f) {
@@ -46,20 +47,36 @@ int CaptureTracker::staleFaces(const CaptureSetup& setup, std::span<const Tracke
         }
         staleTexels_.fill({0, 0, setup.cubeSize, setup.cubeSize});
         valid_ = true;
-    } else {
-        // Objects are matched by position in the list; a list that shifts
-        // (one removed from the middle) marks the shifted ones as changed,
-        // which costs a repaint, never a stale face.
-        const std::size_t n = std::max(objects.size(), previous_.size());
+    }
+    current_.assign(objects.begin(), objects.end());
+    // Stable: objects with a repeated id keep their order, so an unchanged
+    // list still pairs each with itself.
+    std::stable_sort(current_.begin(), current_.end(),
+                     [](const TrackedObject& a, const TrackedObject& b) { return a.id < b.id; });
+    if (!everything) {
         const int size = setup.cubeSize;
-        for (std::size_t i = 0; i < n; ++i) {
-            const bool before = i < previous_.size(), now = i < objects.size();
-            if (before && now && sameObject(previous_[i], objects[i])) continue;
-            if (before) mask |= touch(faces_, faceViewProj_, size, previous_[i].bounds, staleTexels_);
-            if (now) mask |= touch(faces_, faceViewProj_, size, objects[i].bounds, staleTexels_);
+        const auto changed = [&](const TrackedObject& o) {
+            mask |= touch(faces_, faceViewProj_, size, o.bounds, staleTexels_);
+        };
+        // Both lists by id: an id only before vanished, only now appeared;
+        // one in both moved or changed its look unless it is equal.
+        std::size_t before = 0, now = 0;
+        while (before < previous_.size() || now < current_.size()) {
+            if (now == current_.size() || (before < previous_.size() && previous_[before].id < current_[now].id)) {
+                changed(previous_[before++]);
+            } else if (before == previous_.size() || current_[now].id < previous_[before].id) {
+                changed(current_[now++]);
+            } else {
+                if (!sameObject(previous_[before], current_[now])) {
+                    changed(previous_[before]);
+                    changed(current_[now]);
+                }
+                ++before;
+                ++now;
+            }
         }
     }
-    previous_.assign(objects.begin(), objects.end());
+    previous_.swap(current_);
     return mask;
 }
 

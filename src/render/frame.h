@@ -47,6 +47,10 @@ struct FrameContext {
     // Objects that exist for this frame only (projectiles in flight), drawn
     // and reflected like the scene's own.
     std::span<const Object> transientObjects = {};
+    // One per transient object, the same for it from frame to frame
+    // (Projectiles' serials), so the capture tracks it as it moves; empty:
+    // by its place in the list, for a single frame.
+    std::span<const std::uint64_t> transientIds = {};
 };
 
 // Milliseconds per pass, measured as the renderer's timing mode says.

@@ -210,7 +210,7 @@ void Renderer::render(const FrameContext& frame, const RenderTarget& target) {
     const SceneBlock block = sceneBlock(scene);
     glNamedBufferSubData(sceneUniforms_.id(), 0, sizeof(block), &block);
     glBindBufferBase(GL_UNIFORM_BUFFER, UBO_SCENE, sceneUniforms_.id());
-    scene_.update(scene, frame.timeS, frame.transientObjects);
+    scene_.update(scene, frame.timeS, frame.transientObjects, frame.transientIds);
 
     const bool shaded = frame.mirrorView == MirrorView::Shaded;
     if (frame.drawBall && shaded)

@@ -6,6 +6,7 @@
 #include "render/shapes.h"
 
 #include <algorithm>
+#include <cassert>
 
 namespace dimple::render {
 
@@ -26,10 +27,13 @@ ScenePass::ScenePass(bool layered)
     if (layered) layeredProgram_ = gl::linkProgram("layered object program", {"object_layered.vert", "object.frag"});
 }
 
-void ScenePass::update(const Scene& scene, double timeS, std::span<const Object> transient) {
+void ScenePass::update(const Scene& scene, double timeS, std::span<const Object> transient,
+                       std::span<const std::uint64_t> transientIds) {
+    assert(transientIds.empty() || transientIds.size() == transient.size());
     frame_.clear();
-    addShapes(frame_, scene.objects, timeS);
-    addShapes(frame_, transient, timeS);
+    for (std::size_t i = 0; i < scene.objects.size(); ++i) addShape(frame_, scene.objects[i], timeS, trackedId(i, 0));
+    for (std::size_t i = 0; i < transient.size(); ++i)
+        addShape(frame_, transient[i], timeS, transientTrackedId(transientIds.empty() ? i : transientIds[i]));
     addLights(frame_, scene);
     instances_.upload(std::span<const InstanceBlock>(frame_.instances));
     materials_.upload(std::span<const MaterialBlock>(frame_.materials));

@@ -35,8 +35,12 @@ public:
     explicit ScenePass(bool layered = false);
 
     // Places every object at the frame's time and uploads the frame's
-    // instances, materials and lights; call once per frame.
-    void update(const Scene& scene, double timeS, std::span<const Object> transient = {});
+    // instances, materials and lights; call once per frame. transientIds:
+    // one per transient object, the same from frame to frame for the same
+    // object (a projectile's serial), or none to number them by their
+    // place in the list.
+    void update(const Scene& scene, double timeS, std::span<const Object> transient = {},
+                std::span<const std::uint64_t> transientIds = {});
 
     // Objects at their current places and looks, for the capture's change tracking.
     const std::vector<TrackedObject>& tracked() const { return frame_.tracked; }

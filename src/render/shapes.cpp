@@ -68,27 +68,24 @@ std::vector<LevelledMesh> builtinMeshes() {
     return meshes;
 }
 
-void addShapes(FrameObjects& frame, std::span<const Object> objects, double timeS) {
-    for (const Object& o : objects) {
-        if (o.shape == Shape::Model) continue;
-        const glm::vec3 center = objectCenterAt(o, timeS), scale = scaleOf(o);
-        InstanceBlock instance;
-        instance.model = glm::scale(glm::translate(glm::mat4(1.0f), center), scale);
-        // A scale alone: the inverse transpose is the reciprocal scale.
-        instance.normal = glm::mat3x4(glm::vec4(1.0f / scale.x, 0, 0, 0), glm::vec4(0, 1.0f / scale.y, 0, 0),
-                                      glm::vec4(0, 0, 1.0f / scale.z, 0));
-        instance.params = glm::uvec4(std::uint32_t(frame.materials.size()), 0, 0, 0);
-        const MaterialBlock material = materialOf(o);
-        frame.materials.push_back(material);
-        frame.instances.push_back(instance);
-        const Sphere bounds{center, boundingRadius(o)};
-        // Planes are two-sided; boxes and spheres are closed, so culling
-        // their back faces is safe and halves their fill.
-        frame.draws.push_back({meshOf(o.shape), o.shape == Shape::Plane, bounds});
-        const std::uint64_t look =
-            hashBytes(&material, sizeof(material), hashBytes(&instance.model, sizeof(glm::mat4)));
-        frame.tracked.push_back({bounds, hashBytes(&frame.draws.back().mesh, sizeof(std::uint32_t), look)});
-    }
+void addShape(FrameObjects& frame, const Object& o, double timeS, std::uint64_t id) {
+    if (o.shape == Shape::Model) return;
+    const glm::vec3 center = objectCenterAt(o, timeS), scale = scaleOf(o);
+    InstanceBlock instance;
+    instance.model = glm::scale(glm::translate(glm::mat4(1.0f), center), scale);
+    // A scale alone: the inverse transpose is the reciprocal scale.
+    instance.normal = glm::mat3x4(glm::vec4(1.0f / scale.x, 0, 0, 0), glm::vec4(0, 1.0f / scale.y, 0, 0),
+                                  glm::vec4(0, 0, 1.0f / scale.z, 0));
+    instance.params = glm::uvec4(std::uint32_t(frame.materials.size()), 0, 0, 0);
+    const MaterialBlock material = materialOf(o);
+    frame.materials.push_back(material);
+    frame.instances.push_back(instance);
+    const Sphere bounds{center, boundingRadius(o)};
+    // Planes are two-sided; boxes and spheres are closed, so culling
+    // their back faces is safe and halves their fill.
+    frame.draws.push_back({meshOf(o.shape), o.shape == Shape::Plane, bounds});
+    const std::uint64_t look = hashBytes(&material, sizeof(material), hashBytes(&instance.model, sizeof(glm::mat4)));
+    frame.tracked.push_back({id, bounds, hashBytes(&frame.draws.back().mesh, sizeof(std::uint32_t), look)});
 }
 
 void addLights(FrameObjects& frame, const Scene& scene) {

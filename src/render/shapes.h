@@ -23,8 +23,10 @@ struct LevelledMesh {
 // levels for spheres that cover few pixels.
 std::vector<LevelledMesh> builtinMeshes();
 
-// Appends each object, placed at time t, and its material.
-void addShapes(FrameObjects& frame, std::span<const Object> objects, double timeS);
+// Appends a built-in shape's object, placed at time t, and its material,
+// tracked for the capture by `id` (core/capture_tracker.h). A model is not
+// a built-in shape: it adds nothing.
+void addShape(FrameObjects& frame, const Object& object, double timeS, std::uint64_t id);
 
 void addLights(FrameObjects& frame, const Scene& scene);
 

@@ -76,6 +76,7 @@ void Projectiles::spawnDue() {
         if (live_.size() >= settings_.maxLive) live_.erase(live_.begin());
         const glm::vec3 velocity = settings_.speed * glm::normalize(due->shot.direction);
         live_.push_back({due->shot.origin, velocity, step_, due->shot.origin});
+        live_.back().serial = nextSerial_++;
     }
     pending_.erase(pending_.begin(), due);
 }
@@ -171,7 +172,8 @@ std::size_t Projectiles::flyingCount() const {
     return std::size_t(std::count_if(live_.begin(), live_.end(), [](const Projectile& p) { return p.restingOn < 0; }));
 }
 
-void Projectiles::appendObjects(const Scene& scene, double timeS, std::vector<Object>& out) const {
+void Projectiles::appendObjects(const Scene& scene, double timeS, std::vector<Object>& out,
+                                std::vector<std::uint64_t>* serials) const {
     const double untilS = std::min(timeS, double(step_ + 1) * kProjectileStepS);
     for (const Projectile& p : live_) {
         Object o;
@@ -185,6 +187,7 @@ void Projectiles::appendObjects(const Scene& scene, double timeS, std::vector<Ob
         else
             continue;
         out.push_back(o);
+        if (serials) serials->push_back(p.serial);
     }
 }
 

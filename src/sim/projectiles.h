@@ -65,8 +65,10 @@ public:
     void advanceTo(double timeS, const Scene& scene, std::span<const MirrorBody> mirrors, std::vector<Impact>& impacts);
 
     // Small lit spheres where the projectiles are at timeS (no later than one
-    // step past the last one run), for FrameContext::transientObjects.
-    void appendObjects(const Scene& scene, double timeS, std::vector<Object>& out) const;
+    // step past the last one run), for FrameContext::transientObjects; and,
+    // given `serials`, each one's serial number, for FrameContext::transientIds.
+    void appendObjects(const Scene& scene, double timeS, std::vector<Object>& out,
+                       std::vector<std::uint64_t>* serials = nullptr) const;
 
     double time() const { return double(step_) * kProjectileStepS; }
     std::size_t liveCount() const { return live_.size(); }
@@ -81,6 +83,7 @@ private:
         glm::vec3 position;         // at the last step run
         int restingOn = -1;         // index into scene.objects; -1 while flying
         glm::vec3 restOffset{0.0f}; // from that object's centre
+        std::uint64_t serial = 0;   // counts the shots fired: a projectile's own, whoever leaves before it
     };
     struct Pending {
         Shot shot;
@@ -96,6 +99,7 @@ private:
 
     ProjectileSettings settings_;
     std::int64_t step_ = 0;
+    std::uint64_t nextSerial_ = 0;
     std::vector<Pending> pending_;   // by step, then in the order fired
     std::vector<Projectile> live_;   // oldest first
     std::vector<glm::vec3> centres_; // scene objects at the end of the current step
