@@ -14,7 +14,9 @@ std::vector<dimple::TrackedObject> crowd(int n, unsigned seed) {
     std::mt19937 rng(seed);
     std::uniform_real_distribution<float> pos(-30.0f, 30.0f);
     std::vector<dimple::TrackedObject> out;
-    for (int i = 0; i < n; ++i) out.push_back({{{pos(rng), pos(rng) * 0.1f, pos(rng)}, 0.5f}, std::uint64_t(i)});
+    for (int i = 0; i < n; ++i)
+        out.push_back(
+            {dimple::trackedId(std::size_t(i), 0), {{pos(rng), pos(rng) * 0.1f, pos(rng)}, 0.5f}, std::uint64_t(i)});
     return out;
 }
 
