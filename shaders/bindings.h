@@ -17,11 +17,10 @@
 #define VBO_INSTANCES 1
 
 // Uniform blocks.
-#define UBO_VIEW 0       // the camera of the pass being drawn
-#define UBO_SCENE 1      // sky and ambient light
-#define UBO_MIRROR 2     // the mirror's transform and shading parameters
-#define UBO_STAMP 3      // one crater being stamped
-#define UBO_CUBE_FACES 4 // the capture's faces, for drawing them in one pass (render/cube_capture.h)
+#define UBO_VIEW 0   // the camera of the pass being drawn
+#define UBO_SCENE 1  // sky and ambient light
+#define UBO_MIRROR 2 // the mirror's transform and shading parameters
+#define UBO_STAMP 3  // one crater being stamped
 
 // Shader storage blocks, std430 (render/uniforms.h), written once a frame.
 #define SSBO_INSTANCES 0 // InstanceBlock per instance of the frame

@@ -1,8 +1,6 @@
-// A scene object's vertex, placed by its instance: shared by the one-view
-// pass (object.vert) and the layered capture (object_layered.vert), which
-// differ only in the view they project with. Instances and materials are
-// the frame's lists (render/uniforms.h); the instance attribute says which
-// entry this copy draws.
+// A scene object's vertex, placed by its instance (object.vert). Instances
+// and materials are the frame's lists (render/uniforms.h); the instance
+// attribute says which entry this copy draws.
 
 layout(location = ATTR_POSITION) in vec3 a_position;
 layout(location = ATTR_NORMAL) in vec3 a_normal;

@@ -112,45 +112,5 @@ TEST_F(IncrementalCapture, MovingTheMirrorRecapturesEveryFace) {
     EXPECT_EQ(differingBytes(moved, renderFrame(scene, request)), 0u);
 }
 
-// One layered pass per capture must write the texels one pass per face does,
-// colour and distance: the same vertices through the same matrices, only
-// routed by gl_Layer. On moving frames, so that some captures draw only some
-// faces, which is what the per-face clears and the face list are for.
-TEST_F(IncrementalCapture, LayeredCaptureWritesTheTexelsOnePassPerFaceDoes) {
-    if (!render::layeredDrawSupported()) GTEST_SKIP() << "no GL_ARB_shader_viewport_layer_array";
-    const Scene scene = demoScene();
-    constexpr int kCube = 128;
-    render::Renderer faces({kCube, CaptureMethod::Faces}, flatNormalMap(64, 32));
-    render::Renderer layered({kCube, CaptureMethod::Layered}, flatNormalMap(64, 32));
-    FrameRequest request{{160, 90}};
-    request.cubeSize = kCube;
-    bool sawSome = false;
-    for (int frame = 0; frame <= 6; ++frame) {
-        request.timeS = frame * 0.4;
-        const RgbImage a = renderFrame(faces, scene, request);
-        const RgbImage b = renderFrame(layered, scene, request);
-        const render::FrameStats& fs = faces.lastStats();
-        const render::FrameStats& ls = layered.lastStats();
-        ASSERT_EQ(ls.captureFaces, fs.captureFaces) << "frame " << frame;
-        sawSome = sawSome || (fs.captureFaces > 0 && fs.captureFaces < 6);
-        if (fs.captureFaces > 0) {
-            EXPECT_EQ(ls.captureMethod, CaptureMethod::Layered);
-        }
-        // One draw per group for all the faces, where one pass per face
-        // repeats them for each.
-        if (fs.captureFaces > 1) {
-            EXPECT_LT(ls.drawCalls, fs.drawCalls) << "frame " << frame;
-        }
-        EXPECT_TRUE(cubeTexels(faces.capture(0).texture(), GL_RGBA, 4, kCube) ==
-                    cubeTexels(layered.capture(0).texture(), GL_RGBA, 4, kCube))
-            << "colour, frame " << frame;
-        EXPECT_TRUE(cubeTexels(faces.capture(0).distanceTexture(), GL_RED, 1, kCube) ==
-                    cubeTexels(layered.capture(0).distanceTexture(), GL_RED, 1, kCube))
-            << "distance, frame " << frame;
-        EXPECT_EQ(differingBytes(a, b), 0u) << "frame " << frame;
-    }
-    EXPECT_TRUE(sawSome) << "no frame captured only some faces";
-}
-
 } // namespace
 } // namespace dimple::test

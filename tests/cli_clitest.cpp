@@ -93,6 +93,9 @@ const BadInputCase kBadInputCases[] = {
     {"CubeSizeLetters", {"render", "--out", "{OUT}", "--cube-size", "abc"}, "abc"},
     {"CubeSizePastTheLargest", {"render", "--out", "{OUT}", "--cube-size", "16385"}, "--cube-size"},
     {"BenchCaptureUnknown", {"bench", "--capture", "foo"}, "foo"},
+    // Removed, and said so: run as faces, a comparison of the two would
+    // quietly measure one method twice.
+    {"BenchCaptureLayeredRemoved", {"bench", "--capture", "layered"}, "the layered capture was removed"},
     {"BenchOrbitNotANumber", {"bench", "--orbit", "nan"}, "nan"},
     {"BenchNormalMapTooNarrow", {"bench", "--normal-map-size", "3"}, "--normal-map-size"},
     {"BenchNormalMapAndItsSize", {"bench", "--normal-map", "{IN}/m.png", "--normal-map-size", "64"}, "excludes"},

@@ -103,11 +103,8 @@ void GuiPanel::drawStats(const PanelReadout& r) {
         ImGui::Text("present %.2f ms  last crater %.2f ms", t.present, *r.lastCraterMs);
     else
         ImGui::Text("present %.2f ms  (no crater timed)", t.present);
-    const char* how = r.stats.captureFaces == 0                         ? ""
-                      : r.stats.captureMethod == CaptureMethod::Layered ? " (layered)"
-                                                                        : " (a pass each)";
     ImGui::Text("%d draw calls", r.stats.drawCalls);
-    ImGui::Text("%d cube faces captured%s", r.stats.captureFaces, how);
+    ImGui::Text("%d cube faces captured", r.stats.captureFaces);
     ImGui::TextUnformatted(r.stats.mirrorReused ? "mirror: last frame's (nothing it shows changed)" : "mirror: shaded");
 }
 

@@ -34,9 +34,6 @@ constexpr double kFrameStepS = 1.0 / 60.0;
 // the clock (core/pass_timer.h).
 constexpr int kWarmupFrames = 5;
 constexpr int kFirstQueryFrame = -2;
-// Before those, while `--capture auto` is still timing its two methods (with
-// fences, and alternating), frames are not the run's; at most this many.
-constexpr int kMaxChoosingFrames = 60;
 
 // The window's default crater's proportions.
 constexpr float kDepthPerRadius = app::CraterSize{}.depthM / app::CraterSize{}.radiusM;
@@ -108,10 +105,7 @@ int runBench(const BenchCommand& command) {
     if (command.normalMapWidth > 0)
         session.normalMap = flatNormalMap(command.normalMapWidth, std::max(command.normalMapWidth / 2, 2));
 
-    if (command.capture == CaptureMethod::Layered && !render::layeredDrawSupported())
-        return fail(Error{"--capture layered: this GL cannot choose a layer in the vertex shader "
-                          "(no GL_ARB_shader_viewport_layer_array)"});
-    render::Renderer renderer({command.cubeSize, command.capture}, session.normalMap);
+    render::Renderer renderer(command.cubeSize, session.normalMap);
     render::OffscreenTarget target(command.scene.size.x, command.scene.size.y);
     const render::CameraPose startCamera = initialCamera(session.scene);
     CraterRain rain(renderer, session.scene, command.craters, command.craterRadius, command.frames);
@@ -125,15 +119,8 @@ int runBench(const BenchCommand& command) {
                                     session.scene.mirrors[0].reflections,
                                     !command.noBall};
     };
-    // A frame that captures nothing (a static scene) ends it: no capture
-    // would come to decide by. Unmeasured frames run before time 0, so that
-    // the warm-up's passes do the work the run's do, moving objects moving.
-    const int firstFrame = -kWarmupFrames - kMaxChoosingFrames;
-    for (int i = 0; i < kMaxChoosingFrames && renderer.captureMethod().measuring(); ++i) {
-        renderer.render(frameAt((firstFrame + i) * kFrameStepS), target.target());
-        if (renderer.lastStats().captureFaces == 0) break;
-    }
-
+    // The warm-up runs before time 0, so that its passes do the work the
+    // run's do, moving objects moving.
     renderer.setTiming(render::Timing::Finish);
     std::array<double, 4> fencedMs{}, queriedMs{};
     bool queries = false;
@@ -186,7 +173,7 @@ int runBench(const BenchCommand& command) {
     out["size"] = fmt::format("{}x{}", command.scene.size.x, command.scene.size.y);
     out["frames"] = command.frames;
     out["orbit"] = asWritten(command.orbitDegPerS);
-    out["capture"] = command.capture ? captureMethodName(*command.capture) : "auto";
+    out["capture"] = command.capture;
     out["normal_map_size"] = fmt::format("{}x{}", renderer.normalMap(0).width(), renderer.normalMap(0).height());
     out["reflections"] = reflectionModeName(session.scene.mirrors[0].reflections);
     out["ball"] = !command.noBall;
@@ -207,14 +194,8 @@ int runBench(const BenchCommand& command) {
     }
     out["capture_faces_per_frame"] = roundedMean(faces);
     out["capture_texels_per_frame"] = roundedMean(faceTexels);
-    // What the capture settled on, and what `auto` measured to choose it;
-    // a scene that captured too few times to tell is "undecided".
-    const auto method = renderer.captureMethod().chosen();
-    out["capture_method"] = method ? captureMethodName(*method) : "undecided";
-    if (const auto measured = renderer.captureMethod().measuredMsPerFace()) {
-        out["capture_method_ms_per_face"]["faces"] = roundedMs((*measured)[0]);
-        out["capture_method_ms_per_face"]["layered"] = roundedMs((*measured)[1]);
-    }
+    // The method the capture drew with: one pass per face, the only one left.
+    out["capture_method"] = "faces";
     out["mirror_reused_frames"] = mirrorReused;
     out["draw_calls_per_frame"] = roundedMean(drawCalls);
     out["cube_size"] = renderer.cubeSize(0);

@@ -227,19 +227,16 @@ Result<Command> parseCommandLine(const std::vector<std::string>& args) {
     benchCmd->add_option_function<std::string>(
         "--capture",
         [&bench](const std::string& s) {
-            if (s == "auto") {
-                bench.capture.reset();
-                return;
-            }
-            for (CaptureMethod m : {CaptureMethod::Faces, CaptureMethod::Layered})
-                if (s == captureMethodName(m)) {
-                    bench.capture = m;
-                    return;
-                }
-            throw CLI::ValidationError("--capture", fmt::format("'{}' is not faces, layered or auto", s));
+            // Refused, not quietly run as faces: a script comparing the two
+            // would measure one twice and learn nothing.
+            if (s == "layered")
+                throw CLI::ValidationError("--capture", "the layered capture was removed, being slower than one pass "
+                                                        "per face (README, Performance): use faces");
+            if (s != "faces" && s != "auto")
+                throw CLI::ValidationError("--capture", fmt::format("'{}' is not faces or auto", s));
+            bench.capture = s;
         },
-        withDefault("faces (a pass per cube face), layered (one pass, gl_Layer) or auto (the faster, timed)",
-                    bench.capture ? captureMethodName(*bench.capture) : "auto"));
+        withDefault("faces (a pass per cube face), or auto, the same", bench.capture));
     addBoundedFloat(*benchCmd, "--orbit", bench.orbitDegPerS, {-36000.0f, 36000.0f, true},
                     "Circle the camera about its target's vertical at this many degrees per second");
 

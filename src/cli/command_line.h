@@ -5,7 +5,6 @@
 
 #include "app/screenshot.h"
 #include "app/session.h"
-#include "core/capture_method.h"
 #include "core/result.h"
 
 #include <glm/glm.hpp>
@@ -65,10 +64,12 @@ struct BenchCommand {
     int cubeSize = 0; // 0: auto
     bool noBall = false;
     int craters = 0;
-    float craterRadius = 0.15f;           // metres
-    int normalMapWidth = 0;               // 0: the scene's map
-    float orbitDegPerS = 0.0f;            // the camera circles its target: every frame a new view
-    std::optional<CaptureMethod> capture; // nullopt: auto
+    float craterRadius = 0.15f; // metres
+    int normalMapWidth = 0;     // 0: the scene's map
+    float orbitDegPerS = 0.0f;  // the camera circles its target: every frame a new view
+    // As asked, for the report: "auto" or "faces", which capture alike (one
+    // pass per face) since the layered capture was measured and removed.
+    std::string capture = "auto";
     bool operator==(const BenchCommand&) const = default;
 };
 

@@ -4,7 +4,6 @@
 // (alpha unused), and a second cube holds each texel's distance from the
 // centre for the corrected reflection lookup to search against.
 
-#include "core/capture_method.h"
 #include "gl/object.h"
 #include "render/frame.h"
 
@@ -29,13 +28,11 @@ public:
 
     // Renders the faces whose bit is set in faceMask (bit i = GL face i),
     // each only within its rectangle of texels (CaptureTracker::staleTexels):
-    // the rest of the face keeps what it holds. One pass per face, or their
-    // objects in one layered pass, whose copies gl_Layer sends to each face
-    // (GL_ARB_shader_viewport_layer_array); a layered draw has one scissor
-    // for every face, so it redraws the rectangles' union in each. Both give
-    // the same texels.
+    // the rest of the face keeps what it holds. One pass per face: a
+    // layered pass (gl_Layer) was measured slower on llvmpipe and is
+    // WebGL2's to lack (README, Performance).
     void draw(glm::vec3 center, float mirrorRadius, int faceMask, const std::array<PixelRect, 6>& texels,
-              CaptureMethod method, ScenePass& scene, gl::UniformSlots<ViewBlock>& views, FrameStats& stats);
+              ScenePass& scene, gl::UniformSlots<ViewBlock>& views, FrameStats& stats);
 
     static View faceView(glm::vec3 center, float mirrorRadius, int face, int size);
     // Anything nearer the centre than radius/sqrt(3) along a face axis is
@@ -48,8 +45,6 @@ private:
     gl::Texture depth_;
     std::array<gl::Framebuffer, 6> faces_;
     gl::Texture distance_;
-    gl::Framebuffer layered_; // every face at once
-    gl::Buffer faceBlock_;    // UBO_CUBE_FACES
 };
 
 } // namespace dimple::render

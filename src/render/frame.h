@@ -2,12 +2,12 @@
 // What one frame is drawn from. The renderer reads this and nothing else:
 // no input, no clocks, so the headless and windowed paths draw the same.
 
-#include "core/capture_method.h"
 #include "core/view_math.h"
 #include "gl/uniform_slots.h"
 #include "render/uniforms.h"
 #include "scene/scene.h"
 
+#include <cstdint>
 #include <span>
 
 namespace dimple::render {
@@ -65,8 +65,7 @@ struct FrameStats {
     // Of those faces, the texels cleared and drawn again (CaptureTracker::staleTexels).
     long long captureTexels = 0;
     int cubeSize = 0;
-    CaptureMethod captureMethod = CaptureMethod::Faces; // of the faces captured, if any
-    bool mirrorReused = false;                          // the mirror's pixels were last frame's (render/mirror_reuse.h)
+    bool mirrorReused = false; // the mirror's pixels were last frame's (render/mirror_reuse.h)
 };
 
 } // namespace dimple::render

@@ -27,13 +27,6 @@ SceneBlock sceneBlock(const Scene& scene) {
     return b;
 }
 
-CaptureMethodChooser chooserFor(std::optional<CaptureMethod> asked, bool layeredWorks) {
-    if (asked == CaptureMethod::Layered && !layeredWorks)
-        throw std::runtime_error("layered capture asked for, and this GL has no GL_ARB_shader_viewport_layer_array");
-    if (!asked && !layeredWorks) return CaptureMethodChooser(CaptureMethod::Faces);
-    return CaptureMethodChooser(asked);
-}
-
 } // namespace
 
 View cameraView(const CameraPose& camera, glm::ivec2 size) {
@@ -48,8 +41,6 @@ Renderer::Mirror::Mirror(int cubeSize, const NormalMapImage& normalMap)
 
 Renderer::Renderer(const RendererOptions& options, std::span<const NormalMapImage> normalMaps)
     : views_("view uniforms", ScenePass::kMaxViews), sceneUniforms_(gl::Buffer::create("scene uniforms")),
-      scene_(options.capture != CaptureMethod::Faces && layeredDrawSupported()),
-      captureMethod_(chooserFor(options.capture, layeredDrawSupported())),
       autoCubeSize_(options.cubeSize <= 0), queries_{gl::Query::create(GL_TIME_ELAPSED, "capture time"),
                                                      gl::Query::create(GL_TIME_ELAPSED, "main time"),
                                                      gl::Query::create(GL_TIME_ELAPSED, "mirror time"),
@@ -129,7 +120,7 @@ double& passTime(PassTimes& times, int pass) {
 }
 } // namespace
 
-template <typename F> double Renderer::timed(Pass pass, F&& draw, bool alwaysFence) {
+template <typename F> void Renderer::timed(Pass pass, F&& draw) {
     const bool query = timing_ == Timing::Queries;
     queried_[pass] = query;
     const auto queried = [&] {
@@ -137,13 +128,10 @@ template <typename F> double Renderer::timed(Pass pass, F&& draw, bool alwaysFen
         draw();
         if (query) glEndQuery(GL_TIME_ELAPSED);
     };
-    if (timing_ != Timing::Finish && !alwaysFence) {
+    if (timing_ == Timing::Finish)
+        passTime(stats_.ms, pass) = gl::fencedMs(queried);
+    else
         queried();
-        return 0.0;
-    }
-    const double ms = gl::fencedMs(queried);
-    if (timing_ == Timing::Finish) passTime(stats_.ms, pass) = ms;
-    return ms;
 }
 
 // After the frame: waits for the GPU, once, rather than after each pass.
@@ -162,27 +150,9 @@ void Renderer::capture(Mirror& m, const MirrorParams& mirror, std::uint64_t scen
     if (recaptureEverything_) m.tracker.invalidate();
     const int stale = m.tracker.staleFaces(setup, scene_.tracked());
     if (stale == 0) return;
-    const CaptureMethod method = captureMethod_.next();
-    // Fenced while the choice is open, whatever the timing mode: a few frames at the start.
-    const bool measure = captureMethod_.measuring();
-    const double ms = timed(
-        kCapture,
-        [&] {
-            m.capture->draw(mirror.captureCenter, mirror.radius, stale, m.tracker.staleTexels(), method, scene_, views_,
-                            stats_);
-        },
-        measure);
-    if (measure) {
-        // A face costs the texels that changed in it, which differ from
-        // frame to frame: compare per whole face's worth of them. Those
-        // the tracker asked for (empty for faces it did not), not those
-        // drawn: layered draws more, and that is its cost, not more work.
-        long long asked = 0;
-        for (const PixelRect& r : m.tracker.staleTexels()) asked += r.pixels();
-        const double wholeFaces = double(asked) / (double(m.capture->size()) * m.capture->size());
-        if (wholeFaces > 0.0) captureMethod_.record(method, ms / wholeFaces);
-    }
-    stats_.captureMethod = method;
+    timed(kCapture, [&] {
+        m.capture->draw(mirror.captureCenter, mirror.radius, stale, m.tracker.staleTexels(), scene_, views_, stats_);
+    });
     ++m.environmentRevision;
 }
 

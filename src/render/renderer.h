@@ -19,7 +19,6 @@
 
 #include <array>
 #include <memory>
-#include <optional>
 #include <span>
 #include <vector>
 
@@ -33,13 +32,9 @@ enum class Timing {
 
 struct RendererOptions {
     // Implicit, so that {size} reads as it always has.
-    RendererOptions(int cubeSize = 0, std::optional<CaptureMethod> capture = std::nullopt)
-        : cubeSize(cubeSize), capture(capture) {}
+    RendererOptions(int cubeSize = 0) : cubeSize(cubeSize) {}
 
     int cubeSize = 0; // 0: auto, from the mirror's size on screen
-    // nullopt: auto, by timing both (core/capture_method.h). Layered needs
-    // render::layeredDrawSupported(); without it, auto keeps to faces.
-    std::optional<CaptureMethod> capture;
 };
 
 class Renderer {
@@ -65,7 +60,6 @@ public:
     // Every mirror as picking and projectiles take them, placed as in the scene.
     std::vector<MirrorBody> mirrorBodies(const Scene& scene) const;
     const FrameStats& lastStats() const { return stats_; }
-    const CaptureMethodChooser& captureMethod() const { return captureMethod_; }
     void setTiming(Timing timing) { timing_ = timing; }
     // 0: auto. A fixed size otherwise.
     void setCubeSize(int size);
@@ -90,8 +84,8 @@ private:
                     const ViewBlock& cameraBlock);
     void replaceCapture(Mirror& mirror, int size);
     enum Pass { kCapture, kMain, kMirror, kPresent, kPasses };
-    // Milliseconds between fences, when fenced (Timing::Finish, or alwaysFence).
-    template <typename F> double timed(Pass pass, F&& draw, bool alwaysFence = false);
+    // Into stats_, as the timing mode says.
+    template <typename F> void timed(Pass pass, F&& draw);
     void readQueries();
 
     // What one mirror owns: its surface (mesh, BVH, normal map), the
@@ -114,7 +108,6 @@ private:
     gl::UniformSlots<ViewBlock> views_;
     gl::Buffer sceneUniforms_;
     ScenePass scene_;
-    CaptureMethodChooser captureMethod_;
     bool autoCubeSize_ = false;
     bool recaptureEverything_ = false;
     MirrorPass mirrorPass_;

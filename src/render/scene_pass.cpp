@@ -10,9 +10,7 @@
 
 namespace dimple::render {
 
-bool layeredDrawSupported() { return epoxy_has_gl_extension("GL_ARB_shader_viewport_layer_array"); }
-
-ScenePass::ScenePass(bool layered)
+ScenePass::ScenePass()
     : objectProgram_(gl::linkProgram("object program", {"object.vert", "object.frag"})),
       skyProgram_(gl::linkProgram("sky program", {"fullscreen.vert", "sky.frag"})),
       emptyVao_(gl::VertexArray::create("fullscreen vao")) {
@@ -24,7 +22,6 @@ ScenePass::ScenePass(bool layered)
         levels.push_back(std::move(builtin[i].levels));
     }
     draws_ = ViewDraws(std::move(levels));
-    if (layered) layeredProgram_ = gl::linkProgram("layered object program", {"object_layered.vert", "object.frag"});
 }
 
 void ScenePass::update(const Scene& scene, double timeS, std::span<const Object> transient,
@@ -62,12 +59,12 @@ std::size_t ScenePass::stage(const View& lodView, std::span<const Frustum> visib
     return region;
 }
 
-void ScenePass::drawItems(const gl::Program& program, std::size_t first, int repeat, FrameStats& stats) {
+void ScenePass::drawItems(std::size_t first, FrameStats& stats) {
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
     glDepthMask(GL_TRUE);
     glDisable(GL_BLEND);
-    glUseProgram(program.id());
+    glUseProgram(objectProgram_.id());
     instances_.bindStorage(SSBO_INSTANCES);
     materials_.bindStorage(SSBO_MATERIALS);
     lights_.bindStorage(SSBO_LIGHTS);
@@ -77,34 +74,21 @@ void ScenePass::drawItems(const gl::Program& program, std::size_t first, int rep
         else
             glEnable(GL_CULL_FACE);
         const IndexRange range = draws_.levels(item.mesh).lods[item.lod];
-        const GLuint vao = meshes_[item.mesh].vao();
-        glBindVertexArray(vao);
-        if (repeat != 1) glVertexArrayBindingDivisor(vao, VBO_INSTANCES, GLuint(repeat));
+        glBindVertexArray(meshes_[item.mesh].vao());
         // The base instance offsets the instance attribute, so each item
         // reads its own run of the view's indices. (WebGL2 has no base
         // instance: a port points the attribute at the run instead.)
         glDrawElementsInstancedBaseInstance(GL_TRIANGLES, GLsizei(range.count), GL_UNSIGNED_INT,
                                             reinterpret_cast<const void*>(std::uintptr_t(range.first) * 4),
-                                            GLsizei(item.count) * repeat, GLuint(first + item.firstInstance));
-        if (repeat != 1) glVertexArrayBindingDivisor(vao, VBO_INSTANCES, 1);
+                                            GLsizei(item.count), GLuint(first + item.firstInstance));
         ++stats.drawCalls;
     }
 }
 
 void ScenePass::draw(const View& view, const gl::UniformSlots<ViewBlock>& views, FrameStats& stats) {
     views.bind(UBO_VIEW, view.uniformSlot);
-    drawItems(objectProgram_, stage(view, {&view.frustum, 1}), 1, stats);
+    drawItems(stage(view, {&view.frustum, 1}), stats);
     drawSky(view, views, stats);
-}
-
-void ScenePass::drawLayered(std::span<const View> faces, const gl::UniformSlots<ViewBlock>& views, FrameStats& stats) {
-    // Every face's view shares the eye, which the shading reads from the view block.
-    views.bind(UBO_VIEW, faces.front().uniformSlot);
-    // An object in any of the faces is drawn into all of them; the clipper
-    // drops what falls outside each.
-    std::array<Frustum, 6> frusta;
-    for (std::size_t i = 0; i < faces.size(); ++i) frusta[i] = faces[i].frustum;
-    drawItems(*layeredProgram_, stage(faces.front(), {frusta.data(), faces.size()}), int(faces.size()), stats);
 }
 
 void ScenePass::drawSky(const View& view, const gl::UniformSlots<ViewBlock>& views, FrameStats& stats) {

@@ -15,24 +15,17 @@
 #include "render/frame.h"
 #include "render/gpu_mesh.h"
 
-#include <optional>
 #include <span>
 #include <vector>
 
 namespace dimple::render {
-
-// Whether this GL can send a vertex to a layer (GL_ARB_shader_viewport_layer_array),
-// which the layered capture needs.
-bool layeredDrawSupported();
 
 class ScenePass {
 public:
     // Views drawn per frame at most: the main camera and six cube faces.
     static constexpr int kMaxViews = 7;
 
-    // layered: build what drawLayered needs (a program llvmpipe takes a
-    // while to compile), for a capture that may draw that way.
-    explicit ScenePass(bool layered = false);
+    ScenePass();
 
     // Places every object at the frame's time and uploads the frame's
     // instances, materials and lights; call once per frame. transientIds:
@@ -49,24 +42,17 @@ public:
 
     // Draws into the bound framebuffer, whose viewport is already set.
     void draw(const View& view, const gl::UniformSlots<ViewBlock>& views, FrameStats& stats);
-    // The objects of several cube faces in one draw per item, into the
-    // bound layered framebuffer; UBO_CUBE_FACES must say which faces, in
-    // this order. The sky is then drawn per face (drawSky). Only for a
-    // pass built `layered`.
-    void drawLayered(std::span<const View> faces, const gl::UniformSlots<ViewBlock>& views, FrameStats& stats);
-    void drawSky(const View& view, const gl::UniformSlots<ViewBlock>& views, FrameStats& stats);
 
 private:
     // Culls into draws_ and uploads the survivors' indices to the next
     // region of the visible-index buffer; returns the region's first entry.
     std::size_t stage(const View& lodView, std::span<const Frustum> visibleIn);
-    // Each instance drawn `repeat` times over (the layered capture's faces).
-    void drawItems(const gl::Program& program, std::size_t first, int repeat, FrameStats& stats);
+    void drawItems(std::size_t first, FrameStats& stats);
+    void drawSky(const View& view, const gl::UniformSlots<ViewBlock>& views, FrameStats& stats);
 
     std::vector<GpuMesh> meshes_;
     ViewDraws draws_;
     gl::Program objectProgram_;
-    std::optional<gl::Program> layeredProgram_;
     gl::Program skyProgram_;
     gl::VertexArray emptyVao_;
     gl::DynamicBuffer instances_{"object instances"};
