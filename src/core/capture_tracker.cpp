@@ -49,10 +49,12 @@ int CaptureTracker::staleFaces(const CaptureSetup& setup, std::span<const Tracke
         valid_ = true;
     }
     current_.assign(objects.begin(), objects.end());
-    // Stable: objects with a repeated id keep their order, so an unchanged
-    // list still pairs each with itself.
-    std::stable_sort(current_.begin(), current_.end(),
-                     [](const TrackedObject& a, const TrackedObject& b) { return a.id < b.id; });
+    // Usually in order already (the scene pass lists objects by index, then
+    // projectiles by serial). Stable: objects with a repeated id keep their
+    // order, so an unchanged list still pairs each with itself.
+    const auto byId = [](const TrackedObject& a, const TrackedObject& b) { return a.id < b.id; };
+    if (!std::is_sorted(current_.begin(), current_.end(), byId))
+        std::stable_sort(current_.begin(), current_.end(), byId);
     if (!everything) {
         const int size = setup.cubeSize;
         const auto changed = [&](const TrackedObject& o) {
