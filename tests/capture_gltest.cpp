@@ -5,6 +5,7 @@
 // frame of a fresh renderer that captures every face.
 
 #include "gl/gl_fixture.h"
+#include "render/offscreen_target.h"
 #include "scene/normal_map_file.h"
 #include "support/scene_builders.h"
 
@@ -110,6 +111,41 @@ TEST_F(IncrementalCapture, MovingTheMirrorRecapturesEveryFace) {
     const RgbImage moved = renderFrame(tracking, scene, request);
     EXPECT_EQ(tracking.lastStats().captureFaces, 6);
     EXPECT_EQ(differingBytes(moved, renderFrame(scene, request)), 0u);
+}
+
+// Three resting shots, then the oldest gone. Tracked by their serials, the
+// other two are still themselves: only the face the gone one was in is drawn
+// again. Numbered by their place in the list, each would be compared with
+// the one before it, and their faces drawn again too.
+TEST_F(IncrementalCapture, AGoneProjectileRepaintsOnlyWhereItWas) {
+    const Scene scene = stillDemoScene();
+    const glm::vec3 c = scene.mirrors[0].center;
+    std::vector<Object> shots(3);
+    const glm::vec3 along[] = {{3, 0, 0}, {0, 0, 3}, {-3, 0, 0}}; // the +X, +Z and -X faces
+    for (std::size_t i = 0; i < shots.size(); ++i) {
+        shots[i].shape = Shape::Sphere;
+        shots[i].radius = 0.2f;
+        shots[i].center = c + along[i];
+    }
+    const std::uint64_t serials[] = {10, 11, 12};
+    const auto frame = [&](std::span<const Object> drawn, std::span<const std::uint64_t> ids) {
+        return render::FrameContext{
+            scene, 0.0, sceneCamera(scene), {160, 90}, render::MirrorView::Shaded, ReflectionMode::Corrected, true,
+            drawn, ids};
+    };
+    const std::span<const Object> all(shots), rest = all.subspan(1);
+    render::OffscreenTarget target(160, 90);
+    render::Renderer bySerial({64}, flatNormalMap(64, 32)), byPlace({64}, flatNormalMap(64, 32));
+    bySerial.render(frame(all, serials), target.target());
+    bySerial.render(frame(rest, std::span(serials).subspan(1)), target.target());
+    EXPECT_EQ(bySerial.lastStats().captureFaces, 1) << "the +X face, where the gone one was";
+    const std::vector<std::uint8_t> tracked = render::readPixels(target.target());
+    byPlace.render(frame(all, {}), target.target());
+    byPlace.render(frame(rest, {}), target.target());
+    EXPECT_EQ(byPlace.lastStats().captureFaces, 3) << "each shot compared with the one it follows";
+    render::Renderer fresh({64}, flatNormalMap(64, 32));
+    fresh.render(frame(rest, {}), target.target());
+    EXPECT_TRUE(render::readPixels(target.target()) == tracked) << "the same frame as a full capture";
 }
 
 } // namespace
