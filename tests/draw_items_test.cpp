@@ -31,7 +31,7 @@ TEST(ViewDraws, OneMeshIsOneDrawHoweverManyInstances) {
     std::vector<InstanceDraw> instances;
     for (int i = 0; i < 100; ++i) instances.push_back(at(kBoxMesh, {float(i % 10) - 5, float(i / 10) - 5, -20}));
     const View view = lookingDownMinusZ();
-    draws.build(instances, view, {&view.frustum, 1});
+    draws.build(instances, view);
     ASSERT_EQ(draws.items().size(), 1u);
     EXPECT_EQ(draws.items()[0].mesh, kBoxMesh);
     EXPECT_EQ(draws.items()[0].count, 100u);
@@ -48,7 +48,7 @@ TEST(ViewDraws, ItemsComeInMeshOrderAndKeepTheFramesOrderWithin) {
         at(kBoxMesh, {0, 1, -5}, 0.5f, true),
     };
     const View view = lookingDownMinusZ();
-    draws.build(instances, view, {&view.frustum, 1});
+    draws.build(instances, view);
     const std::vector<DrawItem>& items = draws.items();
     ASSERT_EQ(items.size(), 4u);
     EXPECT_EQ(items[0].mesh, kPlaneMesh);
@@ -68,13 +68,8 @@ TEST(ViewDraws, OnlyInstancesInAViewAreDrawn) {
     const std::vector<InstanceDraw> instances = {at(kBoxMesh, {0, 0, 5}), at(kBoxMesh, {0, 0, -5}),
                                                  at(kBoxMesh, {5, 0, 0})};
     const View ahead = lookingDownMinusZ();
-    draws.build(instances, ahead, {&ahead.frustum, 1});
+    draws.build(instances, ahead);
     EXPECT_EQ(draws.visible(), (std::vector<std::uint32_t>{1})) << "behind and beside the view are culled";
-    const View right = makeView({0, 0, 0}, lookAlong({0, 0, 0}, {1, 0, 0}),
-                                perspectiveInfinite(glm::radians(90.0f), 1.0f, 0.1f), 0, 512);
-    const Frustum both[] = {ahead.frustum, right.frustum};
-    draws.build(instances, ahead, both);
-    EXPECT_EQ(draws.visible(), (std::vector<std::uint32_t>{1, 2})) << "seen by either view";
 }
 
 // The view's focal length is 256 pixels per unit of tangent: a 0.5 m sphere
@@ -85,7 +80,7 @@ TEST(ViewDraws, SpheresThatCoverFewPixelsTakeCoarserLevels) {
     const std::vector<InstanceDraw> instances = {at(kSphereMesh, {0, 0, -20}), at(kSphereMesh, {0, 0, -5}),
                                                  at(kSphereMesh, {0, 0, -2}), at(kBoxMesh, {0, 0, -200})};
     const View view = lookingDownMinusZ();
-    draws.build(instances, view, {&view.frustum, 1});
+    draws.build(instances, view);
     ASSERT_EQ(draws.items().size(), 4u);
     EXPECT_EQ(draws.items()[0].mesh, kBoxMesh);
     EXPECT_EQ(draws.items()[0].lod, 0u) << "a box has one level";

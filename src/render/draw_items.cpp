@@ -42,13 +42,11 @@ std::uint32_t ViewDraws::lodOf(const InstanceDraw& instance, const View& view) c
     return lod;
 }
 
-void ViewDraws::build(std::span<const InstanceDraw> instances, const View& view, std::span<const Frustum> visibleIn) {
+void ViewDraws::build(std::span<const InstanceDraw> instances, const View& view) {
     for (auto& group : groups_) group.clear();
     for (std::size_t i = 0; i < instances.size(); ++i) {
         const InstanceDraw& instance = instances[i];
-        bool seen = false;
-        for (const Frustum& f : visibleIn) seen = seen || intersects(f, instance.bounds);
-        if (!seen) continue;
+        if (!intersects(view.frustum, instance.bounds)) continue;
         const std::uint32_t group =
             (firstLevel_[instance.mesh] + lodOf(instance, view)) * kSides + instance.doubleSided;
         groups_[group].push_back(std::uint32_t(i));

@@ -60,11 +60,11 @@ public:
     ViewDraws() = default;
     explicit ViewDraws(std::vector<MeshLevels> meshes);
 
-    // The instances whose bounds meet any of the frusta, as draw items at
-    // the levels of detail `view` sees them at. Items come in mesh order,
-    // then level, culled before two-sided; within one, instances keep the
+    // The instances whose bounds meet the view's frustum, as draw items at
+    // the levels of detail it sees them at. Items come in mesh order, then
+    // level, culled before two-sided; within one, instances keep the
     // frame's order.
-    void build(std::span<const InstanceDraw> instances, const View& view, std::span<const Frustum> visibleIn);
+    void build(std::span<const InstanceDraw> instances, const View& view);
 
     const std::vector<DrawItem>& items() const { return items_; }
     // Indices into the frame's instances, item after item.

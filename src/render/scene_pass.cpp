@@ -51,9 +51,9 @@ std::uint64_t ScenePass::lightsLook() const {
     return hashBytes(frame_.lights.data(), frame_.lights.size() * sizeof(LightBlock));
 }
 
-std::size_t ScenePass::stage(const View& lodView, std::span<const Frustum> visibleIn) {
+std::size_t ScenePass::stage(const View& view) {
     const std::size_t region = std::size_t(nextRegion_++ % kMaxViews) * regionSize_;
-    draws_.build(frame_.draws, lodView, visibleIn);
+    draws_.build(frame_.draws, view);
     const std::vector<std::uint32_t>& visible = draws_.visible();
     visible_.write(region * sizeof(std::uint32_t), visible.data(), visible.size() * sizeof(std::uint32_t));
     return region;
@@ -87,7 +87,7 @@ void ScenePass::drawItems(std::size_t first, FrameStats& stats) {
 
 void ScenePass::draw(const View& view, const gl::UniformSlots<ViewBlock>& views, FrameStats& stats) {
     views.bind(UBO_VIEW, view.uniformSlot);
-    drawItems(stage(view, {&view.frustum, 1}), stats);
+    drawItems(stage(view), stats);
     drawSky(view, views, stats);
 }
 

@@ -46,7 +46,7 @@ public:
 private:
     // Culls into draws_ and uploads the survivors' indices to the next
     // region of the visible-index buffer; returns the region's first entry.
-    std::size_t stage(const View& lodView, std::span<const Frustum> visibleIn);
+    std::size_t stage(const View& view);
     void drawItems(std::size_t first, FrameStats& stats);
     void drawSky(const View& view, const gl::UniformSlots<ViewBlock>& views, FrameStats& stats);
 
