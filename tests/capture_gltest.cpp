@@ -5,6 +5,7 @@
 // frame of a fresh renderer that captures every face.
 
 #include "gl/gl_fixture.h"
+#include "render/offscreen_target.h"
 #include "scene/normal_map_file.h"
 #include "support/scene_builders.h"
 
@@ -112,44 +113,39 @@ TEST_F(IncrementalCapture, MovingTheMirrorRecapturesEveryFace) {
     EXPECT_EQ(differingBytes(moved, renderFrame(scene, request)), 0u);
 }
 
-// One layered pass per capture must write the texels one pass per face does,
-// colour and distance: the same vertices through the same matrices, only
-// routed by gl_Layer. On moving frames, so that some captures draw only some
-// faces, which is what the per-face clears and the face list are for.
-TEST_F(IncrementalCapture, LayeredCaptureWritesTheTexelsOnePassPerFaceDoes) {
-    if (!render::layeredDrawSupported()) GTEST_SKIP() << "no GL_ARB_shader_viewport_layer_array";
-    const Scene scene = demoScene();
-    constexpr int kCube = 128;
-    render::Renderer faces({kCube, CaptureMethod::Faces}, flatNormalMap(64, 32));
-    render::Renderer layered({kCube, CaptureMethod::Layered}, flatNormalMap(64, 32));
-    FrameRequest request{{160, 90}};
-    request.cubeSize = kCube;
-    bool sawSome = false;
-    for (int frame = 0; frame <= 6; ++frame) {
-        request.timeS = frame * 0.4;
-        const RgbImage a = renderFrame(faces, scene, request);
-        const RgbImage b = renderFrame(layered, scene, request);
-        const render::FrameStats& fs = faces.lastStats();
-        const render::FrameStats& ls = layered.lastStats();
-        ASSERT_EQ(ls.captureFaces, fs.captureFaces) << "frame " << frame;
-        sawSome = sawSome || (fs.captureFaces > 0 && fs.captureFaces < 6);
-        if (fs.captureFaces > 0) {
-            EXPECT_EQ(ls.captureMethod, CaptureMethod::Layered);
-        }
-        // One draw per group for all the faces, where one pass per face
-        // repeats them for each.
-        if (fs.captureFaces > 1) {
-            EXPECT_LT(ls.drawCalls, fs.drawCalls) << "frame " << frame;
-        }
-        EXPECT_TRUE(cubeTexels(faces.capture(0).texture(), GL_RGBA, 4, kCube) ==
-                    cubeTexels(layered.capture(0).texture(), GL_RGBA, 4, kCube))
-            << "colour, frame " << frame;
-        EXPECT_TRUE(cubeTexels(faces.capture(0).distanceTexture(), GL_RED, 1, kCube) ==
-                    cubeTexels(layered.capture(0).distanceTexture(), GL_RED, 1, kCube))
-            << "distance, frame " << frame;
-        EXPECT_EQ(differingBytes(a, b), 0u) << "frame " << frame;
+// Three resting shots, then the oldest gone. Tracked by their serials, the
+// other two are still themselves: only the face the gone one was in is drawn
+// again. Numbered by their place in the list, each would be compared with
+// the one before it, and their faces drawn again too.
+TEST_F(IncrementalCapture, AGoneProjectileRepaintsOnlyWhereItWas) {
+    const Scene scene = stillDemoScene();
+    const glm::vec3 c = scene.mirrors[0].center;
+    std::vector<Object> shots(3);
+    const glm::vec3 along[] = {{3, 0, 0}, {0, 0, 3}, {-3, 0, 0}}; // the +X, +Z and -X faces
+    for (std::size_t i = 0; i < shots.size(); ++i) {
+        shots[i].shape = Shape::Sphere;
+        shots[i].radius = 0.2f;
+        shots[i].center = c + along[i];
     }
-    EXPECT_TRUE(sawSome) << "no frame captured only some faces";
+    const std::uint64_t serials[] = {10, 11, 12};
+    const auto frame = [&](std::span<const Object> drawn, std::span<const std::uint64_t> ids) {
+        return render::FrameContext{
+            scene, 0.0, sceneCamera(scene), {160, 90}, render::MirrorView::Shaded, ReflectionMode::Corrected, true,
+            drawn, ids};
+    };
+    const std::span<const Object> all(shots), rest = all.subspan(1);
+    render::OffscreenTarget target(160, 90);
+    render::Renderer bySerial({64}, flatNormalMap(64, 32)), byPlace({64}, flatNormalMap(64, 32));
+    bySerial.render(frame(all, serials), target.target());
+    bySerial.render(frame(rest, std::span(serials).subspan(1)), target.target());
+    EXPECT_EQ(bySerial.lastStats().captureFaces, 1) << "the +X face, where the gone one was";
+    const std::vector<std::uint8_t> tracked = render::readPixels(target.target());
+    byPlace.render(frame(all, {}), target.target());
+    byPlace.render(frame(rest, {}), target.target());
+    EXPECT_EQ(byPlace.lastStats().captureFaces, 3) << "each shot compared with the one it follows";
+    render::Renderer fresh({64}, flatNormalMap(64, 32));
+    fresh.render(frame(rest, {}), target.target());
+    EXPECT_TRUE(render::readPixels(target.target()) == tracked) << "the same frame as a full capture";
 }
 
 } // namespace

@@ -6,12 +6,11 @@
 #include "render/shapes.h"
 
 #include <algorithm>
+#include <cassert>
 
 namespace dimple::render {
 
-bool layeredDrawSupported() { return epoxy_has_gl_extension("GL_ARB_shader_viewport_layer_array"); }
-
-ScenePass::ScenePass(bool layered)
+ScenePass::ScenePass()
     : objectProgram_(gl::linkProgram("object program", {"object.vert", "object.frag"})),
       skyProgram_(gl::linkProgram("sky program", {"fullscreen.vert", "sky.frag"})),
       emptyVao_(gl::VertexArray::create("fullscreen vao")) {
@@ -23,13 +22,15 @@ ScenePass::ScenePass(bool layered)
         levels.push_back(std::move(builtin[i].levels));
     }
     draws_ = ViewDraws(std::move(levels));
-    if (layered) layeredProgram_ = gl::linkProgram("layered object program", {"object_layered.vert", "object.frag"});
 }
 
-void ScenePass::update(const Scene& scene, double timeS, std::span<const Object> transient) {
+void ScenePass::update(const Scene& scene, double timeS, std::span<const Object> transient,
+                       std::span<const std::uint64_t> transientIds) {
+    assert(transientIds.empty() || transientIds.size() == transient.size());
     frame_.clear();
-    addShapes(frame_, scene.objects, timeS);
-    addShapes(frame_, transient, timeS);
+    for (std::size_t i = 0; i < scene.objects.size(); ++i) addShape(frame_, scene.objects[i], timeS, trackedId(i, 0));
+    for (std::size_t i = 0; i < transient.size(); ++i)
+        addShape(frame_, transient[i], timeS, transientTrackedId(transientIds.empty() ? i : transientIds[i]));
     addLights(frame_, scene);
     instances_.upload(std::span<const InstanceBlock>(frame_.instances));
     materials_.upload(std::span<const MaterialBlock>(frame_.materials));
@@ -50,20 +51,20 @@ std::uint64_t ScenePass::lightsLook() const {
     return hashBytes(frame_.lights.data(), frame_.lights.size() * sizeof(LightBlock));
 }
 
-std::size_t ScenePass::stage(const View& lodView, std::span<const Frustum> visibleIn) {
+std::size_t ScenePass::stage(const View& view) {
     const std::size_t region = std::size_t(nextRegion_++ % kMaxViews) * regionSize_;
-    draws_.build(frame_.draws, lodView, visibleIn);
+    draws_.build(frame_.draws, view);
     const std::vector<std::uint32_t>& visible = draws_.visible();
     visible_.write(region * sizeof(std::uint32_t), visible.data(), visible.size() * sizeof(std::uint32_t));
     return region;
 }
 
-void ScenePass::drawItems(const gl::Program& program, std::size_t first, int repeat, FrameStats& stats) {
+void ScenePass::drawItems(std::size_t first, FrameStats& stats) {
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
     glDepthMask(GL_TRUE);
     glDisable(GL_BLEND);
-    glUseProgram(program.id());
+    glUseProgram(objectProgram_.id());
     instances_.bindStorage(SSBO_INSTANCES);
     materials_.bindStorage(SSBO_MATERIALS);
     lights_.bindStorage(SSBO_LIGHTS);
@@ -73,34 +74,21 @@ void ScenePass::drawItems(const gl::Program& program, std::size_t first, int rep
         else
             glEnable(GL_CULL_FACE);
         const IndexRange range = draws_.levels(item.mesh).lods[item.lod];
-        const GLuint vao = meshes_[item.mesh].vao();
-        glBindVertexArray(vao);
-        if (repeat != 1) glVertexArrayBindingDivisor(vao, VBO_INSTANCES, GLuint(repeat));
+        glBindVertexArray(meshes_[item.mesh].vao());
         // The base instance offsets the instance attribute, so each item
         // reads its own run of the view's indices. (WebGL2 has no base
         // instance: a port points the attribute at the run instead.)
         glDrawElementsInstancedBaseInstance(GL_TRIANGLES, GLsizei(range.count), GL_UNSIGNED_INT,
                                             reinterpret_cast<const void*>(std::uintptr_t(range.first) * 4),
-                                            GLsizei(item.count) * repeat, GLuint(first + item.firstInstance));
-        if (repeat != 1) glVertexArrayBindingDivisor(vao, VBO_INSTANCES, 1);
+                                            GLsizei(item.count), GLuint(first + item.firstInstance));
         ++stats.drawCalls;
     }
 }
 
 void ScenePass::draw(const View& view, const gl::UniformSlots<ViewBlock>& views, FrameStats& stats) {
     views.bind(UBO_VIEW, view.uniformSlot);
-    drawItems(objectProgram_, stage(view, {&view.frustum, 1}), 1, stats);
+    drawItems(stage(view), stats);
     drawSky(view, views, stats);
-}
-
-void ScenePass::drawLayered(std::span<const View> faces, const gl::UniformSlots<ViewBlock>& views, FrameStats& stats) {
-    // Every face's view shares the eye, which the shading reads from the view block.
-    views.bind(UBO_VIEW, faces.front().uniformSlot);
-    // An object in any of the faces is drawn into all of them; the clipper
-    // drops what falls outside each.
-    std::array<Frustum, 6> frusta;
-    for (std::size_t i = 0; i < faces.size(); ++i) frusta[i] = faces[i].frustum;
-    drawItems(*layeredProgram_, stage(faces.front(), {frusta.data(), faces.size()}), int(faces.size()), stats);
 }
 
 void ScenePass::drawSky(const View& view, const gl::UniformSlots<ViewBlock>& views, FrameStats& stats) {
