@@ -8,25 +8,7 @@ layout(location = ATTR_POSITION) in vec3 a_position;
 layout(location = ATTR_NORMAL) in vec3 a_normal;
 layout(location = ATTR_INSTANCE_INDEX) in uint i_instance;
 
-struct Instance {
-    mat4 model;    // object -> world
-    mat3x4 normal; // object -> world for normals, w unused
-    uvec4 params;  // x material
-};
-
-struct Material {
-    vec4 baseColor; // linear rgb
-    vec4 checker;   // linear rgb of the odd cells, w their size (0: none)
-    uvec4 params;   // x MATERIAL_* model
-};
-
-layout(std430, binding = SSBO_INSTANCES) readonly buffer Instances {
-    Instance b_instances[];
-};
-
-layout(std430, binding = SSBO_MATERIALS) readonly buffer Materials {
-    Material b_materials[];
-};
+#include "object_storage.glsl"
 
 out vec3 v_world;
 out vec3 v_normal;

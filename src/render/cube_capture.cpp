@@ -126,7 +126,7 @@ void CubeCapture::draw(glm::vec3 center, float mirrorRadius, int faceMask, const
     for (std::size_t i = 0; i < count; ++i) {
         glBindFramebuffer(GL_FRAMEBUFFER, faces_[std::size_t(drawnFace[i])].id());
         if (method == CaptureMethod::Layered) {
-            scene.drawSky(drawn[i], views, stats);
+            scene.drawModelsAndSky(drawn[i], views, stats);
         } else {
             const PixelRect& r = texels[std::size_t(drawnFace[i])];
             glScissor(r.x, r.y, r.width, r.height);

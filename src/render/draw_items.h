@@ -1,7 +1,7 @@
 #pragma once
 // A view's draws: the frame's visible instances, grouped by what one draw
 // call cannot vary between them (the mesh, its level of detail, back-face
-// culling), each group one instanced draw. Everything else an instance has,
+// culling, which winding faces front), each group one instanced draw. Everything else an instance has,
 // its placement and its material, the shader reads per instance, so colours
 // and checkers never split a draw: a crowd of differently coloured boxes is
 // one draw per view.
@@ -32,6 +32,10 @@ struct InstanceDraw {
     std::uint32_t mesh;
     bool doubleSided; // the material is seen from behind: no back-face culling
     Sphere bounds;
+    bool mirrored = false; // det(model) < 0: clockwise triangles face front
+    // Alpha-blended (glTF BLEND): drawn after everything opaque, one by
+    // one, farthest first, since blending depends on order.
+    bool blended = false;
 };
 
 // Everything the scene pass draws in one frame, placed: built and uploaded
@@ -53,6 +57,8 @@ struct DrawItem {
     bool doubleSided;
     std::uint32_t firstInstance; // into ViewDraws::visible()
     std::uint32_t count;
+    bool mirrored = false;
+    bool blended = false;
 };
 
 class ViewDraws {
@@ -62,8 +68,9 @@ public:
 
     // The instances whose bounds meet any of the frusta, as draw items at
     // the levels of detail `view` sees them at. Items come in mesh order,
-    // then level, culled before two-sided; within one, instances keep the
-    // frame's order.
+    // then level, culled before two-sided, each counter-clockwise before
+    // mirrored; within one, instances keep the frame's order. Blended
+    // instances come last, an item each, farthest from the eye first.
     void build(std::span<const InstanceDraw> instances, const View& view, std::span<const Frustum> visibleIn);
 
     const std::vector<DrawItem>& items() const { return items_; }
@@ -77,6 +84,7 @@ private:
     std::vector<MeshLevels> meshes_;
     std::vector<std::uint32_t> firstLevel_; // per mesh: its level 0 among every mesh's levels
     std::vector<std::vector<std::uint32_t>> groups_;
+    std::vector<std::uint32_t> blended_;
     std::vector<DrawItem> items_;
     std::vector<std::uint32_t> visible_;
 };

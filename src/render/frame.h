@@ -57,6 +57,7 @@ struct PassTimes {
 struct FrameStats {
     PassTimes ms;
     int drawCalls = 0;
+    long long triangles = 0; // drawn in the main view, the capture's left out
     int captureFaces = 0;
     // Of those faces, the texels cleared and drawn again (CaptureTracker::staleTexels).
     long long captureTexels = 0;

@@ -7,16 +7,21 @@
 
 namespace dimple::render {
 
+namespace {
+
+void floatAttribute(GLuint vao, GLuint binding, GLuint location, GLint components, std::size_t offset) {
+    glEnableVertexArrayAttrib(vao, location);
+    glVertexArrayAttribFormat(vao, location, components, GL_FLOAT, GL_FALSE, static_cast<GLuint>(offset));
+    glVertexArrayAttribBinding(vao, location, binding);
+}
+
+} // namespace
+
 void describeVertexLayout(GLuint vao) {
-    auto attribute = [vao](GLuint location, GLint components, std::size_t offset) {
-        glEnableVertexArrayAttrib(vao, location);
-        glVertexArrayAttribFormat(vao, location, components, GL_FLOAT, GL_FALSE, static_cast<GLuint>(offset));
-        glVertexArrayAttribBinding(vao, location, VBO_MESH);
-    };
-    attribute(ATTR_POSITION, 3, offsetof(Vertex, position));
-    attribute(ATTR_NORMAL, 3, offsetof(Vertex, normal));
-    attribute(ATTR_TANGENT, 4, offsetof(Vertex, tangent));
-    attribute(ATTR_UV, 2, offsetof(Vertex, uv));
+    floatAttribute(vao, VBO_MESH, ATTR_POSITION, 3, offsetof(Vertex, position));
+    floatAttribute(vao, VBO_MESH, ATTR_NORMAL, 3, offsetof(Vertex, normal));
+    floatAttribute(vao, VBO_MESH, ATTR_TANGENT, 4, offsetof(Vertex, tangent));
+    floatAttribute(vao, VBO_MESH, ATTR_UV, 2, offsetof(Vertex, uv));
 }
 
 GpuMesh::GpuMesh(const Mesh& mesh, std::string_view label)
@@ -30,6 +35,15 @@ GpuMesh::GpuMesh(const Mesh& mesh, std::string_view label)
     glVertexArrayVertexBuffer(vao, VBO_MESH, vertices_.id(), 0, sizeof(Vertex));
     glVertexArrayElementBuffer(vao, indices_.id());
     describeVertexLayout(vao);
+}
+
+GpuMesh::GpuMesh(const Mesh& mesh, std::span<const ModelVertex> extra, std::string_view label) : GpuMesh(mesh, label) {
+    extra_ = gl::Buffer::create(std::string(label) + " model vertices");
+    glNamedBufferStorage(extra_.id(), static_cast<GLsizeiptr>(extra.size_bytes()), extra.data(), 0);
+    const GLuint vao = vao_.id();
+    glVertexArrayVertexBuffer(vao, VBO_MODEL, extra_.id(), 0, sizeof(ModelVertex));
+    floatAttribute(vao, VBO_MODEL, ATTR_UV1, 2, offsetof(ModelVertex, uv1));
+    floatAttribute(vao, VBO_MODEL, ATTR_COLOR, 4, offsetof(ModelVertex, color));
 }
 
 void GpuMesh::attachInstanceIndices(GLuint buffer) {

@@ -5,6 +5,7 @@
 #include "gl/object.h"
 #include "scene/mesh.h"
 
+#include <span>
 #include <string_view>
 
 namespace dimple::render {
@@ -13,10 +14,19 @@ namespace dimple::render {
 // layout of vertex-buffer binding VBO_MESH.
 void describeVertexLayout(GLuint vao);
 
+// What a glTF primitive's vertex has beyond Vertex, in a second buffer
+// (binding VBO_MODEL) that the built-in meshes go without.
+struct ModelVertex {
+    glm::vec2 uv1;
+    glm::vec4 color; // linear rgba
+};
+
 class GpuMesh {
 public:
     GpuMesh() = default;
     GpuMesh(const Mesh& mesh, std::string_view label);
+    // A glTF primitive's: `extra` runs parallel to mesh.vertices.
+    GpuMesh(const Mesh& mesh, std::span<const ModelVertex> extra, std::string_view label);
 
     // The per-instance attribute ATTR_INSTANCE_INDEX read from this buffer
     // of uint32 instance indices; baseInstance picks the first.
@@ -26,6 +36,7 @@ public:
 
 private:
     gl::Buffer vertices_;
+    gl::Buffer extra_;
     gl::Buffer indices_;
     gl::VertexArray vao_;
 };

@@ -65,6 +65,8 @@ public:
     // Every mirror as picking and projectiles take them, placed as in the scene.
     std::vector<MirrorBody> mirrorBodies(const Scene& scene) const;
     const FrameStats& lastStats() const { return stats_; }
+    // Milliseconds spent uploading the scene's glTF models (meshes, textures), all told.
+    double modelUploadMs() const { return scene_.modelUploadMs(); }
     const CaptureMethodChooser& captureMethod() const { return captureMethod_; }
     void setTiming(Timing timing) { timing_ = timing; }
     // 0: auto. A fixed size otherwise.

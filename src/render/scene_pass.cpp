@@ -13,23 +13,36 @@ bool layeredDrawSupported() { return epoxy_has_gl_extension("GL_ARB_shader_viewp
 
 ScenePass::ScenePass(bool layered)
     : objectProgram_(gl::linkProgram("object program", {"object.vert", "object.frag"})),
+      modelProgram_(gl::linkProgram("model program", {"model.vert", "model.frag"})),
       skyProgram_(gl::linkProgram("sky program", {"fullscreen.vert", "sky.frag"})),
       emptyVao_(gl::VertexArray::create("fullscreen vao")) {
     static constexpr const char* kLabels[kBuiltinMeshCount] = {"plane mesh", "box mesh", "sphere mesh"};
     std::vector<LevelledMesh> builtin = builtinMeshes();
-    std::vector<MeshLevels> levels;
     for (std::size_t i = 0; i < builtin.size(); ++i) {
         meshes_.emplace_back(builtin[i].mesh, kLabels[i]);
-        levels.push_back(std::move(builtin[i].levels));
+        builtinLevels_.push_back(std::move(builtin[i].levels));
     }
-    draws_ = ViewDraws(std::move(levels));
+    rebuildDraws();
     if (layered) layeredProgram_ = gl::linkProgram("layered object program", {"object_layered.vert", "object.frag"});
 }
 
+void ScenePass::rebuildDraws() {
+    std::vector<MeshLevels> levels = builtinLevels_;
+    levels.insert(levels.end(), models_.levels().begin(), models_.levels().end());
+    draws_ = ViewDraws(std::move(levels));
+}
+
+const GpuMesh& ScenePass::mesh(std::uint32_t index) const {
+    return index < kBuiltinMeshCount ? meshes_[index] : models_.meshes()[index - kBuiltinMeshCount];
+}
+
 void ScenePass::update(const Scene& scene, double timeS, std::span<const Object> transient) {
+    const bool newModels = models_.sync(scene.models);
+    if (newModels) rebuildDraws();
     frame_.clear();
     addShapes(frame_, scene.objects, timeS);
     addShapes(frame_, transient, timeS);
+    models_.addInstances(frame_, scene, timeS, kBuiltinMeshCount);
     addLights(frame_, scene);
     instances_.upload(std::span<const InstanceBlock>(frame_.instances));
     materials_.upload(std::span<const MaterialBlock>(frame_.materials));
@@ -41,8 +54,10 @@ void ScenePass::update(const Scene& scene, double timeS, std::span<const Object>
     // Each view of the frame writes its own region, so no draw waits on a
     // buffer another view's draw still reads.
     regionSize_ = std::max(regionSize_, frame_.instances.size());
-    if (visible_.reserve(regionSize_ * kMaxViews * sizeof(std::uint32_t)))
+    if (visible_.reserve(regionSize_ * kMaxViews * sizeof(std::uint32_t)) || newModels) {
         for (GpuMesh& mesh : meshes_) mesh.attachInstanceIndices(visible_.id());
+        models_.attachInstanceIndices(visible_.id());
+    }
     nextRegion_ = 0;
 }
 
@@ -58,22 +73,43 @@ std::size_t ScenePass::stage(const View& lodView, std::span<const Frustum> visib
     return region;
 }
 
-void ScenePass::drawItems(const gl::Program& program, std::size_t first, int repeat, FrameStats& stats) {
+long long ScenePass::drawItems(const gl::Program* shapes, bool withModels, std::size_t first, int repeat,
+                               FrameStats& stats) {
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
     glDepthMask(GL_TRUE);
     glDisable(GL_BLEND);
-    glUseProgram(program.id());
     instances_.bindStorage(SSBO_INSTANCES);
     materials_.bindStorage(SSBO_MATERIALS);
     lights_.bindStorage(SSBO_LIGHTS);
+    GLuint program = 0;
+    bool blending = false;
+    long long triangles = 0;
     for (const DrawItem& item : draws_.items()) {
+        const bool model = item.mesh >= kBuiltinMeshCount;
+        if (model ? !withModels : shapes == nullptr) continue;
+        const GLuint wanted = model ? modelProgram_.id() : shapes->id();
+        if (wanted != program) glUseProgram(program = wanted);
         if (item.doubleSided)
             glDisable(GL_CULL_FACE);
         else
             glEnable(GL_CULL_FACE);
+        glFrontFace(item.mirrored ? GL_CW : GL_CCW);
+        if (item.blended && !blending) {
+            // Over what is drawn, without hiding what comes after; the
+            // distance the capture keeps stays the opaque surface's.
+            blending = true;
+            glEnablei(GL_BLEND, 0);
+            glBlendFunci(0, GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+            glColorMaski(1, GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+            glDepthMask(GL_FALSE);
+        }
+        if (model) {
+            const ModelMeshBindings& bindings = models_.bindings()[item.mesh - kBuiltinMeshCount];
+            for (GLuint t = 0; t < MATERIAL_TEXTURES; ++t) glBindTextureUnit(TEX_MATERIAL + t, bindings.textures[t]);
+        }
         const IndexRange range = draws_.levels(item.mesh).lods[item.lod];
-        const GLuint vao = meshes_[item.mesh].vao();
+        const GLuint vao = mesh(item.mesh).vao();
         glBindVertexArray(vao);
         if (repeat != 1) glVertexArrayBindingDivisor(vao, VBO_INSTANCES, GLuint(repeat));
         // The base instance offsets the instance attribute, so each item
@@ -84,13 +120,22 @@ void ScenePass::drawItems(const gl::Program& program, std::size_t first, int rep
                                             GLsizei(item.count) * repeat, GLuint(first + item.firstInstance));
         if (repeat != 1) glVertexArrayBindingDivisor(vao, VBO_INSTANCES, 1);
         ++stats.drawCalls;
+        triangles += (long long)(range.count / 3) * item.count * repeat;
     }
+    glFrontFace(GL_CCW);
+    if (blending) {
+        glDisablei(GL_BLEND, 0);
+        glColorMaski(1, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+        glDepthMask(GL_TRUE);
+    }
+    return triangles;
 }
 
-void ScenePass::draw(const View& view, const gl::UniformSlots<ViewBlock>& views, FrameStats& stats) {
+long long ScenePass::draw(const View& view, const gl::UniformSlots<ViewBlock>& views, FrameStats& stats) {
     views.bind(UBO_VIEW, view.uniformSlot);
-    drawItems(objectProgram_, stage(view, {&view.frustum, 1}), 1, stats);
+    const long long triangles = drawItems(&objectProgram_, true, stage(view, {&view.frustum, 1}), 1, stats);
     drawSky(view, views, stats);
+    return triangles;
 }
 
 void ScenePass::drawLayered(std::span<const View> faces, const gl::UniformSlots<ViewBlock>& views, FrameStats& stats) {
@@ -100,7 +145,13 @@ void ScenePass::drawLayered(std::span<const View> faces, const gl::UniformSlots<
     // drops what falls outside each.
     std::array<Frustum, 6> frusta;
     for (std::size_t i = 0; i < faces.size(); ++i) frusta[i] = faces[i].frustum;
-    drawItems(*layeredProgram_, stage(faces.front(), {frusta.data(), faces.size()}), int(faces.size()), stats);
+    drawItems(&*layeredProgram_, false, stage(faces.front(), {frusta.data(), faces.size()}), int(faces.size()), stats);
+}
+
+void ScenePass::drawModelsAndSky(const View& view, const gl::UniformSlots<ViewBlock>& views, FrameStats& stats) {
+    views.bind(UBO_VIEW, view.uniformSlot);
+    if (!models_.meshes().empty()) drawItems(nullptr, true, stage(view, {&view.frustum, 1}), 1, stats);
+    drawSky(view, views, stats);
 }
 
 void ScenePass::drawSky(const View& view, const gl::UniformSlots<ViewBlock>& views, FrameStats& stats) {

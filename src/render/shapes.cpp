@@ -38,7 +38,7 @@ glm::vec3 scaleOf(const Object& o) {
 }
 
 MaterialBlock materialOf(const Object& o) {
-    MaterialBlock m;
+    MaterialBlock m{};
     m.baseColor = glm::vec4(srgbToLinear(o.color), 1.0f);
     m.checker =
         o.checker ? glm::vec4(srgbToLinear(o.checker->color), o.checker->size) : glm::vec4(0.0f, 0.0f, 0.0f, 0.0f);
@@ -68,6 +68,11 @@ std::vector<LevelledMesh> builtinMeshes() {
     return meshes;
 }
 
+std::uint64_t instanceLook(std::uint32_t mesh, const MaterialBlock& material, const glm::mat4& model) {
+    const std::uint64_t look = hashBytes(&material, sizeof(material), hashBytes(&model, sizeof(glm::mat4)));
+    return hashBytes(&mesh, sizeof(std::uint32_t), look);
+}
+
 void addShapes(FrameObjects& frame, std::span<const Object> objects, double timeS) {
     for (const Object& o : objects) {
         if (o.shape == Shape::Model) continue;
@@ -75,7 +80,7 @@ void addShapes(FrameObjects& frame, std::span<const Object> objects, double time
         InstanceBlock instance;
         instance.model = glm::scale(glm::translate(glm::mat4(1.0f), center), scale);
         // A scale alone: the inverse transpose is the reciprocal scale.
-        instance.normal = glm::mat3x4(glm::vec4(1.0f / scale.x, 0, 0, 0), glm::vec4(0, 1.0f / scale.y, 0, 0),
+        instance.normal = glm::mat3x4(glm::vec4(1.0f / scale.x, 0, 0, 1), glm::vec4(0, 1.0f / scale.y, 0, 0),
                                       glm::vec4(0, 0, 1.0f / scale.z, 0));
         instance.params = glm::uvec4(std::uint32_t(frame.materials.size()), 0, 0, 0);
         const MaterialBlock material = materialOf(o);
@@ -85,9 +90,7 @@ void addShapes(FrameObjects& frame, std::span<const Object> objects, double time
         // Planes are two-sided; boxes and spheres are closed, so culling
         // their back faces is safe and halves their fill.
         frame.draws.push_back({meshOf(o.shape), o.shape == Shape::Plane, bounds});
-        const std::uint64_t look =
-            hashBytes(&material, sizeof(material), hashBytes(&instance.model, sizeof(glm::mat4)));
-        frame.tracked.push_back({bounds, hashBytes(&frame.draws.back().mesh, sizeof(std::uint32_t), look)});
+        frame.tracked.push_back({bounds, instanceLook(frame.draws.back().mesh, material, instance.model)});
     }
 }
 

@@ -23,6 +23,9 @@ struct LevelledMesh {
 // levels for spheres that cover few pixels.
 std::vector<LevelledMesh> builtinMeshes();
 
+// What the capture's change tracking compares of an instance besides its bounds.
+std::uint64_t instanceLook(std::uint32_t mesh, const MaterialBlock& material, const glm::mat4& model);
+
 // Appends each object, placed at time t, and its material.
 void addShapes(FrameObjects& frame, std::span<const Object> objects, double timeS);
 

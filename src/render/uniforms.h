@@ -4,6 +4,8 @@
 // and lights.glsl. Only 4-component vectors and matrices of them, so
 // neither layout adds padding of its own.
 
+#include "bindings.h"
+
 #include <glm/glm.hpp>
 
 namespace dimple::render {
@@ -25,16 +27,22 @@ struct SceneBlock {
 // One instance of a mesh: its placement and its material.
 struct InstanceBlock {
     glm::mat4 model;    // object -> world
-    glm::mat3x4 normal; // object -> world for normals (the inverse transpose of model's 3x3), w unused
+    glm::mat3x4 normal; // object -> world for normals (the inverse transpose of model's 3x3); [0].w: det(model)'s sign
     glm::uvec4 params;  // x: index into the material list
 };
 
-// How an instance shades. `model` picks the shading (MATERIAL_*), so that
-// the glTF metallic-roughness BRDF joins as one more model.
+// How an instance shades. `model` picks the shading (MATERIAL_*): the
+// scene file's Lambert and unlit, and the glTF metallic-roughness BRDF.
+// The fields after params are glTF's; the scene file's shapes leave them 0.
 struct MaterialBlock {
-    glm::vec4 baseColor; // linear rgb, a unused
+    glm::vec4 baseColor; // linear rgb, a: alpha (glTF; 1 for the scene file's shapes)
     glm::vec4 checker;   // linear rgb of the odd cells, w their size in metres (0: no checker)
-    glm::uvec4 params;   // x: model
+    glm::uvec4 params;   // x: model, y: textures present (bit TEXTURE_*), z: ALPHA_* mode
+    glm::vec4 surface;   // metallic, roughness, alpha cutoff, normal scale
+    glm::vec4 emissive;  // linear rgb, w: occlusion strength
+    // Per texture (TEXTURE_*), KHR_texture_transform as two rows of a 2x3
+    // matrix on (u, v, 1); the first row's w is the TEXCOORD set.
+    glm::vec4 uvTransform[2 * MATERIAL_TEXTURES];
 };
 
 // A directional light. Point and spot lights will add a position, a range
@@ -59,7 +67,7 @@ struct MirrorBlock {
 static_assert(sizeof(ViewBlock) == 3 * 64 + 16);
 static_assert(sizeof(SceneBlock) == 3 * 16);
 static_assert(sizeof(InstanceBlock) == 64 + 48 + 16);
-static_assert(sizeof(MaterialBlock) == 3 * 16);
+static_assert(sizeof(MaterialBlock) == 5 * 16 + 2 * MATERIAL_TEXTURES * 16);
 static_assert(sizeof(LightBlock) == 2 * 16);
 static_assert(sizeof(MirrorBlock) == 64 + 2 * 16);
 

@@ -1,0 +1,91 @@
+#version 450 core
+// A glTF primitive's pixel: its material's factors, textures and vertex
+// colour, shaded unlit or by the metallic-roughness BRDF.
+#include "common.glsl"
+#include "lights.glsl"
+#include "metallic_roughness.glsl"
+#include "object_storage.glsl"
+
+in vec3 v_world;
+in vec3 v_normal;
+in vec4 v_tangent;
+in vec2 v_uv0;
+in vec2 v_uv1;
+in vec4 v_color;
+flat in uint v_material;
+
+layout(binding = TEX_MATERIAL + TEXTURE_BASE_COLOR) uniform sampler2D t_baseColor;         // sRGB
+layout(binding = TEX_MATERIAL + TEXTURE_METALLIC_ROUGHNESS) uniform sampler2D t_metalRough; // G roughness, B metal
+layout(binding = TEX_MATERIAL + TEXTURE_NORMAL) uniform sampler2D t_normal;
+layout(binding = TEX_MATERIAL + TEXTURE_OCCLUSION) uniform sampler2D t_occlusion; // R
+layout(binding = TEX_MATERIAL + TEXTURE_EMISSIVE) uniform sampler2D t_emissive;   // sRGB
+
+layout(location = 0) out vec4 o_color;     // rgb linear, a coverage for ALPHA_BLEND
+layout(location = 1) out float o_distance; // from the eye, for the capture's distance cube
+
+bool hasTexture(Material m, int texture) { return (m.params.y & (1u << uint(texture))) != 0u; }
+
+vec2 uvOf(Material m, int texture) {
+    vec4 row0 = m.uvTransform[2 * texture], row1 = m.uvTransform[2 * texture + 1];
+    vec3 uv = vec3(row0.w == 1.0 ? v_uv1 : v_uv0, 1.0);
+    return vec2(dot(row0.xyz, uv), dot(row1.xyz, uv));
+}
+
+// The frame a normal texture is read in: the file's tangents, else one
+// from the screen-space derivatives of position and texture coordinates.
+mat3 normalFrame(vec3 n, vec2 uv) {
+    if (v_tangent.w != 0.0) {
+        vec3 t = normalize(v_tangent.xyz - n * dot(n, v_tangent.xyz));
+        return mat3(t, sign(v_tangent.w) * cross(n, t), n);
+    }
+    vec3 dp1 = dFdx(v_world), dp2 = dFdy(v_world);
+    vec2 duv1 = dFdx(uv), duv2 = dFdy(uv);
+    vec3 dp2perp = cross(dp2, n), dp1perp = cross(n, dp1);
+    vec3 t = dp2perp * duv1.x + dp1perp * duv2.x;
+    vec3 b = dp2perp * duv1.y + dp1perp * duv2.y;
+    float scale = inversesqrt(max(max(dot(t, t), dot(b, b)), 1e-20));
+    return mat3(t * scale, b * scale, n);
+}
+
+void main() {
+    Material m = b_materials[v_material];
+    vec4 base = m.baseColor * v_color;
+    if (hasTexture(m, TEXTURE_BASE_COLOR)) base *= texture(t_baseColor, uvOf(m, TEXTURE_BASE_COLOR));
+    if (m.params.z == ALPHA_MASK && base.a < m.surface.z) discard;
+    // Coverage only where it blends: elsewhere the file's alpha means nothing.
+    float alpha = m.params.z == ALPHA_BLEND ? base.a : 1.0;
+    o_distance = distance(v_world, u_view.eye.xyz);
+    if (m.params.x == MATERIAL_UNLIT) {
+        o_color = vec4(base.rgb, alpha);
+        return;
+    }
+    SurfacePoint p;
+    p.world = v_world;
+    p.toEye = normalize(u_view.eye.xyz - v_world);
+    p.baseColor = base.rgb;
+    p.metallic = m.surface.x;
+    p.roughness = m.surface.y;
+    if (hasTexture(m, TEXTURE_METALLIC_ROUGHNESS)) {
+        vec4 mr = texture(t_metalRough, uvOf(m, TEXTURE_METALLIC_ROUGHNESS));
+        p.roughness *= mr.g;
+        p.metallic *= mr.b;
+    }
+    p.metallic = clamp(p.metallic, 0.0, 1.0);
+    p.roughness = clamp(p.roughness, 0.0, 1.0);
+    // Double-sided materials are seen from behind too: the back face's normal.
+    vec3 n = normalize(gl_FrontFacing ? v_normal : -v_normal);
+    if (hasTexture(m, TEXTURE_NORMAL)) {
+        vec2 uv = uvOf(m, TEXTURE_NORMAL);
+        vec3 tn = texture(t_normal, uv).xyz * 2.0 - 1.0;
+        tn.xy *= m.surface.w;
+        n = normalize(normalFrame(n, uv) * tn);
+    }
+    p.n = n;
+    p.occlusion = 1.0;
+    if (hasTexture(m, TEXTURE_OCCLUSION))
+        p.occlusion = 1.0 + m.emissive.w * (texture(t_occlusion, uvOf(m, TEXTURE_OCCLUSION)).r - 1.0);
+    // The factor applies with or without a texture; black unless the file says otherwise.
+    p.emissive = m.emissive.rgb;
+    if (hasTexture(m, TEXTURE_EMISSIVE)) p.emissive *= texture(t_emissive, uvOf(m, TEXTURE_EMISSIVE)).rgb;
+    o_color = vec4(metallicRoughness(p), alpha);
+}
