@@ -21,16 +21,6 @@ Scene emptyScene(glm::vec3 skyColor = {0.5f, 0.5f, 0.5f}) {
     return scene;
 }
 
-glm::ivec2 project(const Scene& scene, glm::vec3 p, glm::ivec2 size) {
-    const glm::mat4 view = glm::lookAt(scene.camera.position, scene.camera.target, glm::vec3(0, 1, 0));
-    const glm::mat4 proj =
-        glm::perspective(glm::radians(scene.camera.fovYDeg), float(size.x) / float(size.y), 0.1f, 100.0f);
-    const glm::vec4 clip = proj * view * glm::vec4(p, 1.0f);
-    const glm::vec2 ndc = glm::vec2(clip) / clip.w;
-    // Row 0 is the top of the image.
-    return {int((ndc.x * 0.5f + 0.5f) * float(size.x)), int((0.5f - ndc.y * 0.5f) * float(size.y))};
-}
-
 // One step of 8-bit rounding: the GPU writes unorm bytes from floats that
 // went through the sRGB curve and back.
 constexpr int kByteTolerance = 1;
@@ -57,7 +47,7 @@ TEST_P(UnlitColour, AppearsExactlyWhereTheCameraProjectsIt) {
     scene.objects.push_back(unlitBox(c.center, glm::vec3(0.6f), c.color));
     const FrameRequest request{{320, 180}};
     const RgbImage image = renderFrame(scene, request);
-    expectColor(image, project(scene, c.center, request.size), c.color);
+    expectColor(image, projectToPixel(scene, c.center, request.size), c.color);
 }
 
 INSTANTIATE_TEST_SUITE_P(Objects, UnlitColour,
@@ -78,7 +68,7 @@ TEST_F(Mirror, ShowsWhatIsBehindTheCameraAtItsCentre) {
         FrameRequest request;
         request.reflections = mode;
         const RgbImage image = renderFrame(scene, request);
-        expectColor(image, project(scene, scene.mirrors[0].center, request.size), color);
+        expectColor(image, projectToPixel(scene, scene.mirrors[0].center, request.size), color);
     }
 }
 

@@ -2,6 +2,8 @@
 
 #include "scene/normal_map_file.h"
 
+#include <glm/gtc/matrix_transform.hpp>
+
 namespace dimple::test {
 
 namespace {
@@ -31,6 +33,15 @@ void GlTest::TearDown() {
 
 render::CameraPose sceneCamera(const Scene& scene) {
     return {scene.camera.position, scene.camera.target - scene.camera.position, scene.camera.fovYDeg};
+}
+
+glm::ivec2 projectToPixel(const Scene& scene, glm::vec3 p, glm::ivec2 size) {
+    const glm::mat4 view = glm::lookAt(scene.camera.position, scene.camera.target, glm::vec3(0, 1, 0));
+    const glm::mat4 proj =
+        glm::perspective(glm::radians(scene.camera.fovYDeg), float(size.x) / float(size.y), 0.1f, 100.0f);
+    const glm::vec4 clip = proj * view * glm::vec4(p, 1.0f);
+    const glm::vec2 ndc = glm::vec2(clip) / clip.w;
+    return {int((ndc.x * 0.5f + 0.5f) * float(size.x)), int((0.5f - ndc.y * 0.5f) * float(size.y))};
 }
 
 RgbImage renderFrame(render::Renderer& renderer, const Scene& scene, const FrameRequest& r) {

@@ -25,6 +25,9 @@ protected:
 
 // The camera a scene file describes.
 render::CameraPose sceneCamera(const Scene& scene);
+// Where that camera puts a point in a frame of `size` (row 0 at the top),
+// worked out with glm apart from the renderer's own matrices.
+glm::ivec2 projectToPixel(const Scene& scene, glm::vec3 p, glm::ivec2 size);
 
 struct FrameRequest {
     glm::ivec2 size{320, 180};

@@ -1,0 +1,369 @@
+// glTF models as a person would check them on screen: a glTF cube is the
+// scene file's box, in the view and in the mirror, however it is placed;
+// textures are the right way up and sRGB; mirrored nodes are not inside
+// out; MASK cuts where the file says; a primitive without normals is lit
+// face by face; nodes sharing a mesh cost one draw. Every file is built here
+// (support/gltf_builder.h) and decoded as dimple decodes any GLB.
+
+#include "core/color.h"
+#include "gl/gl_fixture.h"
+#include "scene/gltf_file.h"
+#include "scene/png_image.h"
+#include "support/gltf_builder.h"
+#include "support/scene_builders.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/quaternion.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+#include <cmath>
+#include <memory>
+
+namespace dimple::test {
+namespace {
+
+using json = nlohmann::json;
+
+std::shared_ptr<const GltfAsset> decoded(const GltfBuilder& b) {
+    const std::vector<std::uint8_t> glb = b.glb();
+    Result<GltfAsset> asset = decodeGltf(glb, GltfFormat::Binary, "test.glb", "");
+    EXPECT_TRUE(asset.ok()) << (asset ? "" : asset.error().message);
+    return std::make_shared<const GltfAsset>(asset ? std::move(*asset) : GltfAsset{});
+}
+
+// A unit cube about the origin, four vertices a face, each face its own
+// colour (COLOR_0) so that which face shows can be told apart.
+struct CubeArrays {
+    std::vector<float> positions, normals, colors;
+    std::vector<std::uint16_t> indices;
+};
+
+// Faces by their normal, each with two axes u, v where u x v = n, so the
+// corners (-,-) (+,-) (+,+) (-,+) run counter-clockwise seen from outside.
+struct CubeFace {
+    glm::vec3 n, u, v, color;
+};
+constexpr CubeFace kFaces[] = {
+    {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 0}}, {{-1, 0, 0}, {0, 0, 1}, {0, 1, 0}, {0, 1, 0}},
+    {{0, 1, 0}, {0, 0, 1}, {1, 0, 0}, {0, 0, 1}}, {{0, -1, 0}, {1, 0, 0}, {0, 0, 1}, {1, 1, 0}},
+    {{0, 0, 1}, {1, 0, 0}, {0, 1, 0}, {1, 0, 1}}, {{0, 0, -1}, {0, 1, 0}, {1, 0, 0}, {0, 1, 1}}};
+
+CubeArrays cubeArrays() {
+    CubeArrays c;
+    for (const CubeFace& f : kFaces) {
+        const auto first = std::uint16_t(c.positions.size() / 3);
+        for (const glm::vec2 s : {glm::vec2(-1, -1), glm::vec2(1, -1), glm::vec2(1, 1), glm::vec2(-1, 1)}) {
+            const glm::vec3 p = 0.5f * (f.n + s.x * f.u + s.y * f.v);
+            c.positions.insert(c.positions.end(), {p.x, p.y, p.z});
+            c.normals.insert(c.normals.end(), {f.n.x, f.n.y, f.n.z});
+            c.colors.insert(c.colors.end(), {f.color.r, f.color.g, f.color.b, 1.0f});
+        }
+        for (int i : {0, 1, 2, 0, 2, 3}) c.indices.push_back(std::uint16_t(first + i));
+    }
+    return c;
+}
+
+json unlitMaterial(glm::vec3 linear) {
+    return {{"pbrMetallicRoughness", {{"baseColorFactor", {linear.r, linear.g, linear.b, 1.0}}}},
+            {"extensions", {{"KHR_materials_unlit", json::object()}}}};
+}
+
+// The cube as a mesh with material 0; with face colours when asked.
+int addCube(GltfBuilder& b, bool faceColors) {
+    const CubeArrays c = cubeArrays();
+    json attributes = {{"POSITION", b.addPositions(c.positions)},
+                       {"NORMAL", b.addAccessor(c.normals, "VEC3", kGlFloat)}};
+    if (faceColors) attributes["COLOR_0"] = b.addAccessor(c.colors, "VEC4", kGlFloat);
+    const int mesh = b.addMesh(attributes, b.addAccessor(c.indices, "SCALAR", kGlUnsignedShort));
+    b.json["meshes"][std::size_t(mesh)]["primitives"][0]["material"] = 0;
+    return mesh;
+}
+
+void useUnlit(GltfBuilder& b) { b.json["extensionsUsed"] = {"KHR_materials_unlit"}; }
+
+Scene emptyScene() {
+    Scene scene;
+    scene.sky.top = scene.sky.bottom = glm::vec3(0.5f);
+    scene.objects.clear();
+    return scene;
+}
+
+Object modelObject(std::uint32_t model) {
+    Object o;
+    o.shape = Shape::Model;
+    o.model = model;
+    return o;
+}
+
+Scene withModel(Scene scene, std::shared_ptr<const GltfAsset> asset, const Object& object) {
+    scene.models.push_back({"test.glb", std::move(asset)});
+    scene.objects.push_back(object);
+    return scene;
+}
+
+int pixelsOf(const RgbImage& image, glm::vec3 color) {
+    const glm::ivec3 want = glm::ivec3(glm::round(color * 255.0f));
+    int n = 0;
+    for (int y = 0; y < image.height; ++y)
+        for (int x = 0; x < image.width; ++x)
+            n += glm::all(glm::lessThanEqual(glm::abs(glm::ivec3(image.at(x, y)) - want), glm::ivec3(1)));
+    return n;
+}
+
+// Pixels whose colour differs by more than 8-bit rounding.
+int differingPixels(const RgbImage& a, const RgbImage& b) {
+    int n = 0;
+    for (int y = 0; y < a.height; ++y)
+        for (int x = 0; x < a.width; ++x)
+            n += glm::any(glm::greaterThan(glm::abs(glm::ivec3(a.at(x, y)) - glm::ivec3(b.at(x, y))), glm::ivec3(1)));
+    return n;
+}
+
+// --- A glTF cube is the built-in box ---------------------------------------
+
+constexpr glm::vec3 kBoxColor{0.9f, 0.45f, 0.1f};
+constexpr glm::vec3 kBoxSize{0.9f, 1.3f, 0.6f}; // unequal, so a turned or mis-scaled cube shows
+
+struct BoxCase {
+    const char* name;
+    glm::vec3 center;
+    float scale;   // of kBoxSize
+    bool inMirror; // behind the camera, seen only in the ball
+};
+
+class GltfBoxMatchesBuiltInBox : public GlTest, public ::testing::WithParamInterface<BoxCase> {
+protected:
+    Scene base() const {
+        Scene scene = emptyScene();
+        scene.camera = {{0, 1, 3}, {0, 1, 0}, 60};
+        if (!GetParam().inMirror) scene.mirrors[0].center = {0, -50, 0}; // out of sight
+        return scene;
+    }
+    RgbImage builtIn() const {
+        Scene scene = base();
+        scene.objects.push_back(unlitBox(GetParam().center, size(), kBoxColor));
+        return renderFrame(scene, request());
+    }
+    glm::vec3 size() const { return kBoxSize * GetParam().scale; }
+    FrameRequest request() const { return FrameRequest{{640, 360}}; }
+
+    // Same pixels but for silhouette pixels whose centres fall either side of
+    // an edge computed through other float products: at most one pixel in
+    // ten of the box's, a thin band of its outline at these sizes. A box
+    // misplaced, turned or mis-scaled by a fraction of its size differs by
+    // whole faces' worth.
+    void expectSame(const RgbImage& model, const RgbImage& box) const {
+        const int boxPixels = pixelsOf(box, kBoxColor);
+        ASSERT_GT(boxPixels, GetParam().inMirror ? 500 : 5000) << "the box is not where the test means it to be";
+        EXPECT_NEAR(pixelsOf(model, kBoxColor), boxPixels, boxPixels / 10);
+        EXPECT_LE(differingPixels(model, box), boxPixels / 10);
+    }
+};
+
+// The placement in the file: a parent with translation, rotation (a
+// quaternion) and no scale; a child with a matrix that turns back and
+// scales. Only the right order of all three gives the box.
+TEST_P(GltfBoxMatchesBuiltInBox, PlacedByTheNodeHierarchy) {
+    GltfBuilder b;
+    useUnlit(b);
+    b.json["materials"] = {unlitMaterial(srgbToLinear(kBoxColor))};
+    const int mesh = addCube(b, false);
+    const glm::quat turn = glm::angleAxis(glm::radians(90.0f), glm::vec3(0, 1, 0));
+    const glm::mat4 back = glm::scale(glm::mat4_cast(glm::inverse(turn)), size());
+    json matrix = json::array();
+    for (int i = 0; i < 16; ++i) matrix.push_back(glm::value_ptr(back)[i]);
+    const int child = b.addNode({{"mesh", mesh}, {"matrix", matrix}});
+    const glm::vec3 c = GetParam().center;
+    b.addRootNode(
+        {{"translation", {c.x, c.y, c.z}}, {"rotation", {turn.x, turn.y, turn.z, turn.w}}, {"children", {child}}});
+    const RgbImage model = renderFrame(withModel(base(), decoded(b), modelObject(0)), request());
+    expectSame(model, builtIn());
+}
+
+// The placement on the object: rotation_deg turns the cube a quarter about
+// Y after scale, so x and z scales swap places.
+TEST_P(GltfBoxMatchesBuiltInBox, PlacedByTheObject) {
+    GltfBuilder b;
+    useUnlit(b);
+    b.json["materials"] = {unlitMaterial(srgbToLinear(kBoxColor))};
+    b.addRootNode({{"mesh", addCube(b, false)}});
+    Object o = modelObject(0);
+    o.center = GetParam().center;
+    o.rotationDeg = {0, 90, 0};
+    o.scale = {size().z, size().y, size().x};
+    const RgbImage model = renderFrame(withModel(base(), decoded(b), o), request());
+    expectSame(model, builtIn());
+}
+
+INSTANTIATE_TEST_SUITE_P(Views, GltfBoxMatchesBuiltInBox,
+                         ::testing::Values(BoxCase{"in_view", {-1.2f, 1.3f, 0.5f}, 1.0f, false},
+                                           BoxCase{"in_mirror", {0.6f, 1.3f, 8.0f}, 4.0f, true}),
+                         [](const auto& info) { return std::string(info.param.name); });
+
+class GltfRender : public GlTest {};
+
+// --- Textures ---------------------------------------------------------------
+
+// A quad facing +Z, 2 m square about the origin, glTF UVs: (0, 0) at its top-left corner.
+int addQuad(GltfBuilder& b, const std::vector<float>& colors = {}) {
+    const std::vector<float> positions = {-1, 1, 0, 1, 1, 0, 1, -1, 0, -1, -1, 0};
+    const std::vector<float> uvs = {0, 0, 1, 0, 1, 1, 0, 1};
+    const std::vector<std::uint16_t> indices = {0, 2, 1, 0, 3, 2};
+    json attributes = {{"POSITION", b.addPositions(positions)}, {"TEXCOORD_0", b.addAccessor(uvs, "VEC2", kGlFloat)}};
+    if (!colors.empty()) attributes["COLOR_0"] = b.addAccessor(colors, "VEC4", kGlFloat);
+    const int mesh = b.addMesh(attributes, b.addAccessor(indices, "SCALAR", kGlUnsignedShort));
+    b.json["meshes"][std::size_t(mesh)]["primitives"][0]["material"] = 0;
+    return mesh;
+}
+
+// The camera square on to the quad, which fills the middle of the frame.
+Scene quadScene() {
+    Scene scene = emptyScene();
+    scene.camera = {{0, 0, 3}, {0, 0, 0}, 60};
+    scene.mirrors[0].center = {0, -50, 0};
+    return scene;
+}
+
+TEST_F(GltfRender, TextureQuadrantsAreInTheirCornersAndSrgbGreyIsExact) {
+    // 2x2 texels, read nearest: top-left red, top-right green, bottom-left
+    // blue, bottom-right sRGB mid-grey.
+    const glm::ivec3 texels[2][2] = {{{255, 0, 0}, {0, 255, 0}}, {{0, 0, 255}, {128, 128, 128}}};
+    Image16 image;
+    image.width = image.height = 2;
+    image.channels = 3;
+    for (const auto& row : texels)
+        for (const glm::ivec3& t : row)
+            for (int k = 0; k < 3; ++k) image.pixels.push_back(std::uint16_t(t[k] * 257));
+    GltfBuilder b;
+    useUnlit(b);
+    b.json["images"] = {{{"bufferView", b.addView(encodePng(image, 8))}, {"mimeType", "image/png"}}};
+    b.json["samplers"] = {{{"magFilter", 9728}, {"minFilter", 9728}}}; // NEAREST
+    b.json["textures"] = {{{"source", 0}, {"sampler", 0}}};
+    b.json["materials"] = {unlitMaterial(glm::vec3(1.0f))};
+    b.json["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"] = {{"index", 0}};
+    b.addRootNode({{"mesh", addQuad(b)}});
+    const Scene scene = withModel(quadScene(), decoded(b), modelObject(0));
+    const FrameRequest request{{320, 180}};
+    const RgbImage frame = renderFrame(scene, request);
+    const glm::vec3 corners[2][2] = {{{-0.5f, 0.5f, 0}, {0.5f, 0.5f, 0}}, {{-0.5f, -0.5f, 0}, {0.5f, -0.5f, 0}}};
+    for (int row = 0; row < 2; ++row)
+        for (int col = 0; col < 2; ++col) {
+            const glm::ivec2 at = projectToPixel(scene, corners[row][col], request.size);
+            EXPECT_EQ(glm::ivec3(frame.at(at.x, at.y)), texels[row][col]) << "row " << row << ", column " << col;
+        }
+}
+
+// --- Winding ------------------------------------------------------------------
+
+// Seen from +Z, the front of a cube is its +Z face. Inside out, the front
+// faces are culled and the far face's inside shows instead.
+TEST_F(GltfRender, NegativeScaleNodeIsNotInsideOut) {
+    for (const glm::vec3 scale : {glm::vec3(1), glm::vec3(-1, 1, 1), glm::vec3(1, -1, -1)}) {
+        GltfBuilder b;
+        useUnlit(b);
+        b.json["materials"] = {unlitMaterial(glm::vec3(1.0f))};
+        b.addRootNode({{"mesh", addCube(b, true)}, {"scale", {scale.x, scale.y, scale.z}}});
+        const Scene scene = withModel(quadScene(), decoded(b), modelObject(0));
+        const FrameRequest request{{160, 90}};
+        const RgbImage frame = renderFrame(scene, request);
+        // The face the scale turns to +Z: a negative z scale brings the -Z face's colour there.
+        const glm::vec3 front = scale.z > 0 ? kFaces[4].color : kFaces[5].color;
+        const glm::ivec2 at = projectToPixel(scene, {0, 0, 0.5f}, request.size);
+        EXPECT_EQ(glm::ivec3(frame.at(at.x, at.y)), glm::ivec3(front * 255.0f))
+            << "scale " << scale.x << " " << scale.y << " " << scale.z;
+    }
+}
+
+// --- Alpha --------------------------------------------------------------------
+
+// Alpha runs from 0 at the quad's left edge to 1 at its right (COLOR_0):
+// MASK keeps exactly the part at or above the cutoff.
+TEST_F(GltfRender, MaskCutsAtTheCutoff) {
+    const float cutoff = 0.35f;
+    GltfBuilder b;
+    useUnlit(b);
+    b.json["materials"] = {unlitMaterial(glm::vec3(0.0f, 0.0f, 1.0f))};
+    b.json["materials"][0]["alphaMode"] = "MASK";
+    b.json["materials"][0]["alphaCutoff"] = cutoff;
+    b.addRootNode({{"mesh", addQuad(b, {1, 1, 1, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0})}});
+    const Scene scene = withModel(quadScene(), decoded(b), modelObject(0));
+    const FrameRequest request{{320, 180}};
+    const RgbImage frame = renderFrame(scene, request);
+    // The sky's grey within a step of 8-bit rounding (it goes through the sRGB curve and back).
+    const glm::ivec3 sky(128), quad(0, 0, 255);
+    // A twentieth of the quad either side of the cut: several pixels at this size.
+    for (const float alpha : {cutoff - 0.05f, cutoff + 0.05f}) {
+        const glm::ivec2 at = projectToPixel(scene, {2.0f * alpha - 1.0f, 0, 0}, request.size);
+        const glm::ivec3 got(frame.at(at.x, at.y)), want = alpha < cutoff ? sky : quad;
+        EXPECT_TRUE(glm::all(glm::lessThanEqual(glm::abs(got - want), glm::ivec3(1))))
+            << "alpha " << alpha << ": got " << got.r << " " << got.g << " " << got.b;
+    }
+}
+
+// --- Lighting ---------------------------------------------------------------
+
+// A roof of two slopes facing the light differently; no normals in the
+// file, so the loader gives each triangle its own. The same roof with those
+// face normals written out must shade the same, and the two slopes apart.
+TEST_F(GltfRender, PrimitiveWithoutNormalsIsLitFaceByFace) {
+    // Two triangles: the left slope (normal towards -x, +y) and the right (+x, +y).
+    const std::vector<float> positions = {-1, -0.5f, 0.5f, 0, 0.5f,  0.5f, 0, 0.5f, -0.5f,
+                                          0,  0.5f,  0.5f, 1, -0.5f, 0.5f, 0, 0.5f, -0.5f};
+    const glm::vec3 left = glm::normalize(glm::vec3(-1, 1, 0)), right = glm::normalize(glm::vec3(1, 1, 0));
+    const std::vector<float> normals = {left.x,  left.y,  left.z,  left.x,  left.y,  left.z,
+                                        left.x,  left.y,  left.z,  right.x, right.y, right.z,
+                                        right.x, right.y, right.z, right.x, right.y, right.z};
+    Scene scene = emptyScene();
+    scene.camera = {{0, 3, 2.5f}, {0, 0, 0}, 60};
+    scene.mirrors[0].center = {0, -50, 0};
+    scene.lights = {Light{LightType::Directional, {-1.0f, -0.4f, -0.3f}}};
+    const FrameRequest request{{320, 180}};
+    std::vector<RgbImage> frames;
+    for (const bool withNormals : {false, true}) {
+        GltfBuilder b;
+        b.json["materials"] = {{{"pbrMetallicRoughness", {{"metallicFactor", 0.0}, {"roughnessFactor", 1.0}}}}};
+        json attributes = {{"POSITION", b.addPositions(positions)}};
+        if (withNormals) attributes["NORMAL"] = b.addAccessor(normals, "VEC3", kGlFloat);
+        const int mesh = b.addMesh(attributes);
+        b.json["meshes"][std::size_t(mesh)]["primitives"][0]["material"] = 0;
+        b.addRootNode({{"mesh", mesh}});
+        frames.push_back(renderFrame(withModel(scene, decoded(b), modelObject(0)), request));
+    }
+    EXPECT_EQ(differingPixels(frames[0], frames[1]), 0);
+    // The triangles' centroids.
+    const glm::ivec2 l = projectToPixel(scene, {-1.0f / 3, 1.0f / 6, 1.0f / 6}, request.size);
+    const glm::ivec2 r = projectToPixel(scene, {1.0f / 3, 1.0f / 6, 1.0f / 6}, request.size);
+    // The light comes from +x: the right slope faces it, the left turns away.
+    EXPECT_GT(int(frames[0].at(r.x, r.y).g), int(frames[0].at(l.x, l.y).g) + 20);
+}
+
+// --- Draw calls ---------------------------------------------------------------
+
+// However many nodes share the cube, it is one draw (and their triangles all count).
+TEST_F(GltfRender, NodesSharingAMeshAreOneDraw) {
+    std::vector<int> drawCalls;
+    for (const int nodes : {1, 40}) {
+        GltfBuilder b;
+        useUnlit(b);
+        b.json["materials"] = {unlitMaterial(glm::vec3(0.2f, 0.6f, 0.2f))};
+        const int mesh = addCube(b, false);
+        for (int i = 0; i < nodes; ++i)
+            b.addRootNode({{"mesh", mesh},
+                           {"translation", {float(i % 8) - 3.5f, float(i / 8) * 0.6f, 0}},
+                           {"scale", {0.3, 0.3, 0.3}}});
+        Scene scene = emptyScene();
+        scene.camera = {{0, 1.5f, 9}, {0, 1.2f, 0}, 60};
+        scene.mirrors[0].center = {0, -50, 0};
+        scene = withModel(scene, decoded(b), modelObject(0));
+        render::Renderer renderer({64}, flatNormalMap(64, 32));
+        FrameRequest request{{160, 90}};
+        request.drawBall = false;
+        renderFrame(renderer, scene, request);
+        drawCalls.push_back(renderer.lastStats().drawCalls);
+        EXPECT_EQ(renderer.lastStats().triangles, 12LL * nodes) << nodes << " nodes";
+    }
+    EXPECT_EQ(drawCalls[0], drawCalls[1]);
+}
+
+} // namespace
+} // namespace dimple::test
