@@ -367,3 +367,43 @@ TEST_F(GltfRender, NodesSharingAMeshAreOneDraw) {
 
 } // namespace
 } // namespace dimple::test
+
+namespace dimple::test {
+namespace {
+
+// --- The capture --------------------------------------------------------------
+
+// An orbiting glTF cube beside a still one: each frame captures only some
+// texels, and still shows what a fresh capture of everything shows.
+TEST_F(GltfRender, OrbitingModelRecapturesOnlyWhatItCovered) {
+    GltfBuilder b;
+    b.json["materials"] = {
+        {{"pbrMetallicRoughness",
+          {{"baseColorFactor", {0.8, 0.3, 0.1, 1.0}}, {"metallicFactor", 0.2}, {"roughnessFactor", 0.5}}}}};
+    b.addRootNode({{"mesh", addCube(b, true)}, {"scale", {0.5, 0.5, 0.5}}});
+    Scene scene = stillDemoScene();
+    scene.models.push_back({"cube.glb", decoded(b)});
+    Object still = modelObject(0), orbiting = modelObject(0);
+    still.center = {-2.0f, 0.5f, -1.0f};
+    orbiting.center = {2.0f, 1.0f, 0.0f};
+    orbiting.orbit = Orbit{{0, 1, 0}, {0, 1, 0}, 4.0f};
+    scene.objects.push_back(still);
+    scene.objects.push_back(orbiting);
+    constexpr int kCube = 128;
+    render::Renderer tracking({kCube}, flatNormalMap(64, 32));
+    FrameRequest request{{160, 90}};
+    request.cubeSize = kCube;
+    for (int frame = 0; frame <= 4; ++frame) {
+        request.timeS = frame * 0.25;
+        const RgbImage incremental = renderFrame(tracking, scene, request);
+        if (frame > 0) {
+            EXPECT_GT(tracking.lastStats().captureTexels, 0) << "the orbit went unseen, frame " << frame;
+            EXPECT_LT(tracking.lastStats().captureTexels, 6LL * kCube * kCube) << "frame " << frame;
+        }
+        render::Renderer fresh({kCube}, flatNormalMap(64, 32));
+        EXPECT_EQ(differingBytes(incremental, renderFrame(fresh, scene, request)), 0u) << "frame " << frame;
+    }
+}
+
+} // namespace
+} // namespace dimple::test
