@@ -345,6 +345,25 @@ TEST(Cli, BenchPrintsOneJsonObject) {
     EXPECT_GT(out["diagnostics"]["pass_timer_check"]["fenced_ms"].value("main", 0.0), 0.0);
 }
 
+// The demo's main view draws the triangles of what it sees: some, and
+// fewer with the camera turned away from everything. Loading takes time.
+TEST(Cli, BenchCountsTheMainViewsTrianglesAndTheLoad) {
+    const auto bench = [](std::vector<std::string> extra) {
+        std::vector<std::string> args = {"bench", "--frames", "2", "--size", "32x32", "--no-ball"};
+        args.insert(args.end(), extra.begin(), extra.end());
+        const ProcessResult r = runDimple(args);
+        EXPECT_EQ(r.status, 0) << r.err;
+        return nlohmann::json::parse(r.out, nullptr, false);
+    };
+    const nlohmann::json ahead = bench({});
+    const nlohmann::json up = bench({"--camera-target", "0,100,6"});
+    ASSERT_TRUE(ahead.is_object() && up.is_object());
+    EXPECT_GT(ahead.value("triangles_per_frame", 0.0), 0.0) << ahead;
+    EXPECT_LT(up.value("triangles_per_frame", -1.0), ahead.value("triangles_per_frame", 0.0)) << up;
+    ASSERT_TRUE(ahead.contains("load_ms") && ahead["load_ms"].is_number()) << ahead;
+    EXPECT_GE(ahead["load_ms"].get<double>(), 0.0);
+}
+
 // What the run was asked to do, so that it can be run again from its report.
 TEST(Cli, BenchRecordsItsInputs) {
     const ProcessResult demo = runDimple({"bench", "--frames", "1", "--size", "32x16"});

@@ -77,6 +77,40 @@ TEST(ViewDraws, OnlyInstancesInAViewAreDrawn) {
     EXPECT_EQ(draws.visible(), (std::vector<std::uint32_t>{1, 2})) << "seen by either view";
 }
 
+// A mirrored instance needs the other winding to face front, which is a
+// draw's state: its own item, after the mesh's counter-clockwise one.
+TEST(ViewDraws, MirroredInstancesAreAnItemOfTheirOwn) {
+    ViewDraws draws = builtinDraws();
+    std::vector<InstanceDraw> instances = {at(kBoxMesh, {0, 0, -5}), at(kBoxMesh, {1, 0, -5}),
+                                           at(kBoxMesh, {-1, 0, -5})};
+    instances[1].mirrored = true;
+    const View view = lookingDownMinusZ();
+    draws.build(instances, view, {&view.frustum, 1});
+    ASSERT_EQ(draws.items().size(), 2u);
+    EXPECT_FALSE(draws.items()[0].mirrored);
+    EXPECT_EQ(draws.items()[0].count, 2u);
+    EXPECT_TRUE(draws.items()[1].mirrored);
+    EXPECT_EQ(draws.visible(), (std::vector<std::uint32_t>{0, 2, 1}));
+}
+
+// Blending depends on order: blended instances come after every opaque
+// one, one item each, the farthest from the eye first.
+TEST(ViewDraws, BlendedInstancesComeLastFarthestFirst) {
+    ViewDraws draws = builtinDraws();
+    std::vector<InstanceDraw> instances = {at(kBoxMesh, {0, 0, -3}), at(kSphereMesh, {0, 0, -9}),
+                                           at(kBoxMesh, {0, 0, -6}), at(kPlaneMesh, {0, -1, -5}, 1.0f, true)};
+    instances[0].blended = instances[1].blended = instances[2].blended = true;
+    const View view = lookingDownMinusZ();
+    draws.build(instances, view, {&view.frustum, 1});
+    ASSERT_EQ(draws.items().size(), 4u);
+    EXPECT_FALSE(draws.items()[0].blended);
+    for (std::size_t i = 1; i < 4; ++i) {
+        EXPECT_TRUE(draws.items()[i].blended);
+        EXPECT_EQ(draws.items()[i].count, 1u);
+    }
+    EXPECT_EQ(draws.visible(), (std::vector<std::uint32_t>{3, 1, 2, 0}));
+}
+
 // The view's focal length is 256 pixels per unit of tangent: a 0.5 m sphere
 // 2 m away is 64 pixels in radius, 5 m away 25.6, 20 m away 6.4, which
 // fall on either side of the sphere's 48 and 12 pixel levels.

@@ -407,3 +407,92 @@ TEST_F(GltfRender, OrbitingModelRecapturesOnlyWhatItCovered) {
 
 } // namespace
 } // namespace dimple::test
+
+namespace dimple::test {
+namespace {
+
+// --- Shading ------------------------------------------------------------------
+
+// Square on to the light and the camera (n = l = v = h), the BRDF of
+// Appendix B reduces to numbers: Fresnel is F0, and at roughness 1 GGX's D
+// is 1/pi and the height-correlated visibility 1/4.
+// Times pi (the scene's light units), a dielectric (F0 0.04) gives
+// 0.96 diffuse + 0.04/4 specular = 0.97 of the light; a metal gives its
+// base colour / 4. Ambient adds its share of the diffuse colour.
+struct ShadingCase {
+    const char* name;
+    glm::vec3 baseColor; // linear
+    float metallic;
+    glm::vec3 expectedLinear; // per unit of light, before ambient
+    float ambientShare;       // of the base colour that ambient lights
+};
+
+class GltfShading : public GlTest, public ::testing::WithParamInterface<ShadingCase> {};
+
+TEST_P(GltfShading, SquareOnRoughSurfaceShowsTheBrdfsValue) {
+    const ShadingCase& c = GetParam();
+    GltfBuilder b;
+    b.json["materials"] = {{{"pbrMetallicRoughness",
+                             {{"baseColorFactor", {c.baseColor.r, c.baseColor.g, c.baseColor.b, 1.0}},
+                              {"metallicFactor", c.metallic},
+                              {"roughnessFactor", 1.0}}}}};
+    b.addRootNode({{"mesh", addQuad(b)}});
+    Scene scene = withModel(quadScene(), decoded(b), modelObject(0));
+    const float light = 0.6f;
+    scene.ambient = 0.2f;
+    scene.lights = {Light{LightType::Directional, {0, 0, -1}, glm::vec3(1.0f), light}};
+    const FrameRequest request{{160, 90}};
+    const RgbImage frame = renderFrame(scene, request);
+    const glm::vec3 expected =
+        linearToSrgb(c.expectedLinear * light + scene.ambient * c.ambientShare * c.baseColor) * 255.0f;
+    const glm::ivec2 at = projectToPixel(scene, {0, 0, 0}, request.size);
+    const glm::ivec3 got(frame.at(at.x, at.y));
+    // One step of 8-bit rounding.
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(got[k], expected[k], 1.0f) << "channel " << k;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Materials, GltfShading,
+    ::testing::Values(ShadingCase{"white_dielectric", glm::vec3(1.0f), 0.0f, glm::vec3(0.97f), 1.0f},
+                      ShadingCase{"orange_dielectric",
+                                  {0.9f, 0.4f, 0.1f},
+                                  0.0f,
+                                  glm::vec3(0.96f) * glm::vec3(0.9f, 0.4f, 0.1f) + 0.01f,
+                                  1.0f},
+                      ShadingCase{
+                          "copper_metal", {0.95f, 0.64f, 0.54f}, 1.0f, glm::vec3(0.95f, 0.64f, 0.54f) * 0.25f, 0.0f}),
+    [](const auto& info) { return std::string(info.param.name); });
+
+// --- Blending -----------------------------------------------------------------
+
+// Two half-transparent quads before an opaque one: each blends over what is
+// behind it, the farther first, whatever order the file lists them in.
+TEST_F(GltfRender, BlendDrawsBackToFrontOverTheOpaque) {
+    GltfBuilder b;
+    useUnlit(b);
+    const auto blended = [](glm::vec3 c) {
+        json m = unlitMaterial(c);
+        m["pbrMetallicRoughness"]["baseColorFactor"][3] = 0.5;
+        m["alphaMode"] = "BLEND";
+        return m;
+    };
+    b.json["materials"] = {blended({1, 0, 0}), blended({0, 0, 1}), unlitMaterial({0, 1, 0})};
+    for (int m = 0; m < 3; ++m) {
+        const int mesh = addQuad(b);
+        b.json["meshes"][std::size_t(mesh)]["primitives"][0]["material"] = m;
+        // Red nearest, listed first; blue between; the opaque green at the back.
+        b.addRootNode({{"mesh", mesh}, {"translation", {0, 0, -0.5 * m}}});
+    }
+    const Scene scene = withModel(quadScene(), decoded(b), modelObject(0));
+    const FrameRequest request{{160, 90}};
+    const RgbImage frame = renderFrame(scene, request);
+    // Linear light: blue over green, then red over that.
+    const glm::vec3 linear = 0.5f * glm::vec3(1, 0, 0) + 0.5f * (0.5f * glm::vec3(0, 0, 1) + 0.5f * glm::vec3(0, 1, 0));
+    const glm::vec3 expected = linearToSrgb(linear) * 255.0f;
+    const glm::ivec2 at = projectToPixel(scene, {0, 0, 0}, request.size);
+    const glm::ivec3 got(frame.at(at.x, at.y));
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(got[k], expected[k], 1.0f) << "channel " << k;
+}
+
+} // namespace
+} // namespace dimple::test

@@ -138,7 +138,7 @@ int runBench(const BenchCommand& command) {
     std::array<double, 4> fencedMs{}, queriedMs{};
     bool queries = false;
     std::vector<double> frameMs, captureMs, mainMs, mirrorMs, presentMs, craterMs;
-    std::vector<double> faces, faceTexels, drawCalls;
+    std::vector<double> faces, faceTexels, drawCalls, triangles;
     int mirrorReused = 0;
     for (int i = -kWarmupFrames; i < command.frames; ++i) {
         if (i == kFirstQueryFrame) renderer.setTiming(render::Timing::Queries);
@@ -175,6 +175,7 @@ int runBench(const BenchCommand& command) {
         faceTexels.push_back(double(s.captureTexels));
         mirrorReused += s.mirrorReused;
         drawCalls.push_back(s.drawCalls);
+        triangles.push_back(double(s.triangles));
     }
     if (const auto errors = gl::takeDebugErrors(); !errors.empty())
         return fail(Error{"GL errors during the benchmark: " + errors.front()});
@@ -217,6 +218,9 @@ int runBench(const BenchCommand& command) {
     }
     out["mirror_reused_frames"] = mirrorReused;
     out["draw_calls_per_frame"] = roundedMean(drawCalls);
+    out["triangles_per_frame"] = roundedMean(triangles);
+    // The scene's files read and decoded, then its models' meshes and textures uploaded.
+    out["load_ms"] = roundedMs(headless->loadMs + renderer.modelUploadMs());
     out["cube_size"] = renderer.cubeSize(0);
     out["gl_renderer"] = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
     // What decided pass_timer: each pass over the warm-up's two frames by each

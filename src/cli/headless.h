@@ -19,6 +19,7 @@ int runWindow(const WindowCommand& command);
 struct Headless {
     std::unique_ptr<gl::EglContext> context;
     app::Session session;
+    double loadMs = 0.0; // reading the session's scene and the files it names, on a steady clock
 };
 Result<Headless> startHeadless(const SceneOptions& scene, int cubeSize);
 

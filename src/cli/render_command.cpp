@@ -12,6 +12,7 @@
 
 #include <fmt/format.h>
 
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 
@@ -52,11 +53,13 @@ Result<Headless> startHeadless(const SceneOptions& scene, int cubeSize) {
     const gl::Limits limits = gl::queryLimits();
     if (auto ok = gl::checkFrameSize(scene.size, limits); !ok) return ok.error();
     if (auto ok = gl::checkCubeSize(cubeSize, limits); !ok) return ok.error();
+    const auto start = std::chrono::steady_clock::now();
     auto session = loadSession(scene, limits.maxTextureSize);
     if (!session) return session.error();
+    const double loadMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     if (const std::string& odd = session->normalMap.warning; !odd.empty())
         std::fprintf(stderr, "dimple: warning: %s\n", odd.c_str());
-    return Headless{std::move(context).value(), std::move(session).value()};
+    return Headless{std::move(context).value(), std::move(session).value(), loadMs};
 }
 
 int fail(const Error& error) {
