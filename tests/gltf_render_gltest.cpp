@@ -496,3 +496,114 @@ TEST_F(GltfRender, BlendDrawsBackToFrontOverTheOpaque) {
 
 } // namespace
 } // namespace dimple::test
+
+namespace dimple::test {
+namespace {
+
+// --- Texture sets, transforms, emission, normal maps --------------------------
+
+std::vector<std::uint8_t> solidPng(glm::ivec3 texel) {
+    Image16 image;
+    image.width = image.height = 1;
+    image.channels = 3;
+    for (int k = 0; k < 3; ++k) image.pixels.push_back(std::uint16_t(texel[k] * 257));
+    return encodePng(image, 8);
+}
+
+// The quadrant texture (TextureQuadrants... above) read through TEXCOORD_1
+// and a KHR_texture_transform that keeps the top-right quarter: every
+// corner shows green. Read through TEXCOORD_0 (a constant far from it) it
+// would be red, and without the transform each corner its own colour.
+TEST_F(GltfRender, TextureTransformAndSecondUvSetPickTheTexels) {
+    const glm::ivec3 texels[4] = {{255, 0, 0}, {0, 255, 0}, {0, 0, 255}, {128, 128, 128}};
+    Image16 image;
+    image.width = image.height = 2;
+    image.channels = 3;
+    for (const glm::ivec3& t : texels)
+        for (int k = 0; k < 3; ++k) image.pixels.push_back(std::uint16_t(t[k] * 257));
+    GltfBuilder b;
+    b.json["extensionsUsed"] = {"KHR_materials_unlit", "KHR_texture_transform"};
+    b.json["images"] = {{{"bufferView", b.addView(encodePng(image, 8))}, {"mimeType", "image/png"}}};
+    b.json["samplers"] = {{{"magFilter", 9728}, {"minFilter", 9728}}}; // NEAREST
+    b.json["textures"] = {{{"source", 0}, {"sampler", 0}}};
+    b.json["materials"] = {unlitMaterial(glm::vec3(1.0f))};
+    b.json["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"] = {
+        {"index", 0},
+        {"texCoord", 1},
+        {"extensions", {{"KHR_texture_transform", {{"offset", {0.5, 0.0}}, {"scale", {0.5, 0.5}}}}}}};
+    const int mesh = addQuad(b);
+    // The quad's own UVs become set 1; set 0 is a constant that lands on red.
+    json& attributes = b.json["meshes"][std::size_t(mesh)]["primitives"][0]["attributes"];
+    attributes["TEXCOORD_1"] = attributes["TEXCOORD_0"];
+    attributes["TEXCOORD_0"] =
+        b.addAccessor(std::vector<float>{-0.8f, 0.9f, -0.8f, 0.9f, -0.8f, 0.9f, -0.8f, 0.9f}, "VEC2", kGlFloat);
+    b.addRootNode({{"mesh", mesh}});
+    const Scene scene = withModel(quadScene(), decoded(b), modelObject(0));
+    const FrameRequest request{{160, 90}};
+    const RgbImage frame = renderFrame(scene, request);
+    for (const glm::vec3 p :
+         {glm::vec3(-0.7f, 0.7f, 0), glm::vec3(0.7f, 0.7f, 0), glm::vec3(-0.7f, -0.7f, 0), glm::vec3(0.7f, -0.7f, 0)}) {
+        const glm::ivec2 at = projectToPixel(scene, p, request.size);
+        EXPECT_EQ(glm::ivec3(frame.at(at.x, at.y)), glm::ivec3(0, 255, 0)) << "at " << p.x << ", " << p.y;
+    }
+}
+
+// With no light at all, a black surface shows its emission alone: the factor
+// times an sRGB emissive texture.
+TEST_F(GltfRender, EmissionIsFactorTimesTexture) {
+    GltfBuilder b;
+    b.json["images"] = {{{"bufferView", b.addView(solidPng({200, 100, 50}))}, {"mimeType", "image/png"}}};
+    b.json["textures"] = {{{"source", 0}}};
+    b.json["materials"] = {{{"pbrMetallicRoughness", {{"baseColorFactor", {0, 0, 0, 1}}, {"metallicFactor", 0.0}}},
+                            {"emissiveFactor", {0.5, 1.0, 1.0}},
+                            {"emissiveTexture", {{"index", 0}}}}};
+    b.addRootNode({{"mesh", addQuad(b)}});
+    Scene scene = withModel(quadScene(), decoded(b), modelObject(0));
+    scene.lights.clear();
+    scene.ambient = 0.0f;
+    const FrameRequest request{{160, 90}};
+    const RgbImage frame = renderFrame(scene, request);
+    const glm::vec3 expected =
+        linearToSrgb(glm::vec3(0.5f, 1.0f, 1.0f) * srgbToLinear(glm::vec3(200, 100, 50) / 255.0f));
+    const glm::ivec2 at = projectToPixel(scene, {0, 0, 0}, request.size);
+    const glm::ivec3 got(frame.at(at.x, at.y));
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(got[k], expected[k] * 255.0f, 1.0f) << "channel " << k;
+}
+
+// A normal texture whose one texel leans towards +u (the quad's +x), lit
+// from +x at a grazing angle: brighter than the flat quad, and darker when
+// the light comes from -x. Read in the file's tangents or, without them, in
+// the frame from screen-space derivatives: the same light within a few codes.
+TEST_F(GltfRender, NormalTextureLeansTheSurfaceTowardsPlusU) {
+    const auto brightness = [](bool normalMap, bool tangents, float lightX) {
+        GltfBuilder b;
+        // (0.6, 0, 0.8) in tangent space, encoded n * 0.5 + 0.5.
+        b.json["images"] = {{{"bufferView", b.addView(solidPng({204, 128, 230}))}, {"mimeType", "image/png"}}};
+        b.json["textures"] = {{{"source", 0}}};
+        b.json["materials"] = {{{"pbrMetallicRoughness", {{"metallicFactor", 0.0}, {"roughnessFactor", 1.0}}}}};
+        if (normalMap) b.json["materials"][0]["normalTexture"] = {{"index", 0}};
+        const int mesh = addQuad(b);
+        json& attributes = b.json["meshes"][std::size_t(mesh)]["primitives"][0]["attributes"];
+        attributes["NORMAL"] = b.addAccessor(std::vector<float>{0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1}, "VEC3", kGlFloat);
+        if (tangents)
+            attributes["TANGENT"] =
+                b.addAccessor(std::vector<float>{1, 0, 0, 1, 1, 0, 0, 1, 1, 0, 0, 1, 1, 0, 0, 1}, "VEC4", kGlFloat);
+        b.addRootNode({{"mesh", mesh}});
+        Scene scene = withModel(quadScene(), decoded(b), modelObject(0));
+        scene.ambient = 0.0f;
+        scene.lights = {Light{LightType::Directional, {-lightX, 0, -0.3f}}};
+        const FrameRequest request{{160, 90}};
+        const RgbImage frame = renderFrame(scene, request);
+        const glm::ivec2 at = projectToPixel(scene, {0.2f, 0.2f, 0}, request.size);
+        return int(frame.at(at.x, at.y).g);
+    };
+    const int flat = brightness(false, false, 1.0f);
+    for (const bool tangents : {true, false}) {
+        EXPECT_GT(brightness(true, tangents, 1.0f), flat + 20) << "tangents " << tangents;
+        EXPECT_LT(brightness(true, tangents, -1.0f), flat - 20) << "tangents " << tangents;
+    }
+    EXPECT_NEAR(brightness(true, true, 1.0f), brightness(true, false, 1.0f), 3);
+}
+
+} // namespace
+} // namespace dimple::test
