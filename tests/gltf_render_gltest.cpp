@@ -607,3 +607,39 @@ TEST_F(GltfRender, NormalTextureLeansTheSurfaceTowardsPlusU) {
 
 } // namespace
 } // namespace dimple::test
+
+namespace dimple::test {
+namespace {
+
+// The layered capture draws the scene file's shapes in one pass and the
+// models into each face after it: the same reflection as one pass per face.
+TEST_F(GltfRender, LayeredCaptureReflectsModelsAsFacesDo) {
+    if (!render::layeredDrawSupported()) GTEST_SKIP() << "no GL_ARB_shader_viewport_layer_array";
+    GltfBuilder b;
+    b.json["materials"] = {{{"pbrMetallicRoughness", {{"baseColorFactor", {0.2, 0.7, 0.3, 1.0}}}}}};
+    b.addRootNode({{"mesh", addCube(b, true)}});
+    Scene scene = stillDemoScene();
+    scene.models.push_back({"cube.glb", decoded(b)});
+    // Behind the demo's camera: seen only in the ball.
+    for (const glm::vec3 center : {glm::vec3(1.0f, 1.5f, 8.0f), glm::vec3(-1.0f, 1.2f, 7.5f)}) {
+        Object o = modelObject(0);
+        o.center = center;
+        scene.objects.push_back(o);
+    }
+    FrameRequest request{{160, 90}};
+    request.cubeSize = 128;
+    render::Renderer faces({128, CaptureMethod::Faces}, flatNormalMap(64, 32));
+    render::Renderer layered({128, CaptureMethod::Layered}, flatNormalMap(64, 32));
+    const RgbImage a = renderFrame(faces, scene, request);
+    const RgbImage layeredFrame = renderFrame(layered, scene, request);
+    EXPECT_EQ(layered.lastStats().captureMethod, CaptureMethod::Layered);
+    EXPECT_EQ(differingBytes(a, layeredFrame), 0u);
+    // Without the models the frame differs: they are in the reflection.
+    Scene bare = scene;
+    bare.objects.resize(bare.objects.size() - 2);
+    render::Renderer plain({128, CaptureMethod::Layered}, flatNormalMap(64, 32));
+    EXPECT_GT(differingBytes(renderFrame(plain, bare, request), layeredFrame), 0u);
+}
+
+} // namespace
+} // namespace dimple::test
