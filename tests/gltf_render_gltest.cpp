@@ -224,33 +224,62 @@ Scene quadScene() {
     return scene;
 }
 
-TEST_F(GltfRender, TextureQuadrantsAreInTheirCornersAndSrgbGreyIsExact) {
-    // 2x2 texels, read nearest: top-left red, top-right green, bottom-left
-    // blue, bottom-right sRGB mid-grey.
-    const glm::ivec3 texels[2][2] = {{{255, 0, 0}, {0, 255, 0}}, {{0, 0, 255}, {128, 128, 128}}};
+// 2x2 texels, read nearest: top-left red, top-right green, bottom-left
+// blue, bottom-right sRGB mid-grey; by row, then column.
+constexpr glm::ivec3 kQuadrants[2][2] = {{{255, 0, 0}, {0, 255, 0}}, {{0, 0, 255}, {128, 128, 128}}};
+
+// The quadrant image as texture 0, sampled nearest.
+void addQuadrantTexture(GltfBuilder& b) {
     Image16 image;
     image.width = image.height = 2;
     image.channels = 3;
-    for (const auto& row : texels)
+    for (const auto& row : kQuadrants)
         for (const glm::ivec3& t : row)
             for (int k = 0; k < 3; ++k) image.pixels.push_back(std::uint16_t(t[k] * 257));
-    GltfBuilder b;
-    useUnlit(b);
     b.json["images"] = {{{"bufferView", b.addView(encodePng(image, 8))}, {"mimeType", "image/png"}}};
     b.json["samplers"] = {{{"magFilter", 9728}, {"minFilter", 9728}}}; // NEAREST
     b.json["textures"] = {{{"source", 0}, {"sampler", 0}}};
+}
+
+// Points on the quad near each corner, by row and column as kQuadrants.
+constexpr glm::vec3 kQuadCorners[2][2] = {{{-0.7f, 0.7f, 0}, {0.7f, 0.7f, 0}}, {{-0.7f, -0.7f, 0}, {0.7f, -0.7f, 0}}};
+
+// The texel of kQuadrants each corner of the quad should show, by row and column.
+void expectCorners(const Scene& scene, const RgbImage& frame, const glm::ivec2 (&texel)[2][2]) {
+    for (int row = 0; row < 2; ++row)
+        for (int col = 0; col < 2; ++col) {
+            const glm::ivec2 at = projectToPixel(scene, kQuadCorners[row][col], {frame.width, frame.height});
+            const glm::ivec2 t = texel[row][col];
+            EXPECT_EQ(glm::ivec3(frame.at(at.x, at.y)), kQuadrants[t.x][t.y]) << "row " << row << ", column " << col;
+        }
+}
+
+TEST_F(GltfRender, TextureQuadrantsAreInTheirCornersAndSrgbGreyIsExact) {
+    GltfBuilder b;
+    useUnlit(b);
+    addQuadrantTexture(b);
     b.json["materials"] = {unlitMaterial(glm::vec3(1.0f))};
     b.json["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"] = {{"index", 0}};
     b.addRootNode({{"mesh", addQuad(b)}});
     const Scene scene = withModel(quadScene(), decoded(b), modelObject(0));
-    const FrameRequest request{{320, 180}};
-    const RgbImage frame = renderFrame(scene, request);
-    const glm::vec3 corners[2][2] = {{{-0.5f, 0.5f, 0}, {0.5f, 0.5f, 0}}, {{-0.5f, -0.5f, 0}, {0.5f, -0.5f, 0}}};
-    for (int row = 0; row < 2; ++row)
-        for (int col = 0; col < 2; ++col) {
-            const glm::ivec2 at = projectToPixel(scene, corners[row][col], request.size);
-            EXPECT_EQ(glm::ivec3(frame.at(at.x, at.y)), texels[row][col]) << "row " << row << ", column " << col;
-        }
+    const glm::ivec2 same[2][2] = {{{0, 0}, {0, 1}}, {{1, 0}, {1, 1}}};
+    expectCorners(scene, renderFrame(scene, FrameRequest{{320, 180}}), same);
+}
+
+// A quarter turn and an offset of one in v (the extension's own example,
+// at full scale): uv' = (v, 1 - u), the image turned a quarter clockwise on
+// the quad, so that its top-left red shows at the quad's top-right.
+TEST_F(GltfRender, TextureRotationTurnsTheImageClockwise) {
+    GltfBuilder b;
+    b.json["extensionsUsed"] = {"KHR_materials_unlit", "KHR_texture_transform"};
+    addQuadrantTexture(b);
+    b.json["materials"] = {unlitMaterial(glm::vec3(1.0f))};
+    b.json["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"] = {
+        {"index", 0}, {"extensions", {{"KHR_texture_transform", {{"offset", {0.0, 1.0}}, {"rotation", 1.5707963}}}}}};
+    b.addRootNode({{"mesh", addQuad(b)}});
+    const Scene scene = withModel(quadScene(), decoded(b), modelObject(0));
+    const glm::ivec2 turned[2][2] = {{{1, 0}, {0, 0}}, {{1, 1}, {0, 1}}};
+    expectCorners(scene, renderFrame(scene, FrameRequest{{160, 90}}), turned);
 }
 
 // --- Winding ------------------------------------------------------------------
@@ -510,22 +539,14 @@ std::vector<std::uint8_t> solidPng(glm::ivec3 texel) {
     return encodePng(image, 8);
 }
 
-// The quadrant texture (TextureQuadrants... above) read through TEXCOORD_1
-// and a KHR_texture_transform that keeps the top-right quarter: every
-// corner shows green. Read through TEXCOORD_0 (a constant far from it) it
-// would be red, and without the transform each corner its own colour.
+// The quadrant texture read through TEXCOORD_1 and a KHR_texture_transform
+// that keeps the top-right quarter: every corner shows green. Read through
+// TEXCOORD_0 (a constant far from it) it would be red, and without the
+// transform each corner its own colour.
 TEST_F(GltfRender, TextureTransformAndSecondUvSetPickTheTexels) {
-    const glm::ivec3 texels[4] = {{255, 0, 0}, {0, 255, 0}, {0, 0, 255}, {128, 128, 128}};
-    Image16 image;
-    image.width = image.height = 2;
-    image.channels = 3;
-    for (const glm::ivec3& t : texels)
-        for (int k = 0; k < 3; ++k) image.pixels.push_back(std::uint16_t(t[k] * 257));
     GltfBuilder b;
     b.json["extensionsUsed"] = {"KHR_materials_unlit", "KHR_texture_transform"};
-    b.json["images"] = {{{"bufferView", b.addView(encodePng(image, 8))}, {"mimeType", "image/png"}}};
-    b.json["samplers"] = {{{"magFilter", 9728}, {"minFilter", 9728}}}; // NEAREST
-    b.json["textures"] = {{{"source", 0}, {"sampler", 0}}};
+    addQuadrantTexture(b);
     b.json["materials"] = {unlitMaterial(glm::vec3(1.0f))};
     b.json["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"] = {
         {"index", 0},
@@ -539,13 +560,8 @@ TEST_F(GltfRender, TextureTransformAndSecondUvSetPickTheTexels) {
         b.addAccessor(std::vector<float>{-0.8f, 0.9f, -0.8f, 0.9f, -0.8f, 0.9f, -0.8f, 0.9f}, "VEC2", kGlFloat);
     b.addRootNode({{"mesh", mesh}});
     const Scene scene = withModel(quadScene(), decoded(b), modelObject(0));
-    const FrameRequest request{{160, 90}};
-    const RgbImage frame = renderFrame(scene, request);
-    for (const glm::vec3 p :
-         {glm::vec3(-0.7f, 0.7f, 0), glm::vec3(0.7f, 0.7f, 0), glm::vec3(-0.7f, -0.7f, 0), glm::vec3(0.7f, -0.7f, 0)}) {
-        const glm::ivec2 at = projectToPixel(scene, p, request.size);
-        EXPECT_EQ(glm::ivec3(frame.at(at.x, at.y)), glm::ivec3(0, 255, 0)) << "at " << p.x << ", " << p.y;
-    }
+    const glm::ivec2 green[2][2] = {{{0, 1}, {0, 1}}, {{0, 1}, {0, 1}}};
+    expectCorners(scene, renderFrame(scene, FrameRequest{{160, 90}}), green);
 }
 
 // With no light at all, a black surface shows its emission alone: the factor

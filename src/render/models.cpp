@@ -101,10 +101,14 @@ MaterialBlock materialBlock(const GltfAsset& asset, const GltfMaterial& m) {
     for (std::size_t t = 0; t < refs.size(); ++t) {
         const GltfTextureRef& ref = *refs[t];
         if (hasImage(asset, ref)) b.params.y |= 1u << t;
-        // uv' = T(offset) * R(rotation) * S(scale) * uv, R as KHR_texture_transform writes it.
+        // uv' = T(offset) * R(rotation) * S(scale) * uv. R turns counter-clockwise
+        // in UV space, whose v points down: u' = cu + sv, v' = -su + cv, as
+        // three.js, Babylon.js and Khronos's TextureTransformTest model have
+        // it (the extension's sample GLSL turns the other way:
+        // KhronosGroup/glTF#1563).
         const float c = std::cos(ref.rotation), s = std::sin(ref.rotation);
-        b.uvTransform[2 * t] = glm::vec4(c * ref.scale.x, -s * ref.scale.y, ref.offset.x, float(ref.texCoord));
-        b.uvTransform[2 * t + 1] = glm::vec4(s * ref.scale.x, c * ref.scale.y, ref.offset.y, 0.0f);
+        b.uvTransform[2 * t] = glm::vec4(c * ref.scale.x, s * ref.scale.y, ref.offset.x, float(ref.texCoord));
+        b.uvTransform[2 * t + 1] = glm::vec4(-s * ref.scale.x, c * ref.scale.y, ref.offset.y, 0.0f);
     }
     return b;
 }
