@@ -394,12 +394,6 @@ TEST_F(GltfRender, NodesSharingAMeshAreOneDraw) {
     EXPECT_EQ(drawCalls[0], drawCalls[1]);
 }
 
-} // namespace
-} // namespace dimple::test
-
-namespace dimple::test {
-namespace {
-
 // --- The capture --------------------------------------------------------------
 
 // An orbiting glTF cube beside a still one: each frame captures only some
@@ -433,12 +427,6 @@ TEST_F(GltfRender, OrbitingModelRecapturesOnlyWhatItCovered) {
         EXPECT_EQ(differingBytes(incremental, renderFrame(fresh, scene, request)), 0u) << "frame " << frame;
     }
 }
-
-} // namespace
-} // namespace dimple::test
-
-namespace dimple::test {
-namespace {
 
 // --- Shading ------------------------------------------------------------------
 
@@ -522,12 +510,6 @@ TEST_F(GltfRender, BlendDrawsBackToFrontOverTheOpaque) {
     const glm::ivec3 got(frame.at(at.x, at.y));
     for (int k = 0; k < 3; ++k) EXPECT_NEAR(got[k], expected[k], 1.0f) << "channel " << k;
 }
-
-} // namespace
-} // namespace dimple::test
-
-namespace dimple::test {
-namespace {
 
 // --- Texture sets, transforms, emission, normal maps --------------------------
 
@@ -621,12 +603,6 @@ TEST_F(GltfRender, NormalTextureLeansTheSurfaceTowardsPlusU) {
     EXPECT_NEAR(brightness(true, true, 1.0f), brightness(true, false, 1.0f), 3);
 }
 
-} // namespace
-} // namespace dimple::test
-
-namespace dimple::test {
-namespace {
-
 // The layered capture draws the scene file's shapes in one pass and the
 // models into each face after it: the same reflection as one pass per face.
 TEST_F(GltfRender, LayeredCaptureReflectsModelsAsFacesDo) {
@@ -655,6 +631,29 @@ TEST_F(GltfRender, LayeredCaptureReflectsModelsAsFacesDo) {
     bare.objects.resize(bare.objects.size() - 2);
     render::Renderer plain({128, CaptureMethod::Layered}, flatNormalMap(64, 32));
     EXPECT_GT(differingBytes(renderFrame(plain, bare, request), layeredFrame), 0u);
+}
+
+// The models are uploaded when the scene's list names other assets, not
+// every frame: the upload time, a running total, stands still between.
+TEST_F(GltfRender, ModelsUploadOnlyWhenTheListChanges) {
+    const auto cubeAsset = [] {
+        GltfBuilder b;
+        b.json["materials"] = {{{"pbrMetallicRoughness", json::object()}}};
+        b.addRootNode({{"mesh", addCube(b, false)}});
+        return decoded(b);
+    };
+    Scene scene = withModel(quadScene(), cubeAsset(), modelObject(0));
+    render::Renderer renderer({64}, flatNormalMap(64, 32));
+    const FrameRequest request{{64, 36}};
+    renderFrame(renderer, scene, request);
+    const double first = renderer.modelUploadMs();
+    EXPECT_GT(first, 0.0);
+    scene.objects[0].center.x = 0.5f; // a model that moves is not uploaded again
+    renderFrame(renderer, scene, request);
+    EXPECT_EQ(renderer.modelUploadMs(), first);
+    scene.models[0].asset = cubeAsset(); // the same file's content, but another asset
+    renderFrame(renderer, scene, request);
+    EXPECT_GT(renderer.modelUploadMs(), first);
 }
 
 } // namespace
