@@ -5,6 +5,7 @@
 #include "lights.glsl"
 #include "metallic_roughness.glsl"
 #include "object_storage.glsl"
+#include "tangent_frame.glsl"
 
 in vec3 v_world;
 in vec3 v_normal;
@@ -34,10 +35,7 @@ vec2 uvOf(Material m, int texture) {
 // The frame a normal texture is read in: the file's tangents, else one
 // from the screen-space derivatives of position and texture coordinates.
 mat3 normalFrame(vec3 n, vec2 uv) {
-    if (v_tangent.w != 0.0) {
-        vec3 t = normalize(v_tangent.xyz - n * dot(n, v_tangent.xyz));
-        return mat3(t, sign(v_tangent.w) * cross(n, t), n);
-    }
+    if (v_tangent.w != 0.0) return tangentFrame(n, vec4(v_tangent.xyz, sign(v_tangent.w)));
     vec3 dp1 = dFdx(v_world), dp2 = dFdy(v_world);
     vec2 duv1 = dFdx(uv), duv2 = dFdy(uv);
     vec3 dp2perp = cross(dp2, n), dp1perp = cross(n, dp1);
@@ -72,15 +70,17 @@ void main() {
     }
     p.metallic = clamp(p.metallic, 0.0, 1.0);
     p.roughness = clamp(p.roughness, 0.0, 1.0);
-    // Double-sided materials are seen from behind too: the back face's normal.
-    vec3 n = normalize(gl_FrontFacing ? v_normal : -v_normal);
+    // Double-sided materials are seen from behind too, the whole frame
+    // turned round to face the viewer.
+    float facing = gl_FrontFacing ? 1.0 : -1.0;
+    vec3 n = normalize(v_normal);
     if (hasTexture(m, TEXTURE_NORMAL)) {
         vec2 uv = uvOf(m, TEXTURE_NORMAL);
         vec3 tn = texture(t_normal, uv).xyz * 2.0 - 1.0;
         tn.xy *= m.surface.w;
         n = normalize(normalFrame(n, uv) * tn);
     }
-    p.n = n;
+    p.n = facing * n;
     p.occlusion = 1.0;
     if (hasTexture(m, TEXTURE_OCCLUSION))
         p.occlusion = 1.0 + m.emissive.w * (texture(t_occlusion, uvOf(m, TEXTURE_OCCLUSION)).r - 1.0);

@@ -3,7 +3,8 @@
 // what "tangent space" means. Both take the mesh's per-vertex frames: the
 // stamp interpolates them across its triangles, the mirror evaluates the
 // same frames exactly on the sphere (mirror.glsl); the two differ by far
-// less than a crater's slopes.
+// less than a crater's slopes. glTF normal textures (model.frag) are read
+// in the same frame, from the file's tangents.
 
 // Gram-Schmidt, so the interpolated tangent stays perpendicular to the
 // interpolated normal; the handedness comes from the vertex.
