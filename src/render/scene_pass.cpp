@@ -12,25 +12,38 @@ namespace dimple::render {
 
 ScenePass::ScenePass()
     : objectProgram_(gl::linkProgram("object program", {"object.vert", "object.frag"})),
+      modelProgram_(gl::linkProgram("model program", {"model.vert", "model.frag"})),
       skyProgram_(gl::linkProgram("sky program", {"fullscreen.vert", "sky.frag"})),
       emptyVao_(gl::VertexArray::create("fullscreen vao")) {
     static constexpr const char* kLabels[kBuiltinMeshCount] = {"plane mesh", "box mesh", "sphere mesh"};
     std::vector<LevelledMesh> builtin = builtinMeshes();
-    std::vector<MeshLevels> levels;
     for (std::size_t i = 0; i < builtin.size(); ++i) {
         meshes_.emplace_back(builtin[i].mesh, kLabels[i]);
-        levels.push_back(std::move(builtin[i].levels));
+        builtinLevels_.push_back(std::move(builtin[i].levels));
     }
+    rebuildDraws();
+}
+
+void ScenePass::rebuildDraws() {
+    std::vector<MeshLevels> levels = builtinLevels_;
+    levels.insert(levels.end(), models_.levels().begin(), models_.levels().end());
     draws_ = ViewDraws(std::move(levels));
+}
+
+const GpuMesh& ScenePass::mesh(std::uint32_t index) const {
+    return index < kBuiltinMeshCount ? meshes_[index] : models_.meshes()[index - kBuiltinMeshCount];
 }
 
 void ScenePass::update(const Scene& scene, double timeS, std::span<const Object> transient,
                        std::span<const std::uint64_t> transientIds) {
     assert(transientIds.empty() || transientIds.size() == transient.size());
+    const bool newModels = models_.sync(scene.models);
+    if (newModels) rebuildDraws();
     frame_.clear();
     for (std::size_t i = 0; i < scene.objects.size(); ++i) addShape(frame_, scene.objects[i], timeS, trackedId(i, 0));
     for (std::size_t i = 0; i < transient.size(); ++i)
         addShape(frame_, transient[i], timeS, transientTrackedId(transientIds.empty() ? i : transientIds[i]));
+    models_.addInstances(frame_, scene, timeS, kBuiltinMeshCount);
     addLights(frame_, scene);
     instances_.upload(std::span<const InstanceBlock>(frame_.instances));
     materials_.upload(std::span<const MaterialBlock>(frame_.materials));
@@ -42,8 +55,10 @@ void ScenePass::update(const Scene& scene, double timeS, std::span<const Object>
     // Each view of the frame writes its own region, so no draw waits on a
     // buffer another view's draw still reads.
     regionSize_ = std::max(regionSize_, frame_.instances.size());
-    if (visible_.reserve(regionSize_ * kMaxViews * sizeof(std::uint32_t)))
+    if (visible_.reserve(regionSize_ * kMaxViews * sizeof(std::uint32_t)) || newModels) {
         for (GpuMesh& mesh : meshes_) mesh.attachInstanceIndices(visible_.id());
+        models_.attachInstanceIndices(visible_.id());
+    }
     nextRegion_ = 0;
 }
 
@@ -59,22 +74,41 @@ std::size_t ScenePass::stage(const View& view) {
     return region;
 }
 
-void ScenePass::drawItems(std::size_t first, FrameStats& stats) {
+long long ScenePass::drawItems(std::size_t first, FrameStats& stats) {
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
     glDepthMask(GL_TRUE);
     glDisable(GL_BLEND);
-    glUseProgram(objectProgram_.id());
     instances_.bindStorage(SSBO_INSTANCES);
     materials_.bindStorage(SSBO_MATERIALS);
     lights_.bindStorage(SSBO_LIGHTS);
+    GLuint program = 0;
+    bool blending = false;
+    long long triangles = 0;
     for (const DrawItem& item : draws_.items()) {
+        const bool model = item.mesh >= kBuiltinMeshCount;
+        const GLuint wanted = model ? modelProgram_.id() : objectProgram_.id();
+        if (wanted != program) glUseProgram(program = wanted);
         if (item.doubleSided)
             glDisable(GL_CULL_FACE);
         else
             glEnable(GL_CULL_FACE);
+        glFrontFace(item.mirrored ? GL_CW : GL_CCW);
+        if (item.blended && !blending) {
+            // Over what is drawn, without hiding what comes after; the
+            // distance the capture keeps stays the opaque surface's.
+            blending = true;
+            glEnablei(GL_BLEND, 0);
+            glBlendFunci(0, GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+            glColorMaski(1, GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+            glDepthMask(GL_FALSE);
+        }
+        if (model) {
+            const ModelMeshBindings& bindings = models_.bindings()[item.mesh - kBuiltinMeshCount];
+            for (GLuint t = 0; t < MATERIAL_TEXTURES; ++t) glBindTextureUnit(TEX_MATERIAL + t, bindings.textures[t]);
+        }
         const IndexRange range = draws_.levels(item.mesh).lods[item.lod];
-        glBindVertexArray(meshes_[item.mesh].vao());
+        glBindVertexArray(mesh(item.mesh).vao());
         // The base instance offsets the instance attribute, so each item
         // reads its own run of the view's indices. (WebGL2 has no base
         // instance: a port points the attribute at the run instead.)
@@ -82,13 +116,22 @@ void ScenePass::drawItems(std::size_t first, FrameStats& stats) {
                                             reinterpret_cast<const void*>(std::uintptr_t(range.first) * 4),
                                             GLsizei(item.count), GLuint(first + item.firstInstance));
         ++stats.drawCalls;
+        triangles += (long long)(range.count / 3) * item.count;
     }
+    glFrontFace(GL_CCW);
+    if (blending) {
+        glDisablei(GL_BLEND, 0);
+        glColorMaski(1, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+        glDepthMask(GL_TRUE);
+    }
+    return triangles;
 }
 
-void ScenePass::draw(const View& view, const gl::UniformSlots<ViewBlock>& views, FrameStats& stats) {
+long long ScenePass::draw(const View& view, const gl::UniformSlots<ViewBlock>& views, FrameStats& stats) {
     views.bind(UBO_VIEW, view.uniformSlot);
-    drawItems(stage(view), stats);
+    const long long triangles = drawItems(stage(view), stats);
     drawSky(view, views, stats);
+    return triangles;
 }
 
 void ScenePass::drawSky(const View& view, const gl::UniformSlots<ViewBlock>& views, FrameStats& stats) {

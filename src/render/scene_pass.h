@@ -14,6 +14,7 @@
 #include "render/draw_items.h"
 #include "render/frame.h"
 #include "render/gpu_mesh.h"
+#include "render/models.h"
 
 #include <span>
 #include <vector>
@@ -28,10 +29,11 @@ public:
     ScenePass();
 
     // Places every object at the frame's time and uploads the frame's
-    // instances, materials and lights; call once per frame. transientIds:
-    // one per transient object, the same from frame to frame for the same
-    // object (a projectile's serial), or none to number them by their
-    // place in the list.
+    // instances, materials and lights; call once per frame. The scene's
+    // glTF models are uploaded on the first call and whenever the list
+    // names other assets. transientIds: one per transient object, the same
+    // from frame to frame for the same object (a projectile's serial), or
+    // none to number them by their place in the list.
     void update(const Scene& scene, double timeS, std::span<const Object> transient = {},
                 std::span<const std::uint64_t> transientIds = {});
 
@@ -40,19 +42,30 @@ public:
     // Changes with anything in the light list, which lights every face.
     std::uint64_t lightsLook() const;
 
-    // Draws into the bound framebuffer, whose viewport is already set.
-    void draw(const View& view, const gl::UniformSlots<ViewBlock>& views, FrameStats& stats);
+    // Draws into the bound framebuffer, whose viewport is already set;
+    // returns the triangles it drew.
+    long long draw(const View& view, const gl::UniformSlots<ViewBlock>& views, FrameStats& stats);
+
+    // Milliseconds the models' uploads took, all of them.
+    double modelUploadMs() const { return models_.uploadMs(); }
 
 private:
     // Culls into draws_ and uploads the survivors' indices to the next
     // region of the visible-index buffer; returns the region's first entry.
     std::size_t stage(const View& view);
-    void drawItems(std::size_t first, FrameStats& stats);
+    // The staged items, built-in meshes with the object program and models
+    // with the model program. Returns the triangles.
+    long long drawItems(std::size_t first, FrameStats& stats);
     void drawSky(const View& view, const gl::UniformSlots<ViewBlock>& views, FrameStats& stats);
+    void rebuildDraws();
+    const GpuMesh& mesh(std::uint32_t index) const;
 
     std::vector<GpuMesh> meshes_;
+    std::vector<MeshLevels> builtinLevels_;
+    SceneModels models_;
     ViewDraws draws_;
     gl::Program objectProgram_;
+    gl::Program modelProgram_;
     gl::Program skyProgram_;
     gl::VertexArray emptyVao_;
     gl::DynamicBuffer instances_{"object instances"};
