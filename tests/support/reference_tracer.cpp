@@ -1,4 +1,5 @@
 #include "support/reference_tracer.h"
+#include "support/reference_models.h"
 
 #include <algorithm>
 #include <cmath>
@@ -96,9 +97,11 @@ struct Placed {
 struct SceneHit {
     Hit hit;
     int id = -1;
+    std::optional<ModelHit> model; // a glTF model's triangle; hit.normal is then unused
 };
 
-std::optional<SceneHit> nearestObject(const std::vector<Placed>& placed, const Ray& ray) {
+// The built-in shapes; glTF models are ReferenceModels' to hit.
+std::optional<SceneHit> nearestShape(const std::vector<Placed>& placed, const Ray& ray) {
     std::optional<SceneHit> best;
     for (int i = 0; i < static_cast<int>(placed.size()); ++i) {
         const Object& o = *placed[i].object;
@@ -109,10 +112,16 @@ std::optional<SceneHit> nearestObject(const std::vector<Placed>& placed, const R
         case Shape::Sphere: hit = hitSphere(ray, placed[i].center, o.radius); break;
         case Shape::Model: break;
         }
-        if (hit && (!best || hit->t < best->hit.t)) best = SceneHit{*hit, i};
+        if (hit && (!best || hit->t < best->hit.t)) best = SceneHit{*hit, i, std::nullopt};
     }
     return best;
 }
+
+// What one light brings to a point: the way to it, and the light arriving, linear.
+struct LightSample {
+    dvec3 toLight;
+    dvec3 radiance;
+};
 
 dvec3 albedoAt(const Placed& placed, dvec3 point) {
     const Object& o = *placed.object;
@@ -133,32 +142,58 @@ struct Seen {
 struct Tracer {
     const Scene& scene;
     std::vector<Placed> placed;
-    dvec3 toLight{0.0}; // unit vector against the light's travel; zero for a degenerate light
-    dvec3 lightLinear{0.0};
+    ReferenceModels models;
 
-    Tracer(const Scene& s, double timeS) : scene(s) {
+    Tracer(const Scene& s, double timeS) : scene(s), models(s, timeS) {
         for (const Object& o : s.objects) placed.push_back({&o, dvec3(objectCenterAt(o, timeS))});
-        const Light& light = s.lights.front();
-        const dvec3 dir(light.direction);
-        if (glm::length(dir) > 0.0) toLight = -glm::normalize(dir);
-        lightLinear = dvec3(srgbToLinear(dvec3(light.color))) * double(light.intensity);
+    }
+
+    // Every light at a point: the one place the tracer's lights are worked out.
+    std::vector<LightSample> lightsAt(dvec3) const {
+        std::vector<LightSample> out;
+        for (const Light& light : scene.lights) {
+            const dvec3 dir(light.direction);
+            if (light.type != LightType::Directional || !(glm::length(dir) > 0.0)) continue;
+            out.push_back({-glm::normalize(dir), srgbToLinear(dvec3(light.color)) * double(light.intensity)});
+        }
+        return out;
     }
 
     dvec3 sky(dvec3 dir) const { return glm::mix(dvec3(scene.sky.bottom), dvec3(scene.sky.top), (dir.y + 1.0) * 0.5); }
 
+    std::optional<SceneHit> nearest(const Ray& ray) const {
+        std::optional<SceneHit> best = nearestShape(placed, ray);
+        const double tMax = best ? best->hit.t : std::numeric_limits<double>::infinity();
+        if (const std::optional<ModelHit> model = models.nearest(ray.origin, ray.dir, tMax))
+            best = SceneHit{Hit{model->t, dvec3(0.0)}, model->object, model};
+        return best;
+    }
+
     // Objects and sky only: the ball is convex, so it never sees itself.
-    Seen traceObjects(const Ray& ray) const { return shade(ray, nearestObject(placed, ray)); }
+    Seen traceObjects(const Ray& ray) const { return shade(ray, nearest(ray)); }
 
     Seen shade(const Ray& ray, const std::optional<SceneHit>& hit) const {
         if (!hit) return {sky(ray.dir), false, -1};
+        const dvec3 point = ray.origin + hit->hit.t * ray.dir;
+        if (hit->model) return {shadeModel(models.surface(*hit->model), point, -ray.dir), true, hit->id};
         const Placed& p = placed[hit->id];
-        const dvec3 albedo = albedoAt(p, ray.origin + hit->hit.t * ray.dir);
+        const dvec3 albedo = albedoAt(p, point);
         if (p.object->unlit) return {albedo, false, hit->id};
         // Two-sided: light the face the ray sees.
         const dvec3 n = glm::dot(hit->hit.normal, ray.dir) > 0.0 ? -hit->hit.normal : hit->hit.normal;
-        const double diffuse = std::max(0.0, glm::dot(n, toLight));
-        const dvec3 lin = srgbToLinear(albedo) * (static_cast<double>(scene.ambient) + lightLinear * diffuse);
-        return {lin, true, hit->id};
+        dvec3 light(scene.ambient);
+        for (const LightSample& l : lightsAt(point)) light += l.radiance * std::max(0.0, glm::dot(n, l.toLight));
+        return {srgbToLinear(albedo) * light, true, hit->id};
+    }
+
+    // Linear, as the renderer's glTF materials: KHR_materials_unlit is the base colour itself.
+    dvec3 shadeModel(const ModelSurface& s, dvec3 point, dvec3 toViewer) const {
+        if (s.unlit) return s.baseColor;
+        dvec3 lin = gltfUnlitTerms(s, scene.ambient);
+        for (const LightSample& l : lightsAt(point))
+            lin +=
+                l.radiance * std::max(0.0, glm::dot(s.normal, l.toLight)) * gltfBrdf(s, s.normal, toViewer, l.toLight);
+        return lin;
     }
 
     glm::u8vec3 mirrorPixel(const Ray& ray, const Hit& ballHit, int& id) const {
@@ -227,9 +262,9 @@ ReferenceFrame traceReference(const Scene& scene, int width, int height, double 
         for (int x = 0; x < width; ++x) {
             const std::size_t i = static_cast<std::size_t>(y) * width + x;
             const Ray ray = camera.through(x, y);
-            const std::optional<Hit> ball =
-                ballPresent ? hitSphere(ray, dvec3(scene.mirrors[0].center), scene.mirrors[0].radius) : std::nullopt;
-            const std::optional<SceneHit> object = nearestObject(tracer.placed, ray);
+            std::optional<Hit> ball;
+            if (ballPresent) ball = hitSphere(ray, dvec3(scene.mirrors[0].center), scene.mirrors[0].radius);
+            const std::optional<SceneHit> object = tracer.nearest(ray);
             glm::u8vec3 rgb;
             int id = -1;
             if (ball && (!object || ball->t <= object->hit.t)) {
