@@ -1,5 +1,8 @@
 #include "support/image_compare.h"
 
+#include "core/color.h"
+#include "scene/gltf_asset.h"
+
 #include <png.h>
 
 #include <algorithm>
@@ -78,9 +81,14 @@ std::vector<glm::u8vec3> scenePalette(const Scene& scene) {
         if (std::find(palette.begin(), palette.end(), b) == palette.end()) palette.push_back(b);
     };
     for (const Object& o : scene.objects) {
+        if (o.shape == Shape::Model) continue; // its colours are its file's
         add(o.color);
         if (o.checker) add(o.checker->color);
     }
+    for (const SceneModel& model : scene.models)
+        if (model.asset)
+            for (const GltfMaterial& m : model.asset->materials)
+                if (m.unlit) add(linearToSrgb(glm::vec3(m.baseColorFactor)));
     add(scene.sky.top);
     add(scene.sky.bottom);
     return palette;

@@ -24,7 +24,9 @@ struct RgbImage {
 };
 
 // Every colour an unlit scene with a constant sky can show, as 8-bit: each
-// object's colour, each checker colour, the sky's top and bottom. No duplicates.
+// object's colour, each checker colour, each unlit glTF material's base
+// colour factor (untextured, without vertex colours), the sky's top and
+// bottom. No duplicates.
 std::vector<glm::u8vec3> scenePalette(const Scene& scene);
 
 // Index of the palette entry nearest to c (squared RGB distance; ties go to

@@ -25,6 +25,18 @@ inline Object unlitSphere(glm::vec3 center, float radius, glm::vec3 color) {
     return o;
 }
 
+// A glTF model (scene.models[model]) placed as objectPlacement places it.
+inline Object modelObject(std::uint32_t model, glm::vec3 center, glm::vec3 rotationDeg = glm::vec3(0.0f),
+                          glm::vec3 scale = glm::vec3(1.0f)) {
+    Object o;
+    o.shape = Shape::Model;
+    o.model = model;
+    o.center = center;
+    o.rotationDeg = rotationDeg;
+    o.scale = scale;
+    return o;
+}
+
 // The demo scene with nothing orbiting: every frame of it is the same.
 inline Scene stillDemoScene() {
     Scene scene = demoScene();

@@ -26,8 +26,8 @@ std::optional<TriangleHit> hitTriangle(const BvhTriangle& tri, glm::dvec3 origin
     if (v < 0.0 || u + v > 1.0) return std::nullopt;
     const double t = glm::dot(e2, q) * inv;
     if (!(t > 0.0)) return std::nullopt;
-    // det < 0: the direction runs against the face normal e1 x e2, i.e. the ray comes from the front.
-    return TriangleHit{t, 0, u, v, det < 0.0};
+    // det = -dir . (e1 x e2): positive when the ray runs against the counter-clockwise normal.
+    return TriangleHit{t, 0, u, v, det > 0.0};
 }
 
 // Entry distance into the box, or infinity when the ray misses it before tMax.
