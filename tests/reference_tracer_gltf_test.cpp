@@ -219,12 +219,12 @@ TEST(ReferenceTracerGltf, TextureUvOriginIsTheImagesTopLeft) {
 // ---- lit: the glTF BRDF, worked by hand ----
 
 // With n = l = v = h: D = 1 / (pi alpha^2), the height-correlated
-// visibility is 1 / 4 whatever alpha, Schlick's F is F0 (0.04, or the base
-// colour for metal). pi * BRDF = (1 - m) ((1 - 0.04) c + 0.04 s) + m s c,
-// s = pi D V = 1 / (4 alpha^2).
+// visibility is 1 / 4 whatever alpha, and Schlick's F is f0 = mix(0.04, c, m).
+// pi * BRDF = (1 - f0) (1 - m) c + f0 s, s = pi D V = 1 / (4 alpha^2).
 glm::vec3 headOnPiBrdf(glm::vec3 c, float metallic, float roughness) {
     const float alpha = roughness * roughness, s = 1.0f / (4.0f * alpha * alpha);
-    return (1.0f - metallic) * (0.96f * c + 0.04f * s) + metallic * s * c;
+    const glm::vec3 f0 = glm::mix(glm::vec3(0.04f), c, metallic);
+    return (1.0f - f0) * (1.0f - metallic) * c + f0 * s;
 }
 
 struct LitCase {

@@ -166,18 +166,19 @@ ModelSurface ReferenceModels::surface(const ModelHit& hit) const {
 glm::dvec3 gltfBrdf(const ModelSurface& s, dvec3 n, dvec3 toViewer, dvec3 toLight) {
     const double nl = glm::dot(n, toLight);
     if (!(nl > 0.0)) return dvec3(0.0);
-    const double nv = std::abs(glm::dot(n, toViewer));
+    // As the renderer: a shading normal turned a hair away from the viewer still shades.
+    const double nv = std::max(glm::dot(n, toViewer), 1e-4);
     const dvec3 h = glm::normalize(toLight + toViewer);
-    const double nh = glm::dot(n, h), vh = std::abs(glm::dot(toViewer, h));
-    const double a2 = std::pow(s.roughness, 4.0); // alpha = roughness^2, squared
-    const double dDenominator = glm::pi<double>() * std::pow(nh * nh * (a2 - 1.0) + 1.0, 2.0);
-    const double d = nh > 0.0 && dDenominator > 0.0 ? a2 / dDenominator : 0.0;
-    const double visDenominator = nl * std::sqrt(nv * nv * (1.0 - a2) + a2) + nv * std::sqrt(nl * nl * (1.0 - a2) + a2);
-    const double specular = visDenominator > 0.0 ? d * 0.5 / visDenominator : 0.0;
-    const double schlick = std::pow(1.0 - vh, 5.0);
-    const dvec3 dielectric = glm::mix(s.baseColor / glm::pi<double>(), dvec3(specular), 0.04 + 0.96 * schlick);
-    const dvec3 metal = specular * (s.baseColor + (1.0 - s.baseColor) * schlick);
-    return glm::pi<double>() * glm::mix(dielectric, metal, s.metallic);
+    const double nh = std::max(glm::dot(n, h), 0.0), vh = std::clamp(glm::dot(toViewer, h), 0.0, 1.0);
+    // Perfectly smooth GGX is a delta no light can hit: the renderer's floor on alpha.
+    const double alpha = std::max(s.roughness * s.roughness, 1e-3), a2 = alpha * alpha;
+    const double d = a2 / (glm::pi<double>() * std::pow(nh * nh * (a2 - 1.0) + 1.0, 2.0));
+    const double visibility =
+        0.5 / (nl * std::sqrt(nv * nv * (1.0 - a2) + a2) + nv * std::sqrt(nl * nl * (1.0 - a2) + a2));
+    const dvec3 f0 = glm::mix(dvec3(0.04), s.baseColor, s.metallic);
+    const dvec3 fresnel = f0 + (1.0 - f0) * std::pow(1.0 - vh, 5.0);
+    const dvec3 diffuse = (1.0 - fresnel) * (1.0 - s.metallic) * s.baseColor / glm::pi<double>();
+    return glm::pi<double>() * (diffuse + fresnel * d * visibility);
 }
 
 glm::dvec3 gltfUnlitTerms(const ModelSurface& s, double ambient) {

@@ -78,11 +78,12 @@ private:
     TriangleBvh bvh_; // last: built from what place() fills in
 };
 
-// The glTF BRDF (the specification's Appendix B: Lambert diffuse,
-// GGX with height-correlated Smith visibility, Schlick's Fresnel) times pi:
-// what a light's radiance times n.l is multiplied by, so that a white,
-// fully rough dielectric is close to a white Lambert surface under the
-// scene's lights, as the renderer scales it. n, toViewer and toLight are unit.
+// The glTF BRDF times pi, in the form of the specification's Appendix B
+// sample implementation, as the renderer has it: (1 - F) c_diff / pi +
+// F D V, with Schlick's F from f0 = mix(0.04, base, metallic), GGX's D and
+// the height-correlated Smith V. Times pi, it is what a light's radiance
+// times n.l is multiplied by: a white, fully rough dielectric is then close
+// to a white Lambert surface under the scene's lights. All vectors unit.
 glm::dvec3 gltfBrdf(const ModelSurface& s, glm::dvec3 n, glm::dvec3 toViewer, glm::dvec3 toLight);
 
 // What a glTF surface gives without any light: the scene's ambient share of
