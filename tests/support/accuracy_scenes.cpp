@@ -1,4 +1,5 @@
 #include "support/accuracy_scenes.h"
+#include "support/gltf_models.h"
 #include "support/scene_builders.h"
 
 #include <cmath>
@@ -120,10 +121,54 @@ AccuracyScene farObjects() {
     return {"far_objects", s, false};
 }
 
+// Towers of unlit glTF cubes: one mesh drawn by several nodes (TRS, a
+// matrix, a mirroring scale), the file placed twice, turned and scaled.
+std::shared_ptr<const GltfAsset> towersFile() {
+    GltfBuilder b;
+    const int red = addMesh(b, makeBox(), addUnlitMaterial(b, kRed));
+    const int yellow = addMesh(b, makeBox(), addUnlitMaterial(b, kYellow));
+    const int blue = addMesh(b, makeBox(), addUnlitMaterial(b, kBlue));
+    b.addRootNode({{"mesh", red}, {"translation", {0.0, 0.7, 0.0}}, {"scale", {0.6, 1.4, 0.6}}});
+    // 45 degrees about Y, half size, on top: as a column-major matrix.
+    const double c = 0.5 * std::sqrt(0.5);
+    b.addRootNode({{"mesh", yellow}, {"matrix", {c, 0, -c, 0, 0, 0.5, 0, 0, c, 0, c, 0, 0, 1.65, 0, 1}}});
+    b.addRootNode({{"mesh", red}, {"translation", {0.75, 0.2, 0.35}}, {"scale", {0.4, 0.4, 0.4}}});
+    b.addRootNode({{"mesh", blue}, {"translation", {-0.2, 0.25, 0.65}}, {"scale", {-0.5, 0.5, 0.5}}});
+    return loadBuilt(b, "towers.glb");
+}
+
+// 8192 triangles: where the capture's texels and the tracer's facets must agree.
+std::shared_ptr<const GltfAsset> globeFile() {
+    GltfBuilder b;
+    b.addRootNode({{"mesh", addMesh(b, makeUvSphere(64, 64), addUnlitMaterial(b, kCyan))}});
+    return loadBuilt(b, "globe.glb");
+}
+
+// A wall facing +Z, put behind the camera: the ball sees its back, which
+// only a double-sided material shows.
+std::shared_ptr<const GltfAsset> wallFile() {
+    GltfBuilder b;
+    const int mesh = addMesh(b, makePlane(), addUnlitMaterial(b, kMagenta));
+    b.json["materials"][0]["doubleSided"] = true;
+    b.addRootNode({{"mesh", mesh}, {"rotation", {std::sqrt(0.5), 0, 0, std::sqrt(0.5)}}}); // XZ to XY, facing +Z
+    return loadBuilt(b, "wall.glb");
+}
+
+AccuracyScene gltfModels() {
+    Scene s = baseScene({{0.0f, 1.4f, 4.0f}, {0.0f, 1.0f, 0.0f}, 55.0f});
+    s.models = {{"towers.glb", towersFile()}, {"globe.glb", globeFile()}, {"wall.glb", wallFile()}};
+    s.objects = {checkerFloor(0.0f), modelObject(0, {1.9f, 0.0f, 0.1f}, {0.0f, 30.0f, 0.0f}),
+                 modelObject(0, {-1.9f, 0.0f, 0.7f}, {0.0f, -40.0f, 0.0f}, glm::vec3(0.8f)),
+                 modelObject(1, {1.2f, 0.45f, 1.8f}, {}, glm::vec3(0.45f)),
+                 modelObject(2, {0.3f, 1.5f, 5.2f}, {}, {6.0f, 3.0f, 1.0f})};
+    return {"gltf_models", s};
+}
+
 } // namespace
 
 std::vector<AccuracyScene> accuracyScenes() {
-    return {nearBoxes(), spheresAround(), aboveBelow(), room(), grazingClose(), grazingLow(), farObjects()};
+    return {nearBoxes(),    spheresAround(), aboveBelow(), room(),
+            grazingClose(), grazingLow(),    farObjects(), gltfModels()};
 }
 
 } // namespace dimple::test
