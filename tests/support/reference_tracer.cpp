@@ -117,12 +117,6 @@ std::optional<SceneHit> nearestShape(const std::vector<Placed>& placed, const Ra
     return best;
 }
 
-// What one light brings to a point: the way to it, and the light arriving, linear.
-struct LightSample {
-    dvec3 toLight;
-    dvec3 radiance;
-};
-
 dvec3 albedoAt(const Placed& placed, dvec3 point) {
     const Object& o = *placed.object;
     if (o.shape != Shape::Plane || !o.checker || !(o.checker->size > 0.0f)) return dvec3(o.color);
@@ -139,6 +133,20 @@ struct Seen {
     int id = -1;
 };
 
+// What one light brings to a point, the one place every shading model asks:
+// directional lights only, as the renderer's addLights has them; zero for a
+// degenerate light and for the kinds not drawn.
+struct Arriving {
+    dvec3 toLight{0.0}; // unit
+    dvec3 radiance{0.0};
+};
+
+Arriving arriving(const Light& light, dvec3) {
+    const dvec3 axis(light.direction);
+    if (light.type != LightType::Directional || !(glm::length(axis) > 0.0)) return {};
+    return {-glm::normalize(axis), srgbToLinear(dvec3(light.color)) * double(light.intensity)};
+}
+
 struct Tracer {
     const Scene& scene;
     std::vector<Placed> placed;
@@ -148,15 +156,14 @@ struct Tracer {
         for (const Object& o : s.objects) placed.push_back({&o, dvec3(objectCenterAt(o, timeS))});
     }
 
-    // Every light at a point: the one place the tracer's lights are worked out.
-    std::vector<LightSample> lightsAt(dvec3) const {
-        std::vector<LightSample> out;
+    // Lambert under every light of the scene, plus ambient; n faces the viewer.
+    dvec3 lightAt(dvec3 point, dvec3 n) const {
+        dvec3 sum(static_cast<double>(scene.ambient));
         for (const Light& light : scene.lights) {
-            const dvec3 dir(light.direction);
-            if (light.type != LightType::Directional || !(glm::length(dir) > 0.0)) continue;
-            out.push_back({-glm::normalize(dir), srgbToLinear(dvec3(light.color)) * double(light.intensity)});
+            const Arriving a = arriving(light, point);
+            sum += a.radiance * std::max(0.0, glm::dot(n, a.toLight));
         }
-        return out;
+        return sum;
     }
 
     dvec3 sky(dvec3 dir) const { return glm::mix(dvec3(scene.sky.bottom), dvec3(scene.sky.top), (dir.y + 1.0) * 0.5); }
@@ -174,26 +181,28 @@ struct Tracer {
 
     Seen shade(const Ray& ray, const std::optional<SceneHit>& hit) const {
         if (!hit) return {sky(ray.dir), false, -1};
-        const dvec3 point = ray.origin + hit->hit.t * ray.dir;
-        if (hit->model) return {shadeModel(models.surface(*hit->model), point, -ray.dir), true, hit->id};
+        if (hit->model) return shadeModel(*hit, ray);
         const Placed& p = placed[hit->id];
+        const dvec3 point = ray.origin + hit->hit.t * ray.dir;
         const dvec3 albedo = albedoAt(p, point);
         if (p.object->unlit) return {albedo, false, hit->id};
         // Two-sided: light the face the ray sees.
         const dvec3 n = glm::dot(hit->hit.normal, ray.dir) > 0.0 ? -hit->hit.normal : hit->hit.normal;
-        dvec3 light(scene.ambient);
-        for (const LightSample& l : lightsAt(point)) light += l.radiance * std::max(0.0, glm::dot(n, l.toLight));
-        return {srgbToLinear(albedo) * light, true, hit->id};
+        return {srgbToLinear(albedo) * lightAt(point, n), true, hit->id};
     }
 
     // Linear, as the renderer's glTF materials: KHR_materials_unlit is the base colour itself.
-    dvec3 shadeModel(const ModelSurface& s, dvec3 point, dvec3 toViewer) const {
-        if (s.unlit) return s.baseColor;
+    Seen shadeModel(const SceneHit& hit, const Ray& ray) const {
+        const ModelSurface s = models.surface(*hit.model);
+        if (s.unlit) return {s.baseColor, true, hit.id};
+        const dvec3 point = ray.origin + hit.hit.t * ray.dir;
         dvec3 lin = gltfUnlitTerms(s, scene.ambient);
-        for (const LightSample& l : lightsAt(point))
+        for (const Light& light : scene.lights) {
+            const Arriving a = arriving(light, point);
             lin +=
-                l.radiance * std::max(0.0, glm::dot(s.normal, l.toLight)) * gltfBrdf(s, s.normal, toViewer, l.toLight);
-        return lin;
+                a.radiance * std::max(0.0, glm::dot(s.normal, a.toLight)) * gltfBrdf(s, s.normal, -ray.dir, a.toLight);
+        }
+        return {lin, true, hit.id};
     }
 
     glm::u8vec3 mirrorPixel(const Ray& ray, const Hit& ballHit, int& id) const {
