@@ -216,6 +216,35 @@ TEST(ReferenceTracerGltf, TextureUvOriginIsTheImagesTopLeft) {
         EXPECT_EQ(glm::ivec3(frame.image.at(at[q].x, at[q].y)), quadrant[q]) << "quadrant " << q;
 }
 
+TEST(ReferenceTracerGltf, MaskLetsRaysThroughBelowTheCutoff) {
+    // A 2x1 texture: opaque red on the left, green of alpha 40/255 on the right, under a cutoff of 0.5.
+    Image16 image;
+    image.width = 2, image.height = 1, image.channels = 4;
+    for (int c : {255, 0, 0, 255, 0, 255, 0, 40}) image.pixels.push_back(std::uint16_t(c * 257));
+    GltfBuilder b;
+    const int material = addUnlitMaterial(b, glm::vec3(1));
+    b.json["materials"][std::size_t(material)]["alphaMode"] = "MASK";
+    b.json["images"] = {{{"bufferView", b.addView(encodePng(image, 8))}, {"mimeType", "image/png"}}};
+    b.json["samplers"] = {{{"magFilter", 9728}}}; // NEAREST: the halves do not blend
+    b.json["textures"] = {{{"source", 0}, {"sampler", 0}}};
+    b.json["materials"][std::size_t(material)]["pbrMetallicRoughness"]["baseColorTexture"] = {{"index", 0}};
+    const int mesh =
+        b.addMesh({{"POSITION", b.addPositions({-1, 1, 0, -1, -1, 0, 1, -1, 0, 1, 1, 0})},
+                   {"TEXCOORD_0", b.addAccessor(std::vector<float>{0, 0, 0, 1, 1, 1, 1, 0}, "VEC2", kGlFloat)}},
+                  b.addAccessor(std::vector<std::uint16_t>{0, 1, 2, 0, 2, 3}, "SCALAR", kGlUnsignedShort));
+    b.json["meshes"][std::size_t(mesh)]["primitives"][0]["material"] = material;
+    oneNode(b, mesh);
+    Scene scene = withModel(skyScene(), b);
+    const glm::vec3 behind = code(20, 40, 200);
+    scene.objects.push_back(unlitBox({0, 0, -1}, {4, 4, 0.2f}, behind));
+    const ReferenceFrame frame = traceReference(scene, 41, 41, 0.0);
+    // The square reaches 11 pixels out from the centre pixel (20, 20).
+    EXPECT_EQ(frame.image.at(14, 20), glm::u8vec3(255, 0, 0));
+    EXPECT_EQ(frame.objectId[index(frame, 14, 20)], 0);
+    EXPECT_EQ(frame.image.at(26, 20), bytes(behind)) << "the cut-out shows what is behind it";
+    EXPECT_EQ(frame.objectId[index(frame, 26, 20)], 1);
+}
+
 // ---- lit: the glTF BRDF, worked by hand ----
 
 // With n = l = v = h: D = 1 / (pi alpha^2), the height-correlated

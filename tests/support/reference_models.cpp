@@ -1,4 +1,5 @@
 #include "support/reference_models.h"
+#include "support/reference_tracer.h"
 
 #include <glm/gtc/constants.hpp>
 
@@ -16,8 +17,6 @@ using glm::dvec4;
 // glTF's default material: white, fully metallic, fully rough.
 const GltfMaterial kDefaultMaterial{};
 
-double srgbToLinear(double c) { return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4); }
-
 int wrap(int i, int size, GltfWrap mode) {
     switch (mode) {
     case GltfWrap::ClampToEdge: return std::clamp(i, 0, size - 1);
@@ -32,10 +31,8 @@ int wrap(int i, int size, GltfWrap mode) {
 
 dvec4 texel(const GltfImage& image, int x, int y, bool srgb) {
     const std::uint8_t* p = &image.rgba[4 * (std::size_t(y) * std::size_t(image.width) + std::size_t(x))];
-    dvec4 c(p[0], p[1], p[2], p[3]);
-    c /= 255.0;
-    if (srgb) c = dvec4(srgbToLinear(c.r), srgbToLinear(c.g), srgbToLinear(c.b), c.a);
-    return c;
+    const glm::vec3 rgb = glm::vec3(p[0], p[1], p[2]) / 255.0f;
+    return dvec4(srgb ? srgbToLinear(rgb) : rgb, p[3] / 255.0);
 }
 
 // KHR_texture_transform: uv' = T(offset) * R(rotation) * S(scale) * uv, its
@@ -132,8 +129,8 @@ std::optional<ModelHit> ReferenceModels::nearest(dvec3 origin, dvec3 dir, double
         return m.alphaMode != GltfAlphaMode::Mask || baseColorAt(c, h.u, h.v).a >= double(m.alphaCutoff);
     });
     if (!hit) return std::nullopt;
-    return ModelHit{hit->t,    placements_[corners_[hit->triangle].placement].object, hit->triangle, hit->u, hit->v,
-                    hit->front};
+    const int object = placements_[corners_[hit->triangle].placement].object;
+    return ModelHit{hit->t, object, hit->triangle, hit->u, hit->v, hit->front};
 }
 
 ModelSurface ReferenceModels::surface(const ModelHit& hit) const {
@@ -145,20 +142,16 @@ ModelSurface ReferenceModels::surface(const ModelHit& hit) const {
         return sampleTexture(*p.asset, ref, primitive, c.index, hit.u, hit.v, srgb);
     };
     ModelSurface s;
-    const dvec4 base = baseColorAt(c, hit.u, hit.v);
-    s.baseColor = dvec3(base), s.alpha = base.a;
+    s.baseColor = dvec3(baseColorAt(c, hit.u, hit.v));
     s.unlit = m.unlit;
     // Roughness in green, metalness in blue (glTF).
     const dvec4 metalRough = sample(m.metallicRoughnessTexture, false);
-    s.metallic = double(m.metallicFactor) * metalRough.b;
-    s.roughness = double(m.roughnessFactor) * metalRough.g;
+    s.metallic = std::clamp(double(m.metallicFactor) * metalRough.b, 0.0, 1.0);
+    s.roughness = std::clamp(double(m.roughnessFactor) * metalRough.g, 0.0, 1.0);
     s.occlusion = 1.0 + double(m.occlusionStrength) * (sample(m.occlusionTexture, false).r - 1.0);
     s.emissive = dvec3(m.emissiveFactor) * dvec3(sample(m.emissiveTexture, true));
-    const BvhTriangle& w = bvh_.triangle(hit.triangle);
-    s.normal = primitive.normals.empty()
-                   ? glm::cross(w.b - w.a, w.c - w.a)
-                   : p.normalMatrix * dvec3(interpolate(primitive.normals, c.index, hit.u, hit.v));
-    s.normal = glm::normalize(s.normal);
+    // The loader fills normals where the file has none (flat, as glTF requires).
+    s.normal = glm::normalize(p.normalMatrix * dvec3(interpolate(primitive.normals, c.index, hit.u, hit.v)));
     if (!hit.front) s.normal = -s.normal; // glTF: a double-sided material's back faces have their normals reversed
     return s;
 }

@@ -7,12 +7,12 @@
 // Culling follows glTF: a single-sided material is seen only from its front,
 // the counter-clockwise side, which a mirroring placement (negative
 // determinant) turns to clockwise; a double-sided one shows its back with
-// the normal reversed. MASK materials let rays through below the cutoff;
-// BLEND ones are drawn as opaque.
+// the normal reversed. MASK materials let rays through below the cutoff.
 //
-// Not modelled: normal maps (the geometric normals are used) and filtering
-// across mip levels (textures are sampled bilinearly, or nearest where the
-// sampler says so, at the base level).
+// Not modelled: BLEND (such surfaces are opaque here), normal maps (the
+// vertex normals are used), and filtering across mip levels (textures are
+// sampled at their base level, bilinearly, or nearest where the sampler's
+// magnification filter says so).
 
 #include "scene/gltf_asset.h"
 #include "scene/scene.h"
@@ -38,7 +38,6 @@ struct ModelHit {
 struct ModelSurface {
     glm::dvec3 normal; // unit, turned to the side the ray came from where the material is double-sided
     glm::dvec3 baseColor;
-    double alpha = 1.0;
     double metallic = 1.0, roughness = 1.0; // roughness is glTF's perceptual one; alpha_GGX = roughness^2
     double occlusion = 1.0;
     glm::dvec3 emissive{0.0};

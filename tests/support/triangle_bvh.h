@@ -35,8 +35,6 @@ public:
     std::optional<TriangleHit> nearest(glm::dvec3 origin, glm::dvec3 dir, double tMax,
                                        const std::function<bool(const TriangleHit&)>& accept) const;
 
-    const BvhTriangle& triangle(std::uint32_t i) const { return triangles_[i]; }
-
 private:
     struct Node {
         glm::dvec3 lo, hi;
