@@ -145,6 +145,35 @@ TEST(ReferenceTracerGltf, ManyTrianglesMatchTheAnalyticSphere) {
     EXPECT_GT(compared, 201 * 151 * 9 / 10);
 }
 
+TEST(ReferenceTracerGltf, OrbitMovesTheModel) {
+    // Seen from straight above (the screen's top towards -Z), an orbit about +Y starting at +X.
+    Scene scene = skyScene({0.0f, 10.0f, 0.0f});
+    GltfBuilder b;
+    oneNode(b, addMesh(b, makeBox(), addUnlitMaterial(b, code(220, 200, 40))));
+    Object moon = modelObject(0, {2.0f, 0.5f, 0.0f}, {}, glm::vec3(0.6f));
+    moon.orbit = Orbit{{0.0f, 0.5f, 0.0f}, {0.0f, 1.0f, 0.0f}, 8.0f};
+    scene = withModel(scene, b, moon);
+    // The box's top at y = 0.8 is 9.2 m below the camera; 50 of the 101 pixels span 9.2 tan 25 degrees.
+    const double pixelsPerMetre = 50.5 / (9.2 * std::tan(glm::radians(25.0)));
+    const struct {
+        double timeS;
+        glm::dvec2 expected; // x, z worked by hand: counter-clockwise seen from above
+    } cases[] = {{0.0, {2, 0}}, {2.0, {0, -2}}, {4.0, {-2, 0}}};
+    for (const auto& c : cases) {
+        const ReferenceFrame frame = traceReference(scene, 101, 101, c.timeS);
+        glm::dvec2 sum(0.0);
+        int count = 0;
+        for (int y = 0; y < 101; ++y)
+            for (int x = 0; x < 101; ++x)
+                if (frame.objectId[index(frame, x, y)] == 0) sum += glm::dvec2(x + 0.5, y + 0.5), ++count;
+        ASSERT_GT(count, 0) << "t = " << c.timeS;
+        const glm::dvec2 want = 50.5 + pixelsPerMetre * c.expected; // image x along +X, image y along +Z
+        // The centroid of a box seen slightly off its axis: within a pixel of its top's centre.
+        EXPECT_NEAR(sum.x / count, want.x, 1.0) << "t = " << c.timeS;
+        EXPECT_NEAR(sum.y / count, want.y, 1.0) << "t = " << c.timeS;
+    }
+}
+
 // ---- unlit: exactly the base colour ----
 
 struct UnlitCase {
