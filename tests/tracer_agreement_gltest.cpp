@@ -1,8 +1,11 @@
 // The reference tracer judges the renderer's reflections, so where both
 // shade the same thing they must agree: lit glTF materials seen directly,
-// across the metallic-roughness range, under two lights.
+// across the metallic-roughness range, under two lights; and base colour
+// textures through their samplers and KHR_texture_transform, with vertex
+// colours.
 
 #include "gl/gl_fixture.h"
+#include "scene/png_image.h"
 #include "support/gltf_models.h"
 #include "support/reference_tracer.h"
 #include "support/scene_builders.h"
@@ -14,11 +17,32 @@
 namespace dimple::test {
 namespace {
 
+using json = nlohmann::json;
+
 constexpr int kWidth = 320, kHeight = 240;
 // Silhouettes: which side of an edge a pixel centre falls, in float and in double.
 constexpr int kSilhouetteBand = 2;
 // The GPU shades in float, the tracer in double; both round to 8 bits.
 constexpr int kTolerance = 2;
+
+struct Agreement {
+    int pixels = 0; // compared: the model's own, less a band at its silhouettes
+    int worst = 0;  // the largest difference of any channel there
+};
+
+Agreement compare(const RgbImage& gpu, const ReferenceFrame& ref) {
+    std::vector<std::uint8_t> model(ref.objectId.size());
+    for (std::size_t i = 0; i < model.size(); ++i) model[i] = ref.objectId[i] == 0 && !ref.ballMask[i];
+    const std::vector<std::uint8_t> compared = erode(model, kWidth, kHeight, kSilhouetteBand);
+    Agreement a;
+    for (std::size_t i = 0; i < compared.size(); ++i) {
+        if (!compared[i]) continue;
+        ++a.pixels;
+        for (std::size_t k = 3 * i; k < 3 * i + 3; ++k)
+            a.worst = std::max(a.worst, std::abs(gpu.rgb[k] - ref.image.rgb[k]));
+    }
+    return a;
+}
 
 struct MaterialCase {
     const char* name;
@@ -62,19 +86,75 @@ TEST_P(TracerAgreesWithTheRenderer, OnLitGltfMaterials) {
     const RgbImage gpu = renderFrame(scene, request);
     const ReferenceFrame ref = traceReference(scene, kWidth, kHeight, 0.0);
 
-    std::vector<std::uint8_t> model(ref.objectId.size());
-    for (std::size_t i = 0; i < model.size(); ++i) model[i] = ref.objectId[i] == 0 && !ref.ballMask[i];
-    const std::vector<std::uint8_t> compared = erode(model, kWidth, kHeight, kSilhouetteBand);
-    int pixels = 0, worst = 0;
-    for (std::size_t i = 0; i < compared.size(); ++i) {
-        if (!compared[i]) continue;
-        ++pixels;
-        for (std::size_t k = 3 * i; k < 3 * i + 3; ++k)
-            worst = std::max(worst, std::abs(gpu.rgb[k] - ref.image.rgb[k]));
-    }
-    EXPECT_GT(pixels, 4000) << "the models must fill a fair part of the view";
-    EXPECT_LE(worst, kTolerance);
+    const Agreement a = compare(gpu, ref);
+    EXPECT_GT(a.pixels, 4000) << "the models must fill a fair part of the view";
+    EXPECT_LE(a.worst, kTolerance);
 }
+
+struct TextureCase {
+    const char* name;
+    int minFilter, magFilter, wrap; // GL enums, as the file holds them
+    json transform;                 // KHR_texture_transform; null: none
+};
+
+// KHR_texture_transform's offset and scale; its rotation is left out while
+// the renderer turns the other way (see the report of the tracer-mesh branch).
+const TextureCase kTextureCases[] = {
+    {"NearestRepeat", 9728, 9728, 10497, nullptr},
+    {"LinearRepeat", 9729, 9729, 10497, nullptr},
+    {"LinearMirroredOffsetAndScale", 9729, 9729, 33648, {{"offset", {0.1, 0.2}}, {"scale", {1.5, 1.2}}}},
+    {"LinearClampOffsetAndScale", 9729, 9729, 33071, {{"offset", {-0.2, 0.1}}, {"scale", {1.8, 1.3}}}},
+};
+
+void PrintTo(const TextureCase& c, std::ostream* os) { *os << c.name; }
+
+class TracerAgreesOnTextures : public GlTest, public ::testing::WithParamInterface<TextureCase> {};
+
+// An unlit square filling most of the view, textured with 4x4 distinct
+// texels (magnified, so no mip level is chosen) and tinted by vertex colours.
+TEST_P(TracerAgreesOnTextures, OnAnUnlitTexturedSquare) {
+    const TextureCase& c = GetParam();
+    Image16 image;
+    image.width = image.height = 4, image.channels = 4;
+    for (int i = 0; i < 16; ++i)
+        for (int v : {40 + 13 * i, 230 - 11 * i, (i * 67) % 256, 255}) image.pixels.push_back(std::uint16_t(v * 257));
+    GltfBuilder b;
+    const int material = addUnlitMaterial(b, glm::vec3(1.0f));
+    b.json["images"] = {{{"bufferView", b.addView(encodePng(image, 8))}, {"mimeType", "image/png"}}};
+    b.json["samplers"] = {
+        {{"minFilter", c.minFilter}, {"magFilter", c.magFilter}, {"wrapS", c.wrap}, {"wrapT", c.wrap}}};
+    b.json["textures"] = {{{"source", 0}, {"sampler", 0}}};
+    json texture = {{"index", 0}};
+    if (!c.transform.is_null()) {
+        texture["extensions"] = {{"KHR_texture_transform", c.transform}};
+        b.json["extensionsUsed"].push_back("KHR_texture_transform");
+    }
+    b.json["materials"][std::size_t(material)]["pbrMetallicRoughness"]["baseColorTexture"] = texture;
+    const std::vector<float> colors = {1, 1, 1, 1, 0.9f, 0.6f, 1, 0.5f, 1, 1, 0.7f, 0.8f, 0.8f, 0.9f, 1};
+    const int mesh = b.addMesh(
+        {{"POSITION", b.addPositions({-1, 1, 0, -1, -1, 0, 1, -1, 0, 1, 1, 0})},
+         {"TEXCOORD_0", b.addAccessor(std::vector<float>{0, 0, 0, 1, 1, 1, 1, 0}, "VEC2", kGlFloat)},
+         {"COLOR_0", b.addAccessor(std::vector<float>(colors.begin(), colors.begin() + 12), "VEC3", kGlFloat)}},
+        b.addAccessor(std::vector<std::uint16_t>{0, 1, 2, 0, 2, 3}, "SCALAR", kGlUnsignedShort));
+    b.json["meshes"][std::size_t(mesh)]["primitives"][0]["material"] = material;
+    b.addRootNode({{"mesh", mesh}});
+    Scene scene;
+    scene.camera = {{0.0f, 0.0f, 2.6f}, {0.0f, 0.0f, 0.0f}, 50.0f};
+    scene.mirrors[0].center = {0.0f, -100.0f, 0.0f};
+    scene.models.push_back({"textured.glb", loadBuilt(b)});
+    scene.objects = {modelObject(0, {})};
+
+    FrameRequest request;
+    request.size = {kWidth, kHeight};
+    const RgbImage gpu = renderFrame(scene, request);
+    const ReferenceFrame ref = traceReference(scene, kWidth, kHeight, 0.0);
+    const Agreement a = compare(gpu, ref);
+    EXPECT_GT(a.pixels, 20000) << "the square must fill most of the view";
+    EXPECT_LE(a.worst, kTolerance);
+}
+
+INSTANTIATE_TEST_SUITE_P(Samplers, TracerAgreesOnTextures, ::testing::ValuesIn(kTextureCases),
+                         [](const auto& info) { return std::string(info.param.name); });
 
 INSTANTIATE_TEST_SUITE_P(Materials, TracerAgreesWithTheRenderer, ::testing::ValuesIn(kCases),
                          [](const auto& info) { return std::string(info.param.name); });
