@@ -219,30 +219,40 @@ TEST_P(ReferenceTracerGltfUnlit, TriangleShowsItsExactColour) {
 INSTANTIATE_TEST_SUITE_P(Cases, ReferenceTracerGltfUnlit, testing::ValuesIn(kUnlitCases),
                          [](const auto& info) { return std::string(info.param.name); });
 
-TEST(ReferenceTracerGltf, TextureUvOriginIsTheImagesTopLeft) {
-    const glm::ivec3 quadrant[4] = {{255, 0, 0}, {0, 255, 0}, {0, 0, 255}, {255, 255, 255}}; // TL, TR, BL, BR
-    Image16 image{4, 4, 3};
+// 4x4: red top left, green top right, blue bottom left, white bottom right.
+const glm::ivec3 kQuadrant[4] = {{255, 0, 0}, {0, 255, 0}, {0, 0, 255}, {255, 255, 255}};
+
+Scene quadrantSquare(const json& textureTransform) {
+    Image16 image;
+    image.width = image.height = 4, image.channels = 3;
     for (int y = 0; y < 4; ++y)
         for (int x = 0; x < 4; ++x)
-            for (int k = 0; k < 3; ++k) image.pixels.push_back(std::uint16_t(quadrant[(y / 2) * 2 + x / 2][k] * 257));
+            for (int k = 0; k < 3; ++k) image.pixels.push_back(std::uint16_t(kQuadrant[(y / 2) * 2 + x / 2][k] * 257));
     GltfBuilder b;
     const int material = addUnlitMaterial(b, glm::vec3(1));
-    b.json["images"] = {{{"bufferView", b.addView(encodePng(image, 8))}, {"mimeType", "image/png"}}};
-    b.json["samplers"] = {{{"magFilter", 9728}, {"minFilter", 9728}}}; // NEAREST: no blending across quadrants
-    b.json["textures"] = {{{"source", 0}, {"sampler", 0}}};
-    b.json["materials"][std::size_t(material)]["pbrMetallicRoughness"]["baseColorTexture"] = {{"index", 0}};
-    // A square facing +Z, its top-left corner at uv (0, 0).
-    const int mesh =
-        b.addMesh({{"POSITION", b.addPositions({-1, 1, 0, -1, -1, 0, 1, -1, 0, 1, 1, 0})},
-                   {"TEXCOORD_0", b.addAccessor(std::vector<float>{0, 0, 0, 1, 1, 1, 1, 0}, "VEC2", kGlFloat)}},
-                  b.addAccessor(std::vector<std::uint16_t>{0, 1, 2, 0, 2, 3}, "SCALAR", kGlUnsignedShort));
-    b.json["meshes"][std::size_t(mesh)]["primitives"][0]["material"] = material;
-    oneNode(b, mesh);
-    const ReferenceFrame frame = traceReference(withModel(skyScene(), b), 41, 41, 0.0);
-    // The square reaches 11 pixels out from the centre pixel (20, 20): look 8 out.
-    const glm::ivec2 at[4] = {{12, 12}, {28, 12}, {12, 28}, {28, 28}};
+    // NEAREST: no blending across the quadrants.
+    oneNode(b, addTexturedSquare(b, material, image, {{"magFilter", 9728}, {"minFilter", 9728}}));
+    if (!textureTransform.is_null()) addTextureTransform(b, material, textureTransform);
+    return withModel(skyScene(), b);
+}
+
+// The square reaches 11 pixels out from the centre pixel (20, 20) of 41: these are 8 out, one per quadrant.
+const glm::ivec2 kQuadrantPixel[4] = {{12, 12}, {28, 12}, {12, 28}, {28, 28}};
+
+TEST(ReferenceTracerGltf, TextureUvOriginIsTheImagesTopLeft) {
+    const ReferenceFrame frame = traceReference(quadrantSquare(nullptr), 41, 41, 0.0);
     for (int q = 0; q < 4; ++q)
-        EXPECT_EQ(glm::ivec3(frame.image.at(at[q].x, at[q].y)), quadrant[q]) << "quadrant " << q;
+        EXPECT_EQ(glm::ivec3(frame.image.at(kQuadrantPixel[q].x, kQuadrantPixel[q].y)), kQuadrant[q])
+            << "quadrant " << q;
+}
+
+TEST(ReferenceTracerGltf, TextureTransformFollowsTheExtensionsExample) {
+    // KHR_texture_transform's README: this "utilizes only the lower left quadrant of the source image,
+    // rotated clockwise 90 degrees". Turned the other way, the UVs leave the image and wrap to the green.
+    const json transform = {{"offset", {0, 1}}, {"rotation", 1.57079632679}, {"scale", {0.5, 0.5}}};
+    const ReferenceFrame frame = traceReference(quadrantSquare(transform), 41, 41, 0.0);
+    for (int q = 0; q < 4; ++q)
+        EXPECT_EQ(glm::ivec3(frame.image.at(kQuadrantPixel[q].x, kQuadrantPixel[q].y)), kQuadrant[2]) << "at " << q;
 }
 
 TEST(ReferenceTracerGltf, MaskLetsRaysThroughBelowTheCutoff) {
@@ -253,21 +263,11 @@ TEST(ReferenceTracerGltf, MaskLetsRaysThroughBelowTheCutoff) {
     GltfBuilder b;
     const int material = addUnlitMaterial(b, glm::vec3(1));
     b.json["materials"][std::size_t(material)]["alphaMode"] = "MASK";
-    b.json["images"] = {{{"bufferView", b.addView(encodePng(image, 8))}, {"mimeType", "image/png"}}};
-    b.json["samplers"] = {{{"magFilter", 9728}}}; // NEAREST: the halves do not blend
-    b.json["textures"] = {{{"source", 0}, {"sampler", 0}}};
-    b.json["materials"][std::size_t(material)]["pbrMetallicRoughness"]["baseColorTexture"] = {{"index", 0}};
-    const int mesh =
-        b.addMesh({{"POSITION", b.addPositions({-1, 1, 0, -1, -1, 0, 1, -1, 0, 1, 1, 0})},
-                   {"TEXCOORD_0", b.addAccessor(std::vector<float>{0, 0, 0, 1, 1, 1, 1, 0}, "VEC2", kGlFloat)}},
-                  b.addAccessor(std::vector<std::uint16_t>{0, 1, 2, 0, 2, 3}, "SCALAR", kGlUnsignedShort));
-    b.json["meshes"][std::size_t(mesh)]["primitives"][0]["material"] = material;
-    oneNode(b, mesh);
+    oneNode(b, addTexturedSquare(b, material, image, {{"magFilter", 9728}})); // NEAREST: the halves do not blend
     Scene scene = withModel(skyScene(), b);
     const glm::vec3 behind = code(20, 40, 200);
     scene.objects.push_back(unlitBox({0, 0, -1}, {4, 4, 0.2f}, behind));
     const ReferenceFrame frame = traceReference(scene, 41, 41, 0.0);
-    // The square reaches 11 pixels out from the centre pixel (20, 20).
     EXPECT_EQ(frame.image.at(14, 20), glm::u8vec3(255, 0, 0));
     EXPECT_EQ(frame.objectId[index(frame, 14, 20)], 0);
     EXPECT_EQ(frame.image.at(26, 20), bytes(behind)) << "the cut-out shows what is behind it";

@@ -97,8 +97,9 @@ struct TextureCase {
     json transform;                 // KHR_texture_transform; null: none
 };
 
-// KHR_texture_transform's offset and scale; its rotation is left out while
-// the renderer turns the other way (see the report of the tracer-mesh branch).
+// KHR_texture_transform's offset and scale. Not its rotation: the renderer
+// turns UVs clockwise, against the extension's own example, which the
+// tracer follows (ReferenceTracerGltf.TextureTransformFollowsTheExtensionsExample).
 const TextureCase kTextureCases[] = {
     {"NearestRepeat", 9728, 9728, 10497, nullptr},
     {"LinearRepeat", 9729, 9729, 10497, nullptr},
@@ -120,23 +121,12 @@ TEST_P(TracerAgreesOnTextures, OnAnUnlitTexturedSquare) {
         for (int v : {40 + 13 * i, 230 - 11 * i, (i * 67) % 256, 255}) image.pixels.push_back(std::uint16_t(v * 257));
     GltfBuilder b;
     const int material = addUnlitMaterial(b, glm::vec3(1.0f));
-    b.json["images"] = {{{"bufferView", b.addView(encodePng(image, 8))}, {"mimeType", "image/png"}}};
-    b.json["samplers"] = {
-        {{"minFilter", c.minFilter}, {"magFilter", c.magFilter}, {"wrapS", c.wrap}, {"wrapT", c.wrap}}};
-    b.json["textures"] = {{{"source", 0}, {"sampler", 0}}};
-    json texture = {{"index", 0}};
-    if (!c.transform.is_null()) {
-        texture["extensions"] = {{"KHR_texture_transform", c.transform}};
-        b.json["extensionsUsed"].push_back("KHR_texture_transform");
-    }
-    b.json["materials"][std::size_t(material)]["pbrMetallicRoughness"]["baseColorTexture"] = texture;
-    const std::vector<float> colors = {1, 1, 1, 1, 0.9f, 0.6f, 1, 0.5f, 1, 1, 0.7f, 0.8f, 0.8f, 0.9f, 1};
-    const int mesh = b.addMesh(
-        {{"POSITION", b.addPositions({-1, 1, 0, -1, -1, 0, 1, -1, 0, 1, 1, 0})},
-         {"TEXCOORD_0", b.addAccessor(std::vector<float>{0, 0, 0, 1, 1, 1, 1, 0}, "VEC2", kGlFloat)},
-         {"COLOR_0", b.addAccessor(std::vector<float>(colors.begin(), colors.begin() + 12), "VEC3", kGlFloat)}},
-        b.addAccessor(std::vector<std::uint16_t>{0, 1, 2, 0, 2, 3}, "SCALAR", kGlUnsignedShort));
-    b.json["meshes"][std::size_t(mesh)]["primitives"][0]["material"] = material;
+    const std::vector<float> colors = {1, 1, 1, 1, 0.9f, 0.6f, 1, 0.5f, 1, 1, 0.7f, 0.8f};
+    const int mesh = addTexturedSquare(
+        b, material, image,
+        {{"minFilter", c.minFilter}, {"magFilter", c.magFilter}, {"wrapS", c.wrap}, {"wrapT", c.wrap}},
+        {{"COLOR_0", b.addAccessor(colors, "VEC3", kGlFloat)}});
+    if (!c.transform.is_null()) addTextureTransform(b, material, c.transform);
     b.addRootNode({{"mesh", mesh}});
     Scene scene;
     scene.camera = {{0.0f, 0.0f, 2.6f}, {0.0f, 0.0f, 0.0f}, 50.0f};

@@ -41,6 +41,27 @@ int addMesh(GltfBuilder& b, const Mesh& mesh, int material) {
     return m;
 }
 
+int addTexturedSquare(GltfBuilder& b, int material, const Image16& image, const nlohmann::json& sampler,
+                      const nlohmann::json& attributes) {
+    b.json["images"] = {{{"bufferView", b.addView(encodePng(image, 8))}, {"mimeType", "image/png"}}};
+    b.json["samplers"] = {sampler};
+    b.json["textures"] = {{{"source", 0}, {"sampler", 0}}};
+    b.json["materials"][std::size_t(material)]["pbrMetallicRoughness"]["baseColorTexture"] = {{"index", 0}};
+    nlohmann::json all = attributes;
+    all["POSITION"] = b.addPositions({-1, 1, 0, -1, -1, 0, 1, -1, 0, 1, 1, 0});
+    all["TEXCOORD_0"] = b.addAccessor(std::vector<float>{0, 0, 0, 1, 1, 1, 1, 0}, "VEC2", kGlFloat);
+    const int mesh =
+        b.addMesh(all, b.addAccessor(std::vector<std::uint16_t>{0, 1, 2, 0, 2, 3}, "SCALAR", kGlUnsignedShort));
+    b.json["meshes"][std::size_t(mesh)]["primitives"][0]["material"] = material;
+    return mesh;
+}
+
+void addTextureTransform(GltfBuilder& b, int material, const nlohmann::json& transform) {
+    b.json["materials"][std::size_t(material)]["pbrMetallicRoughness"]["baseColorTexture"]["extensions"] = {
+        {"KHR_texture_transform", transform}};
+    b.json["extensionsUsed"].push_back("KHR_texture_transform");
+}
+
 std::shared_ptr<const GltfAsset> loadBuilt(const GltfBuilder& b, const std::string& name) {
     const TempDir dir;
     const std::string path = dir.file(name);

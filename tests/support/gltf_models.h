@@ -5,6 +5,7 @@
 
 #include "scene/gltf_asset.h"
 #include "scene/mesh.h"
+#include "scene/png_image.h"
 #include "support/gltf_builder.h"
 
 #include <glm/glm.hpp>
@@ -21,6 +22,16 @@ int addPbrMaterial(GltfBuilder& b, glm::vec3 linear, float metallic, float rough
 
 // The mesh's positions, normals and triangles as one primitive with `material`; returns the mesh index.
 int addMesh(GltfBuilder& b, const Mesh& mesh, int material);
+
+// A square from (-1, -1, 0) to (1, 1, 0) facing +Z, uv (0, 0) at its top
+// left, its material's base colour texture `image` (written as a PNG)
+// through `sampler` (a glTF sampler object); `attributes` adds to its
+// POSITION and TEXCOORD_0. Returns the mesh; the file's only texture is 0.
+int addTexturedSquare(GltfBuilder& b, int material, const Image16& image, const nlohmann::json& sampler,
+                      const nlohmann::json& attributes = nlohmann::json::object());
+
+// KHR_texture_transform (offset, rotation, scale) on the material's base colour texture.
+void addTextureTransform(GltfBuilder& b, int material, const nlohmann::json& transform);
 
 // The file the builder makes, written as a GLB and loaded as dimple loads
 // one; throws std::runtime_error with the loader's message if it refuses it.
