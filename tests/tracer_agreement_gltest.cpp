@@ -97,14 +97,12 @@ struct TextureCase {
     json transform;                 // KHR_texture_transform; null: none
 };
 
-// KHR_texture_transform's offset and scale. Not its rotation: the renderer
-// turns UVs clockwise, against the extension's own example, which the
-// tracer follows (ReferenceTracerGltf.TextureTransformFollowsTheExtensionsExample).
+// The last two under KHR_texture_transform's offset, rotation and scale at once.
 const TextureCase kTextureCases[] = {
     {"NearestRepeat", 9728, 9728, 10497, nullptr},
     {"LinearRepeat", 9729, 9729, 10497, nullptr},
-    {"LinearMirroredOffsetAndScale", 9729, 9729, 33648, {{"offset", {0.1, 0.2}}, {"scale", {1.5, 1.2}}}},
-    {"LinearClampOffsetAndScale", 9729, 9729, 33071, {{"offset", {-0.2, 0.1}}, {"scale", {1.8, 1.3}}}},
+    {"LinearMirrored", 9729, 9729, 33648, {{"offset", {0.1, 0.2}}, {"rotation", 0.3}, {"scale", {1.5, 1.2}}}},
+    {"LinearClamped", 9729, 9729, 33071, {{"offset", {-0.2, 0.1}}, {"rotation", -0.5}, {"scale", {1.8, 1.3}}}},
 };
 
 void PrintTo(const TextureCase& c, std::ostream* os) { *os << c.name; }
