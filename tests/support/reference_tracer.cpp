@@ -1,4 +1,5 @@
 #include "support/reference_tracer.h"
+#include "support/reference_models.h"
 
 #include <algorithm>
 #include <cmath>
@@ -96,9 +97,11 @@ struct Placed {
 struct SceneHit {
     Hit hit;
     int id = -1;
+    std::optional<ModelHit> model; // a glTF model's triangle; hit.normal is then unused
 };
 
-std::optional<SceneHit> nearestObject(const std::vector<Placed>& placed, const Ray& ray) {
+// The built-in shapes; glTF models are ReferenceModels' to hit.
+std::optional<SceneHit> nearestShape(const std::vector<Placed>& placed, const Ray& ray) {
     std::optional<SceneHit> best;
     for (int i = 0; i < static_cast<int>(placed.size()); ++i) {
         const Object& o = *placed[i].object;
@@ -109,7 +112,7 @@ std::optional<SceneHit> nearestObject(const std::vector<Placed>& placed, const R
         case Shape::Sphere: hit = hitSphere(ray, placed[i].center, o.radius); break;
         case Shape::Model: break;
         }
-        if (hit && (!best || hit->t < best->hit.t)) best = SceneHit{*hit, i};
+        if (hit && (!best || hit->t < best->hit.t)) best = SceneHit{*hit, i, std::nullopt};
     }
     return best;
 }
@@ -163,8 +166,9 @@ Arriving arriving(const Light& light, dvec3 point) {
 struct Tracer {
     const Scene& scene;
     std::vector<Placed> placed;
+    ReferenceModels models;
 
-    Tracer(const Scene& s, double timeS) : scene(s) {
+    Tracer(const Scene& s, double timeS) : scene(s), models(s, timeS) {
         for (const Object& o : s.objects) placed.push_back({&o, dvec3(objectCenterAt(o, timeS))});
     }
 
@@ -180,11 +184,20 @@ struct Tracer {
 
     dvec3 sky(dvec3 dir) const { return glm::mix(dvec3(scene.sky.bottom), dvec3(scene.sky.top), (dir.y + 1.0) * 0.5); }
 
+    std::optional<SceneHit> nearest(const Ray& ray) const {
+        std::optional<SceneHit> best = nearestShape(placed, ray);
+        const double tMax = best ? best->hit.t : std::numeric_limits<double>::infinity();
+        if (const std::optional<ModelHit> model = models.nearest(ray.origin, ray.dir, tMax))
+            best = SceneHit{Hit{model->t, dvec3(0.0)}, model->object, model};
+        return best;
+    }
+
     // Objects and sky only: the ball is convex, so it never sees itself.
-    Seen traceObjects(const Ray& ray) const { return shade(ray, nearestObject(placed, ray)); }
+    Seen traceObjects(const Ray& ray) const { return shade(ray, nearest(ray)); }
 
     Seen shade(const Ray& ray, const std::optional<SceneHit>& hit) const {
         if (!hit) return {sky(ray.dir), false, -1};
+        if (hit->model) return shadeModel(*hit, ray);
         const Placed& p = placed[hit->id];
         const dvec3 point = ray.origin + hit->hit.t * ray.dir;
         const dvec3 albedo = albedoAt(p, point);
@@ -192,6 +205,20 @@ struct Tracer {
         // Two-sided: light the face the ray sees.
         const dvec3 n = glm::dot(hit->hit.normal, ray.dir) > 0.0 ? -hit->hit.normal : hit->hit.normal;
         return {srgbToLinear(albedo) * lightAt(point, n), true, hit->id};
+    }
+
+    // Linear, as the renderer's glTF materials: KHR_materials_unlit is the base colour itself.
+    Seen shadeModel(const SceneHit& hit, const Ray& ray) const {
+        const ModelSurface s = models.surface(*hit.model);
+        if (s.unlit) return {s.baseColor, true, hit.id};
+        const dvec3 point = ray.origin + hit.hit.t * ray.dir;
+        dvec3 lin = gltfUnlitTerms(s, scene.ambient);
+        for (const Light& light : scene.lights) {
+            const Arriving a = arriving(light, point);
+            lin +=
+                a.radiance * std::max(0.0, glm::dot(s.normal, a.toLight)) * gltfBrdf(s, s.normal, -ray.dir, a.toLight);
+        }
+        return {lin, true, hit.id};
     }
 
     glm::u8vec3 mirrorPixel(const Ray& ray, const Hit& ballHit, int& id) const {
@@ -260,9 +287,9 @@ ReferenceFrame traceReference(const Scene& scene, int width, int height, double 
         for (int x = 0; x < width; ++x) {
             const std::size_t i = static_cast<std::size_t>(y) * width + x;
             const Ray ray = camera.through(x, y);
-            const std::optional<Hit> ball =
-                ballPresent ? hitSphere(ray, dvec3(scene.mirrors[0].center), scene.mirrors[0].radius) : std::nullopt;
-            const std::optional<SceneHit> object = nearestObject(tracer.placed, ray);
+            std::optional<Hit> ball;
+            if (ballPresent) ball = hitSphere(ray, dvec3(scene.mirrors[0].center), scene.mirrors[0].radius);
+            const std::optional<SceneHit> object = tracer.nearest(ray);
             glm::u8vec3 rgb;
             int id = -1;
             if (ball && (!object || ball->t <= object->hit.t)) {
