@@ -26,18 +26,38 @@ layout(location = 1) out float o_distance; // from the eye, for the capture's di
 
 bool hasTexture(Material m, int texture) { return (m.params.y & (1u << uint(texture))) != 0u; }
 
-vec2 uvOf(Material m, int texture) {
+// Screen-space derivatives, taken at the top of main() before any branch:
+// inside one they are undefined, and where a 2x2 quad straddles a
+// triangle's edge llvmpipe then picks a far too coarse mip level, a line
+// of the texture's average colour along the edge.
+struct Derivatives {
+    vec3 worldDx, worldDy;
+    vec2 uv0Dx, uv0Dy, uv1Dx, uv1Dy;
+};
+
+// Where a material samples one of its textures, with the derivatives the
+// mip level comes from, both through KHR_texture_transform.
+struct TexCoord {
+    vec2 uv, dx, dy;
+};
+
+TexCoord texCoordOf(Material m, int texture, Derivatives d) {
     vec4 row0 = m.uvTransform[2 * texture], row1 = m.uvTransform[2 * texture + 1];
-    vec3 uv = vec3(row0.w == 1.0 ? v_uv1 : v_uv0, 1.0);
-    return vec2(dot(row0.xyz, uv), dot(row1.xyz, uv));
+    bool second = row0.w == 1.0;
+    vec3 uv = vec3(second ? v_uv1 : v_uv0, 1.0);
+    vec2 dx = second ? d.uv1Dx : d.uv0Dx, dy = second ? d.uv1Dy : d.uv0Dy;
+    return TexCoord(vec2(dot(row0.xyz, uv), dot(row1.xyz, uv)), vec2(dot(row0.xy, dx), dot(row1.xy, dx)),
+                    vec2(dot(row0.xy, dy), dot(row1.xy, dy)));
 }
+
+vec4 sampleAt(sampler2D image, TexCoord at) { return textureGrad(image, at.uv, at.dx, at.dy); }
 
 // The frame a normal texture is read in: the file's tangents, else one
 // from the screen-space derivatives of position and texture coordinates.
-mat3 normalFrame(vec3 n, vec2 uv) {
+mat3 normalFrame(vec3 n, TexCoord at, Derivatives d) {
     if (v_tangent.w != 0.0) return tangentFrame(n, vec4(v_tangent.xyz, sign(v_tangent.w)));
-    vec3 dp1 = dFdx(v_world), dp2 = dFdy(v_world);
-    vec2 duv1 = dFdx(uv), duv2 = dFdy(uv);
+    vec3 dp1 = d.worldDx, dp2 = d.worldDy;
+    vec2 duv1 = at.dx, duv2 = at.dy;
     vec3 dp2perp = cross(dp2, n), dp1perp = cross(n, dp1);
     vec3 t = dp2perp * duv1.x + dp1perp * duv2.x;
     vec3 b = dp2perp * duv1.y + dp1perp * duv2.y;
@@ -46,9 +66,10 @@ mat3 normalFrame(vec3 n, vec2 uv) {
 }
 
 void main() {
+    Derivatives d = Derivatives(dFdx(v_world), dFdy(v_world), dFdx(v_uv0), dFdy(v_uv0), dFdx(v_uv1), dFdy(v_uv1));
     Material m = b_materials[v_material];
     vec4 base = m.baseColor * v_color;
-    if (hasTexture(m, TEXTURE_BASE_COLOR)) base *= texture(t_baseColor, uvOf(m, TEXTURE_BASE_COLOR));
+    if (hasTexture(m, TEXTURE_BASE_COLOR)) base *= sampleAt(t_baseColor, texCoordOf(m, TEXTURE_BASE_COLOR, d));
     if (m.params.z == ALPHA_MASK && base.a < m.surface.z) discard;
     // Coverage only where it blends: elsewhere the file's alpha means nothing.
     float alpha = m.params.z == ALPHA_BLEND ? base.a : 1.0;
@@ -64,7 +85,7 @@ void main() {
     p.metallic = m.surface.x;
     p.roughness = m.surface.y;
     if (hasTexture(m, TEXTURE_METALLIC_ROUGHNESS)) {
-        vec4 mr = texture(t_metalRough, uvOf(m, TEXTURE_METALLIC_ROUGHNESS));
+        vec4 mr = sampleAt(t_metalRough, texCoordOf(m, TEXTURE_METALLIC_ROUGHNESS, d));
         p.roughness *= mr.g;
         p.metallic *= mr.b;
     }
@@ -75,17 +96,17 @@ void main() {
     float facing = gl_FrontFacing ? 1.0 : -1.0;
     vec3 n = normalize(v_normal);
     if (hasTexture(m, TEXTURE_NORMAL)) {
-        vec2 uv = uvOf(m, TEXTURE_NORMAL);
-        vec3 tn = texture(t_normal, uv).xyz * 2.0 - 1.0;
+        TexCoord at = texCoordOf(m, TEXTURE_NORMAL, d);
+        vec3 tn = sampleAt(t_normal, at).xyz * 2.0 - 1.0;
         tn.xy *= m.surface.w;
-        n = normalize(normalFrame(n, uv) * tn);
+        n = normalize(normalFrame(n, at, d) * tn);
     }
     p.n = facing * n;
     p.occlusion = 1.0;
     if (hasTexture(m, TEXTURE_OCCLUSION))
-        p.occlusion = 1.0 + m.emissive.w * (texture(t_occlusion, uvOf(m, TEXTURE_OCCLUSION)).r - 1.0);
+        p.occlusion = 1.0 + m.emissive.w * (sampleAt(t_occlusion, texCoordOf(m, TEXTURE_OCCLUSION, d)).r - 1.0);
     // The factor applies with or without a texture; black unless the file says otherwise.
     p.emissive = m.emissive.rgb;
-    if (hasTexture(m, TEXTURE_EMISSIVE)) p.emissive *= texture(t_emissive, uvOf(m, TEXTURE_EMISSIVE)).rgb;
+    if (hasTexture(m, TEXTURE_EMISSIVE)) p.emissive *= sampleAt(t_emissive, texCoordOf(m, TEXTURE_EMISSIVE, d)).rgb;
     o_color = vec4(metallicRoughness(p), alpha);
 }

@@ -282,6 +282,64 @@ TEST_F(GltfRender, TextureRotationTurnsTheImageClockwise) {
     expectCorners(scene, renderFrame(scene, FrameRequest{{160, 90}}), turned);
 }
 
+// A floor 12 m square in cells x cells quads, its UVs running 0..6 over it,
+// with a 64-texel checker of 8-texel squares, mipmapped and repeating.
+std::shared_ptr<const GltfAsset> checkerFloor(int cells) {
+    GltfBuilder b;
+    useUnlit(b);
+    std::vector<float> positions, uvs;
+    std::vector<std::uint16_t> indices;
+    for (int j = 0; j <= cells; ++j)
+        for (int i = 0; i <= cells; ++i) {
+            const float u = float(i) / float(cells), v = float(j) / float(cells);
+            positions.insert(positions.end(), {12.0f * u - 6.0f, 0.0f, 12.0f * v - 6.0f});
+            uvs.insert(uvs.end(), {6.0f * u, 6.0f * v});
+        }
+    for (int j = 0; j < cells; ++j)
+        for (int i = 0; i < cells; ++i) {
+            const auto at = [&](int di, int dj) { return std::uint16_t((j + dj) * (cells + 1) + i + di); };
+            // Counter-clockwise seen from above.
+            indices.insert(indices.end(), {at(0, 0), at(0, 1), at(1, 1), at(0, 0), at(1, 1), at(1, 0)});
+        }
+    json attributes = {{"POSITION", b.addPositions(positions)}, {"TEXCOORD_0", b.addAccessor(uvs, "VEC2", kGlFloat)}};
+    const int mesh = b.addMesh(attributes, b.addAccessor(indices, "SCALAR", kGlUnsignedShort));
+    b.json["meshes"][std::size_t(mesh)]["primitives"][0]["material"] = 0;
+    Image16 image;
+    image.width = image.height = 64;
+    image.channels = 3;
+    for (int y = 0; y < 64; ++y)
+        for (int x = 0; x < 64; ++x)
+            for (int k = 0; k < 3; ++k) image.pixels.push_back((x / 8 + y / 8) % 2 ? 0xffff : 0x2020);
+    b.json["images"] = {{{"bufferView", b.addView(encodePng(image, 8))}, {"mimeType", "image/png"}}};
+    b.json["samplers"] = {{{"magFilter", 9729}, {"minFilter", 9987}}}; // LINEAR, LINEAR_MIPMAP_LINEAR
+    b.json["textures"] = {{{"source", 0}, {"sampler", 0}}};
+    b.json["materials"] = {unlitMaterial(glm::vec3(1.0f))};
+    b.json["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"] = {{"index", 0}};
+    b.addRootNode({{"mesh", mesh}});
+    return decoded(b);
+}
+
+// The mip level comes from the texture coordinates' screen derivatives,
+// which a branch makes undefined where a pixel quad straddles a triangle's
+// edge: the two-triangle floor then showed a line of the checker's average
+// grey along its diagonal, seen from low down. Cut into 8 x 8 cells, the
+// same floor has its edges elsewhere; the two agree but for interpolation
+// rounding, a code or two, at a handful of pixels.
+TEST_F(GltfRender, TextureMipLevelsShowNoTriangleEdges) {
+    Scene scene = emptyScene();
+    scene.camera = {{0.5f, 1.2f, 6.5f}, {0.0f, 0.0f, 0.0f}, 60};
+    scene.mirrors[0].center = {0, -50, 0};
+    const FrameRequest request{{320, 180}};
+    const RgbImage two = renderFrame(withModel(scene, checkerFloor(1), modelObject(0)), request);
+    const RgbImage many = renderFrame(withModel(scene, checkerFloor(8), modelObject(0)), request);
+    int far = 0;
+    for (int y = 0; y < two.height; ++y)
+        for (int x = 0; x < two.width; ++x)
+            far += glm::any(
+                glm::greaterThan(glm::abs(glm::ivec3(two.at(x, y)) - glm::ivec3(many.at(x, y))), glm::ivec3(24)));
+    EXPECT_LE(far, 8) << "pixels that differ by more than 24 between the floor as 2 and as 128 triangles";
+}
+
 // --- Winding ------------------------------------------------------------------
 
 // Seen from +Z, the front of a cube is its +Z face. Inside out, the front
