@@ -25,11 +25,17 @@
 #define UBO_SCENE 1  // sky and ambient light
 #define UBO_MIRROR 2 // the mirror's transform and shading parameters
 #define UBO_STAMP 3  // one crater being stamped
+#define UBO_LIGHTS 4 // LightListHeader, then a LightBlock per light
+
+// The lights one frame shades with. Uniform rather than storage: every
+// lit pixel loops over them, and llvmpipe reads a uniform block far
+// faster (WebGL2, which has no storage blocks, needs it so too). 64 of 80
+// bytes keep the block well inside the 16 KiB every GL allows.
+#define MAX_LIGHTS 64
 
 // Shader storage blocks, std430 (render/uniforms.h), written once a frame.
 #define SSBO_INSTANCES 0 // InstanceBlock per instance of the frame
 #define SSBO_MATERIALS 1 // MaterialBlock per material
-#define SSBO_LIGHTS 2    // LightListHeader, then a LightBlock per light
 
 // Material models (MaterialBlock::params.x).
 #define MATERIAL_LAMBERT 0 // diffuse under the lights, plus ambient

@@ -11,10 +11,10 @@ struct Light {
     uvec4 params;  // x: LIGHT_*
 };
 
-layout(std430, binding = SSBO_LIGHTS) readonly buffer Lights {
+layout(std140, binding = UBO_LIGHTS) uniform Lights {
     uvec4 count; // x entries
-    Light entries[];
-} b_lights;
+    Light entries[MAX_LIGHTS];
+} u_lights;
 
 // What one light brings to a point: the unit vector towards it, and the
 // light arriving there, in the scene's units (scene/scene.h: a white Lambert
@@ -24,7 +24,7 @@ struct LightSample {
     vec3 radiance;
 };
 
-uint lightCount() { return b_lights.count.x; }
+uint lightCount() { return u_lights.count.x; }
 
 // KHR_lights_punctual's window: the inverse square law's light brought
 // smoothly to nothing at the range, rather than cut off there.
@@ -35,7 +35,7 @@ float rangeWindow(float d, float range) {
 }
 
 LightSample lightSample(uint i, vec3 world) {
-    Light light = b_lights.entries[i];
+    Light light = u_lights.entries[i];
     if (light.params.x == LIGHT_DIRECTIONAL) return LightSample(light.toLight.xyz, light.color.rgb);
     vec3 offset = light.position.xyz - world;
     // A point on the light itself would divide by zero: light it as one a

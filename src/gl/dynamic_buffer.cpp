@@ -24,4 +24,6 @@ void DynamicBuffer::bindStorage(GLuint binding) const {
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, binding, buffer_.id());
 }
 
+void DynamicBuffer::bindUniform(GLuint binding) const { glBindBufferBase(GL_UNIFORM_BUFFER, binding, buffer_.id()); }
+
 } // namespace dimple::gl

@@ -30,6 +30,8 @@ public:
     }
     // The whole buffer as shader storage block `binding`.
     void bindStorage(GLuint binding) const;
+    // The whole buffer as uniform block `binding`.
+    void bindUniform(GLuint binding) const;
 
     GLuint id() const { return buffer_.id(); }
     std::size_t size() const { return size_; }

@@ -49,7 +49,8 @@ void ScenePass::update(const Scene& scene, double timeS, std::span<const Object>
     materials_.upload(std::span<const MaterialBlock>(frame_.materials));
     const LightListHeader header{glm::uvec4(std::uint32_t(frame_.lights.size()), 0, 0, 0)};
     const std::size_t lightBytes = frame_.lights.size() * sizeof(LightBlock);
-    lights_.reserve(sizeof(header) + lightBytes);
+    // The block is read as declared, all MAX_LIGHTS entries, whatever the count.
+    lights_.reserve(sizeof(header) + MAX_LIGHTS * sizeof(LightBlock));
     lights_.write(0, &header, sizeof(header));
     lights_.write(sizeof(header), frame_.lights.data(), lightBytes);
     // Each view of the frame writes its own region, so no draw waits on a
@@ -81,7 +82,7 @@ long long ScenePass::drawItems(std::size_t first, FrameStats& stats) {
     glDisable(GL_BLEND);
     instances_.bindStorage(SSBO_INSTANCES);
     materials_.bindStorage(SSBO_MATERIALS);
-    lights_.bindStorage(SSBO_LIGHTS);
+    lights_.bindUniform(UBO_LIGHTS);
     GLuint program = 0;
     bool blending = false;
     long long triangles = 0;

@@ -123,7 +123,9 @@ void addShape(FrameObjects& frame, const Object& o, double timeS, std::uint64_t 
 }
 
 void addLights(FrameObjects& frame, const Scene& scene) {
-    for (const Light& light : scene.lights) frame.lights.push_back(lightBlockOf(light));
+    // The first MAX_LIGHTS: what the shaders' light block holds.
+    for (const Light& light : scene.lights)
+        if (frame.lights.size() < MAX_LIGHTS) frame.lights.push_back(lightBlockOf(light));
 }
 
 } // namespace dimple::render

@@ -1,8 +1,8 @@
 #pragma once
-// C++ twins of the std140 blocks in shaders/common.glsl and mirror.glsl,
-// and of the std430 storage blocks' entries in shaders/object_instance.glsl
-// and lights.glsl. Only 4-component vectors and matrices of them, so
-// neither layout adds padding of its own.
+// C++ twins of the std140 blocks in shaders/common.glsl, mirror.glsl and
+// lights.glsl, and of the std430 storage blocks' entries in
+// shaders/object_storage.glsl. Only 4-component vectors and matrices of
+// them, so neither layout adds padding of its own.
 
 #include "bindings.h"
 
