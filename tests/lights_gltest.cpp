@@ -6,12 +6,18 @@
 #include "core/view_math.h"
 #include "gl/gl_fixture.h"
 #include "render/frame.h"
+#include "scene/scene_json.h"
+#include "support/gltf_builder.h"
 #include "support/reference_tracer.h"
+#include "support/temp_dir.h"
 
+#include <glm/gtc/constants.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <functional>
 #include <set>
 
 namespace dimple::test {
@@ -116,22 +122,27 @@ double linearOfByte(double byte) { return srgbToLinear(glm::vec3(float(std::clam
 
 class Lights : public GlTest {};
 
+constexpr float kFalloffRange = 4.0f, kFalloffIntensity = 1.6f;
+
 // Light at two heights above the same floor pixel: the ratio of what it
 // shows is the ratio of the specification's falloffs, the range window
 // included (at 1.5 m and 3 m of a 4 m range it keeps 98% and 68%).
-TEST_F(Lights, PointLightFalloffMatchesTheSpecificationAtTwoDistances) {
-    constexpr float kRange = 4.0f, kIntensity = 1.6f;
+// lightAt(h): the light of intensity kFalloffIntensity and range
+// kFalloffRange, h metres above the floor's origin, however it was made.
+void expectFalloffAtTwoHeights(const std::function<Light(float)>& lightAt) {
     const float heights[2] = {1.5f, 3.0f};
     int bytes[2];
     double expected[2];
     glm::ivec2 pixel{};
     for (int i = 0; i < 2; ++i) {
-        const Light light = pointLight({0.0f, heights[i], 0.0f}, kIntensity, kRange);
-        const Scene scene = floorUnder({light});
+        // The formula takes the light as meant, not as made: a light made
+        // wrong must show.
+        const Light meant = pointLight({0.0f, heights[i], 0.0f}, kFalloffIntensity, kFalloffRange);
+        const Scene scene = floorUnder({lightAt(heights[i])});
         const FloorPixel below = floorPixel(scene, {0.0f, 0.0f, 0.0f});
         pixel = below.pixel;
-        const double d = glm::distance(light.position, below.world);
-        expected[i] = floorLinear(light, below.world, distanceFalloff(d, kRange));
+        const double d = glm::distance(meant.position, below.world);
+        expected[i] = floorLinear(meant, below.world, distanceFalloff(d, kFalloffRange));
         bytes[i] = int(renderFloor(scene).at(pixel.x, pixel.y).x);
     }
     // Lit well clear of black and of clipping, so the ratio is measured, not clamped.
@@ -144,6 +155,33 @@ TEST_F(Lights, PointLightFalloffMatchesTheSpecificationAtTwoDistances) {
     EXPECT_LE(ratio, highest) << "bytes " << bytes[0] << ", " << bytes[1] << " at pixel " << pixel.x << "," << pixel.y;
     // And each is the formula's own level.
     for (int i = 0; i < 2; ++i) EXPECT_NEAR(bytes[i], byteOf(expected[i]), kByteTolerance) << "height " << heights[i];
+}
+
+TEST_F(Lights, PointLightFalloffMatchesTheSpecificationAtTwoDistances) {
+    expectFalloffAtTwoHeights([](float height) {
+        return pointLight({0.0f, height, 0.0f}, kFalloffIntensity, kFalloffRange);
+    });
+}
+
+// The same light as a glTF file's KHR_lights_punctual point light, in
+// candela (pi times the scene's units), placed by its node and brought in
+// by a scene file's gltf object: the path a user's file takes.
+TEST_F(Lights, AGltfFilesPointLightFallsOffAsTheSpecificationSays) {
+    const TempDir dir;
+    expectFalloffAtTwoHeights([&](float height) {
+        GltfBuilder b;
+        b.json["extensionsUsed"] = {"KHR_lights_punctual"};
+        b.json["extensions"]["KHR_lights_punctual"]["lights"] = {
+            {{"type", "point"}, {"intensity", kFalloffIntensity * glm::pi<float>()}, {"range", kFalloffRange}}};
+        b.addRootNode(
+            {{"translation", {0.0f, height, 0.0f}}, {"extensions", {{"KHR_lights_punctual", {{"light", 0}}}}}});
+        b.write(dir.file("lamp.glb"), true);
+        std::ofstream(dir.file("scene.json")) << R"({"lights": [], "objects": [{"type": "gltf", "path": "lamp.glb"}]})";
+        const Result<Scene> scene = loadSceneFile(dir.file("scene.json"));
+        EXPECT_TRUE(scene.ok()) << (scene ? "" : scene.error().message);
+        EXPECT_EQ(scene ? scene->lights.size() : 0u, 1u);
+        return scene && !scene->lights.empty() ? scene->lights.front() : Light{};
+    });
 }
 
 // A point light 1 m up with a 2.5 m range reaches the floor out to
