@@ -24,7 +24,22 @@ layout(binding = TEX_MATERIAL + TEXTURE_EMISSIVE) uniform sampler2D t_emissive; 
 layout(location = 0) out vec4 o_color;     // rgb linear, a coverage for ALPHA_BLEND
 layout(location = 1) out float o_distance; // from the eye, for the capture's distance cube
 
-bool hasTexture(Material m, int texture) { return (m.params.y & (1u << uint(texture))) != 0u; }
+// What every pixel reads of its material, loaded field by field: a copy
+// of the whole Material would load its texture transforms too, which
+// llvmpipe pays for at every pixel, textured or not.
+struct MaterialFactors {
+    vec4 baseColor;
+    uvec4 params;
+    vec4 surface;
+    vec4 emissive;
+};
+
+MaterialFactors factorsOf(uint material) {
+    return MaterialFactors(b_materials[material].baseColor, b_materials[material].params,
+                           b_materials[material].surface, b_materials[material].emissive);
+}
+
+bool hasTexture(MaterialFactors m, int texture) { return (m.params.y & (1u << uint(texture))) != 0u; }
 
 // Screen-space derivatives, taken at the top of main() before any branch:
 // inside one they are undefined, and where a 2x2 quad straddles a
@@ -41,8 +56,9 @@ struct TexCoord {
     vec2 uv, dx, dy;
 };
 
-TexCoord texCoordOf(Material m, int texture, Derivatives d) {
-    vec4 row0 = m.uvTransform[2 * texture], row1 = m.uvTransform[2 * texture + 1];
+TexCoord texCoordOf(uint material, int texture, Derivatives d) {
+    vec4 row0 = b_materials[material].uvTransform[2 * texture];
+    vec4 row1 = b_materials[material].uvTransform[2 * texture + 1];
     bool second = row0.w == 1.0;
     vec3 uv = vec3(second ? v_uv1 : v_uv0, 1.0);
     vec2 dx = second ? d.uv1Dx : d.uv0Dx, dy = second ? d.uv1Dy : d.uv0Dy;
@@ -67,9 +83,9 @@ mat3 normalFrame(vec3 n, TexCoord at, Derivatives d) {
 
 void main() {
     Derivatives d = Derivatives(dFdx(v_world), dFdy(v_world), dFdx(v_uv0), dFdy(v_uv0), dFdx(v_uv1), dFdy(v_uv1));
-    Material m = b_materials[v_material];
+    MaterialFactors m = factorsOf(v_material);
     vec4 base = m.baseColor * v_color;
-    if (hasTexture(m, TEXTURE_BASE_COLOR)) base *= sampleAt(t_baseColor, texCoordOf(m, TEXTURE_BASE_COLOR, d));
+    if (hasTexture(m, TEXTURE_BASE_COLOR)) base *= sampleAt(t_baseColor, texCoordOf(v_material, TEXTURE_BASE_COLOR, d));
     if (m.params.z == ALPHA_MASK && base.a < m.surface.z) discard;
     // Coverage only where it blends: elsewhere the file's alpha means nothing.
     float alpha = m.params.z == ALPHA_BLEND ? base.a : 1.0;
@@ -85,7 +101,7 @@ void main() {
     p.metallic = m.surface.x;
     p.roughness = m.surface.y;
     if (hasTexture(m, TEXTURE_METALLIC_ROUGHNESS)) {
-        vec4 mr = sampleAt(t_metalRough, texCoordOf(m, TEXTURE_METALLIC_ROUGHNESS, d));
+        vec4 mr = sampleAt(t_metalRough, texCoordOf(v_material, TEXTURE_METALLIC_ROUGHNESS, d));
         p.roughness *= mr.g;
         p.metallic *= mr.b;
     }
@@ -96,7 +112,7 @@ void main() {
     float facing = gl_FrontFacing ? 1.0 : -1.0;
     vec3 n = normalize(v_normal);
     if (hasTexture(m, TEXTURE_NORMAL)) {
-        TexCoord at = texCoordOf(m, TEXTURE_NORMAL, d);
+        TexCoord at = texCoordOf(v_material, TEXTURE_NORMAL, d);
         vec3 tn = sampleAt(t_normal, at).xyz * 2.0 - 1.0;
         tn.xy *= m.surface.w;
         n = normalize(normalFrame(n, at, d) * tn);
@@ -104,9 +120,11 @@ void main() {
     p.n = facing * n;
     p.occlusion = 1.0;
     if (hasTexture(m, TEXTURE_OCCLUSION))
-        p.occlusion = 1.0 + m.emissive.w * (sampleAt(t_occlusion, texCoordOf(m, TEXTURE_OCCLUSION, d)).r - 1.0);
+        p.occlusion =
+            1.0 + m.emissive.w * (sampleAt(t_occlusion, texCoordOf(v_material, TEXTURE_OCCLUSION, d)).r - 1.0);
     // The factor applies with or without a texture; black unless the file says otherwise.
     p.emissive = m.emissive.rgb;
-    if (hasTexture(m, TEXTURE_EMISSIVE)) p.emissive *= sampleAt(t_emissive, texCoordOf(m, TEXTURE_EMISSIVE, d)).rgb;
+    if (hasTexture(m, TEXTURE_EMISSIVE))
+        p.emissive *= sampleAt(t_emissive, texCoordOf(v_material, TEXTURE_EMISSIVE, d)).rgb;
     o_color = vec4(metallicRoughness(p), alpha);
 }

@@ -18,14 +18,16 @@ flat out vec4 v_checker;
 flat out uint v_model;
 
 void placeInstance(mat4 viewProj) {
-    Instance instance = b_instances[i_instance];
-    Material material = b_materials[instance.params.x];
-    vec4 world = instance.model * vec4(a_position, 1.0);
+    // Field by field: copying the whole of a glTF-sized material would load
+    // what the built-in shapes never read.
+    mat4 model = b_instances[i_instance].model;
+    uint material = b_instances[i_instance].params.x;
+    vec4 world = model * vec4(a_position, 1.0);
     v_world = world.xyz;
-    v_normal = mat3(instance.normal) * a_normal;
-    v_origin = instance.model[3].xyz;
-    v_baseColor = material.baseColor;
-    v_checker = material.checker;
-    v_model = material.params.x;
+    v_normal = mat3(b_instances[i_instance].normal) * a_normal;
+    v_origin = model[3].xyz;
+    v_baseColor = b_materials[material].baseColor;
+    v_checker = b_materials[material].checker;
+    v_model = b_materials[material].params.x;
     gl_Position = viewProj * world;
 }
