@@ -626,6 +626,67 @@ TEST_F(GltfRender, EmissionIsFactorTimesTexture) {
     for (int k = 0; k < 3; ++k) EXPECT_NEAR(got[k], expected[k] * 255.0f, 1.0f) << "channel " << k;
 }
 
+// A quad's pixel at its centre under the given material, alone in the
+// scene with `ambient` and either the scene's default light or none.
+glm::ivec3 quadCentre(const json& material, std::vector<std::vector<std::uint8_t>> images, float ambient, bool lit) {
+    GltfBuilder b;
+    for (std::size_t i = 0; i < images.size(); ++i) {
+        b.json["images"].push_back({{"bufferView", b.addView(images[i])}, {"mimeType", "image/png"}});
+        b.json["textures"].push_back({{"source", i}});
+    }
+    b.json["materials"] = {material};
+    b.addRootNode({{"mesh", addQuad(b)}});
+    Scene scene = withModel(quadScene(), decoded(b), modelObject(0));
+    if (!lit) scene.lights.clear();
+    scene.ambient = ambient;
+    const FrameRequest request{{160, 90}};
+    const RgbImage frame = renderFrame(scene, request);
+    const glm::ivec2 at = projectToPixel(scene, {0, 0, 0}, request.size);
+    return glm::ivec3(frame.at(at.x, at.y));
+}
+
+// The texture's B (metalness) and G (roughness) multiply the factors: a
+// texel of metal 0 and roughness 128/255 under factors of 1 shades as
+// factors of 0 and 128/255 with no texture, to rounding. Metal at factor 1
+// with no texture is far darker here (a metal has no diffuse), so the
+// texture is seen to act.
+TEST_F(GltfRender, MetallicRoughnessTextureScalesTheFactors) {
+    const json textured = {
+        {"pbrMetallicRoughness",
+         {{"metallicFactor", 1.0}, {"roughnessFactor", 1.0}, {"metallicRoughnessTexture", {{"index", 0}}}}}};
+    const json factors = {{"pbrMetallicRoughness", {{"metallicFactor", 0.0}, {"roughnessFactor", 128.0 / 255.0}}}};
+    const json metal = {{"pbrMetallicRoughness", {{"metallicFactor", 1.0}, {"roughnessFactor", 1.0}}}};
+    const glm::ivec3 a = quadCentre(textured, {solidPng({0, 128, 0})}, 0.25f, true);
+    const glm::ivec3 b = quadCentre(factors, {}, 0.25f, true);
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(a[k], b[k], 1) << "channel " << k;
+    EXPECT_LT(quadCentre(metal, {}, 0.25f, true).r + 40, a.r);
+}
+
+// Occlusion darkens the light from all around, ambient here, by
+// 1 + strength * (texel - 1), and not the direct light: glTF's occlusion is
+// of indirect light. Expected levels come from the unoccluded pixel's byte,
+// so one code of its rounding and one of the result's are allowed.
+TEST_F(GltfRender, OcclusionTextureDarkensOnlyTheAmbientTerm) {
+    const auto material = [](double strength) {
+        json m = {{"pbrMetallicRoughness", {{"metallicFactor", 0.0}, {"roughnessFactor", 1.0}}}};
+        if (strength > 0.0) m["occlusionTexture"] = {{"index", 0}, {"strength", strength}};
+        return m;
+    };
+    const std::vector<std::vector<std::uint8_t>> grey = {solidPng({128, 128, 128})};
+    const int open = quadCentre(material(0.0), {}, 0.5f, false).r;
+    for (const double strength : {1.0, 0.5}) {
+        const double occlusion = 1.0 + strength * (128.0 / 255.0 - 1.0);
+        const float expected =
+            linearToSrgb(glm::vec3(srgbToLinear(glm::vec3(float(open) / 255.0f)).x * float(occlusion))).x;
+        EXPECT_NEAR(quadCentre(material(strength), grey, 0.5f, false).r, expected * 255.0f, 2.0f)
+            << "strength " << strength;
+    }
+    const glm::ivec3 direct = quadCentre(material(1.0), grey, 0.0f, true),
+                     bare = quadCentre(material(0.0), {}, 0.0f, true);
+    EXPECT_GT(bare.r, 40) << "the direct light reaches the quad";
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(direct[k], bare[k], 1) << "channel " << k;
+}
+
 // A normal texture whose one texel leans towards +u (the quad's +x), lit
 // from +x at a grazing angle: brighter than the flat quad, and darker when
 // the light comes from -x. Read in the file's tangents or, without them, in
