@@ -88,13 +88,6 @@ Scene emptyScene() {
     return scene;
 }
 
-Object modelObject(std::uint32_t model) {
-    Object o;
-    o.shape = Shape::Model;
-    o.model = model;
-    return o;
-}
-
 Scene withModel(Scene scene, std::shared_ptr<const GltfAsset> asset, const Object& object) {
     scene.models.push_back({"test.glb", std::move(asset)});
     scene.objects.push_back(object);

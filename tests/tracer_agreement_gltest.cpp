@@ -44,6 +44,16 @@ Agreement compare(const RgbImage& gpu, const ReferenceFrame& ref) {
     return a;
 }
 
+// The scene rendered and traced at kWidth x kHeight agree to kTolerance on
+// at least minPixels compared pixels (`why` says what would fill them).
+void expectAgreement(const Scene& scene, int minPixels, const char* why) {
+    FrameRequest request;
+    request.size = {kWidth, kHeight};
+    const Agreement a = compare(renderFrame(scene, request), traceReference(scene, kWidth, kHeight, 0.0));
+    EXPECT_GT(a.pixels, minPixels) << why;
+    EXPECT_LE(a.worst, kTolerance);
+}
+
 struct MaterialCase {
     const char* name;
     float metallic, roughness;
@@ -81,14 +91,7 @@ TEST_P(TracerAgreesWithTheRenderer, OnLitGltfMaterials) {
     scene.models.push_back({"lit.glb", loadBuilt(b)});
     scene.objects = {modelObject(0, {})};
 
-    FrameRequest request;
-    request.size = {kWidth, kHeight};
-    const RgbImage gpu = renderFrame(scene, request);
-    const ReferenceFrame ref = traceReference(scene, kWidth, kHeight, 0.0);
-
-    const Agreement a = compare(gpu, ref);
-    EXPECT_GT(a.pixels, 4000) << "the models must fill a fair part of the view";
-    EXPECT_LE(a.worst, kTolerance);
+    expectAgreement(scene, 4000, "the models must fill a fair part of the view");
 }
 
 struct TextureCase {
@@ -132,13 +135,7 @@ TEST_P(TracerAgreesOnTextures, OnAnUnlitTexturedSquare) {
     scene.models.push_back({"textured.glb", loadBuilt(b)});
     scene.objects = {modelObject(0, {})};
 
-    FrameRequest request;
-    request.size = {kWidth, kHeight};
-    const RgbImage gpu = renderFrame(scene, request);
-    const ReferenceFrame ref = traceReference(scene, kWidth, kHeight, 0.0);
-    const Agreement a = compare(gpu, ref);
-    EXPECT_GT(a.pixels, 20000) << "the square must fill most of the view";
-    EXPECT_LE(a.worst, kTolerance);
+    expectAgreement(scene, 20000, "the square must fill most of the view");
 }
 
 INSTANTIATE_TEST_SUITE_P(Samplers, TracerAgreesOnTextures, ::testing::ValuesIn(kTextureCases),

@@ -26,8 +26,8 @@ inline Object unlitSphere(glm::vec3 center, float radius, glm::vec3 color) {
 }
 
 // A glTF model (scene.models[model]) placed as objectPlacement places it.
-inline Object modelObject(std::uint32_t model, glm::vec3 center, glm::vec3 rotationDeg = glm::vec3(0.0f),
-                          glm::vec3 scale = glm::vec3(1.0f)) {
+inline Object modelObject(std::uint32_t model, glm::vec3 center = glm::vec3(0.0f),
+                          glm::vec3 rotationDeg = glm::vec3(0.0f), glm::vec3 scale = glm::vec3(1.0f)) {
     Object o;
     o.shape = Shape::Model;
     o.model = model;
