@@ -165,6 +165,27 @@ bool writeDebugImage(const std::string& path, const RgbImage& image) {
     return png ? writePng(path, image) : writePpm(path, image);
 }
 
+int countSpeckles(const RgbImage& image, const std::vector<std::uint8_t>& mask, int threshold) {
+    if (mask.size() != std::size_t(image.width) * std::size_t(image.height))
+        throw std::invalid_argument("countSpeckles: mask and image sizes differ");
+    const auto differs = [&](glm::u8vec3 a, glm::u8vec3 b) {
+        const glm::ivec3 d = glm::abs(glm::ivec3(a) - glm::ivec3(b));
+        return std::max({d.x, d.y, d.z}) > threshold;
+    };
+    int speckles = 0;
+    for (int y = 1; y + 1 < image.height; ++y)
+        for (int x = 1; x + 1 < image.width; ++x) {
+            if (!mask[std::size_t(y) * std::size_t(image.width) + std::size_t(x)]) continue;
+            const glm::u8vec3 c = image.at(x, y);
+            bool isolated = true;
+            for (int dy = -1; dy <= 1 && isolated; ++dy)
+                for (int dx = -1; dx <= 1 && isolated; ++dx)
+                    if (dx != 0 || dy != 0) isolated = differs(c, image.at(x + dx, y + dy));
+            speckles += isolated;
+        }
+    return speckles;
+}
+
 std::size_t differingBytes(const RgbImage& a, const RgbImage& b) {
     if (a.rgb.size() != b.rgb.size()) return std::max(a.rgb.size(), b.rgb.size());
     std::size_t n = 0;

@@ -60,6 +60,14 @@ std::vector<std::uint8_t> erode(const std::vector<std::uint8_t>& mask, int width
 // 1 where mask == 0, 0 elsewhere.
 std::vector<std::uint8_t> invert(const std::vector<std::uint8_t>& mask);
 
+// Pixels inside the mask whose colour differs by more than `threshold` (in
+// some channel) from each of its 8 neighbours: an isolated dot, which a
+// person sees as a sparkle. The mirror's aliasing shows as these (issues #16
+// and #21 take 48 of 255). Pixels on the image border have fewer than 8
+// neighbours and are not counted. Throws std::invalid_argument when the
+// sizes of image and mask disagree.
+int countSpeckles(const RgbImage& image, const std::vector<std::uint8_t>& mask, int threshold);
+
 // Bytes that differ between two frames that should be the same: every byte,
 // when their sizes differ.
 std::size_t differingBytes(const RgbImage& a, const RgbImage& b);
