@@ -24,8 +24,8 @@ struct PanelValues {
     bool recaptureEverything = false; // the cube's update policy: off, only what changed
     int fixedCubeSize = 256;
     CraterSize craterSize;
-    float projectileSpeed = 20.0f;
-    float gravity = 9.81f;
+    float projectileSpeed = kDefaultProjectileSpeed;
+    float gravity = kStandardGravity;
 };
 
 // What the panel shows but does not change.

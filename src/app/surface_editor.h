@@ -9,6 +9,7 @@
 #include "render/frame.h"
 #include "render/renderer.h"
 #include "render/surface_edits.h"
+#include "sim/crater.h"
 #include "sim/mesh_bvh.h"
 
 #include <optional>
@@ -18,8 +19,8 @@
 namespace dimple::app {
 
 struct CraterSize {
-    float radiusM = 0.15f;
-    float depthM = 0.04f;
+    float radiusM = kDefaultCraterRadiusM;
+    float depthM = kDefaultCraterDepthM;
 };
 
 // The crater `--crater X,Y,Z` presses: where the ray from the mirror's

@@ -6,6 +6,8 @@
 #include "app/screenshot.h"
 #include "app/session.h"
 #include "core/result.h"
+#include "sim/crater.h"
+#include "sim/projectiles.h"
 
 #include <glm/glm.hpp>
 
@@ -20,11 +22,11 @@ using app::SceneOptions;
 
 struct CraterOptions {
     std::vector<glm::vec3> directions; // --crater, from the ball's centre
-    float radius = 0.15f;              // metres
-    float depth = 0.04f;               // metres
-    std::vector<glm::vec3> shootAt;    // --shoot-at, world points
-    float gravity = 9.81f;             // --gravity, m/s^2 along -Y
-    float projectileSpeed = 20.0f;     // --projectile-speed, m/s
+    float radius = kDefaultCraterRadiusM;
+    float depth = kDefaultCraterDepthM;
+    std::vector<glm::vec3> shootAt;                  // --shoot-at, world points
+    float gravity = kStandardGravity;                // --gravity, along -Y
+    float projectileSpeed = kDefaultProjectileSpeed; // --projectile-speed
     std::string saveNormalMapPath;
     bool operator==(const CraterOptions&) const = default;
 };
@@ -64,9 +66,9 @@ struct BenchCommand {
     int cubeSize = 0; // 0: auto
     bool noBall = false;
     int craters = 0;
-    float craterRadius = 0.15f; // metres
-    int normalMapWidth = 0;     // 0: the scene's map
-    float orbitDegPerS = 0.0f;  // the camera circles its target: every frame a new view
+    float craterRadius = kDefaultCraterRadiusM;
+    int normalMapWidth = 0;    // 0: the scene's map
+    float orbitDegPerS = 0.0f; // the camera circles its target: every frame a new view
     // As asked, for the report: "auto" or "faces", which capture alike (one
     // pass per face) since the layered capture was measured and removed.
     std::string capture = "auto";

@@ -7,6 +7,12 @@
 
 namespace dimple {
 
+// The crater a press makes unless a person asks for another, and the one a
+// head-on shot at the reference speed makes: metres on the surface. Every
+// command, the panel and the settings start from these.
+inline constexpr float kDefaultCraterRadiusM = 0.15f;
+inline constexpr float kDefaultCraterDepthM = 0.04f;
+
 struct Crater {
     glm::vec3 center; // impact point on the surface, object space
     glm::vec3 normal; // outward surface normal there, object space, unit

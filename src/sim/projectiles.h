@@ -25,12 +25,15 @@ namespace dimple {
 // between two steps departs from the arc by g dt^2 / 8, 0.02 mm at 9.81 m/s^2.
 inline constexpr double kProjectileStepS = 1.0 / 240.0;
 
+inline constexpr float kDefaultProjectileSpeed = 20.0f; // m/s, leaving the muzzle
+inline constexpr float kStandardGravity = 9.81f;        // m/s^2
+
 struct ProjectileSettings {
-    float speed = 20.0f;        // m/s, leaving the muzzle
-    float gravity = 9.81f;      // m/s^2, along -Y
-    double lifetimeS = 4.0;     // then it vanishes, flying or resting
-    std::size_t maxLive = 1024; // one more shot removes the oldest
-    float radius = 0.05f;       // drawn size, metres; collisions use the centre point
+    float speed = kDefaultProjectileSpeed;
+    float gravity = kStandardGravity; // along -Y
+    double lifetimeS = 4.0;           // then it vanishes, flying or resting
+    std::size_t maxLive = 1024;       // one more shot removes the oldest
+    float radius = 0.05f;             // drawn size, metres; collisions use the centre point
     glm::vec3 color{1.0f, 0.2f, 0.55f};
 };
 
@@ -117,9 +120,9 @@ Status fireVolley(Projectiles& projectiles, glm::vec3 muzzle, std::span<const gl
 // at incidence angle theta (from the normal) stretches it by 1 / cos(theta)
 // along its track (at most kMaxStretch) and is shallower by sqrt(cos(theta)).
 struct CraterLaw {
-    float referenceSpeed = 20.0f; // m/s
-    float radius = 0.15f;         // metres
-    float depth = 0.04f;          // metres
+    float referenceSpeed = kDefaultProjectileSpeed; // m/s
+    float radius = kDefaultCraterRadiusM;
+    float depth = kDefaultCraterDepthM;
     static constexpr float kMinScale = 0.25f, kMaxScale = 3.0f, kMaxStretch = 3.0f;
 };
 Crater craterFromImpact(const Impact& impact, const CraterLaw& law);
