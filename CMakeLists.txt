@@ -57,9 +57,15 @@ target_compile_options(imgui_backends PRIVATE -w -include epoxy/gl.h) # third-pa
 target_compile_definitions(imgui_backends PRIVATE IMGUI_IMPL_OPENGL_LOADER_CUSTOM)
 target_link_libraries(imgui_backends PUBLIC PkgConfig::IMGUI PkgConfig::EPOXY glfw)
 
+# Clips (MP4, WebM, GIF) through FFmpeg's libraries, whose types stay in src/video/.
+pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil libswscale)
+file(GLOB VIDEO_SOURCES CONFIGURE_DEPENDS src/video/*.cpp)
+add_library(dimple_video STATIC ${VIDEO_SOURCES})
+target_link_libraries(dimple_video PUBLIC dimple_core PRIVATE PkgConfig::FFMPEG)
+
 file(GLOB APP_SOURCES CONFIGURE_DEPENDS src/app/*.cpp)
 add_library(dimple_app STATIC ${APP_SOURCES})
-target_link_libraries(dimple_app PUBLIC dimple_gl glfw imgui_backends)
+target_link_libraries(dimple_app PUBLIC dimple_gl dimple_video glfw imgui_backends)
 
 # The version, with `git describe` when built from a checkout, in one
 # generated file: rewritten only when its text changes, so a new commit

@@ -28,14 +28,18 @@ Status saveScreenshot(const std::string& path, const render::RenderTarget& targe
 
 Result<std::vector<std::uint8_t>> encodeScreenshot(const std::string& name, const render::RenderTarget& target,
                                                    const PictureEncoding& encoding) {
-    const auto rgba = render::readPixels(target);
+    return encodePicture(name, render::readPixels(target), target.width, target.height, encoding);
+}
+
+Result<std::vector<std::uint8_t>> encodePicture(const std::string& name, std::span<const std::uint8_t> rgba, int width,
+                                                int height, const PictureEncoding& encoding) {
     Image16 image;
-    image.width = target.width;
-    image.height = target.height;
+    image.width = width;
+    image.height = height;
     image.channels = 3;
     image.sourceBitDepth = 8;
-    image.pixels.resize(std::size_t(target.width) * std::size_t(target.height) * 3);
-    for (std::size_t i = 0, n = std::size_t(target.width) * std::size_t(target.height); i < n; ++i)
+    image.pixels.resize(std::size_t(width) * std::size_t(height) * 3);
+    for (std::size_t i = 0, n = std::size_t(width) * std::size_t(height); i < n; ++i)
         for (std::size_t c = 0; c < 3; ++c) image.pixels[3 * i + c] = std::uint16_t(rgba[4 * i + c] * 257);
     if (encoding.format == PictureFormat::Jpeg) return encodeJpeg(name, image, encoding.jpegQuality);
     return encodePngFile(name, image, 8);

@@ -3,6 +3,7 @@
 #include "core/result.h"
 #include "render/offscreen_target.h"
 
+#include <span>
 #include <string>
 
 namespace dimple::app {
@@ -28,5 +29,8 @@ Status saveScreenshot(const std::string& path, const render::RenderTarget& targe
 // is what an error names.
 Result<std::vector<std::uint8_t>> encodeScreenshot(const std::string& name, const render::RenderTarget& target,
                                                    const PictureEncoding& encoding);
+// The same from pixels already read: RGBA8, top row first, width x height.
+Result<std::vector<std::uint8_t>> encodePicture(const std::string& name, std::span<const std::uint8_t> rgba, int width,
+                                                int height, const PictureEncoding& encoding);
 
 } // namespace dimple::app

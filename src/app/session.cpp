@@ -4,6 +4,7 @@
 #include "scene/scene_json.h"
 
 #include <fmt/format.h>
+#include <glm/gtc/matrix_transform.hpp>
 
 namespace dimple::app {
 
@@ -53,6 +54,11 @@ std::vector<std::string> modelWarnings(const Scene& scene) {
 
 render::CameraPose initialCamera(const Scene& scene) {
     return {scene.camera.position, scene.camera.target - scene.camera.position, scene.camera.fovYDeg};
+}
+
+render::CameraPose orbited(const render::CameraPose& start, glm::vec3 target, float degrees) {
+    const glm::mat3 turn = glm::mat3(glm::rotate(glm::mat4(1.0f), glm::radians(degrees), glm::vec3(0, 1, 0)));
+    return {target + turn * (start.position - target), turn * start.forward, start.fovYDeg};
 }
 
 } // namespace dimple::app

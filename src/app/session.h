@@ -46,5 +46,8 @@ std::vector<std::string> modelWarnings(const Scene& scene);
 
 // The camera the scene (and any override) asks for.
 render::CameraPose initialCamera(const Scene& scene);
+// A camera turned about the vertical through `target`: the turntable of
+// `bench --orbit` and `render --camera-orbit`.
+render::CameraPose orbited(const render::CameraPose& start, glm::vec3 target, float degrees);
 
 } // namespace dimple::app

@@ -11,7 +11,6 @@
 
 #include <epoxy/gl.h>
 #include <fmt/format.h>
-#include <glm/gtc/matrix_transform.hpp>
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -24,6 +23,7 @@
 namespace dimple::cli {
 
 using app::initialCamera;
+using app::orbited;
 
 namespace {
 
@@ -88,12 +88,6 @@ double roundedMean(const std::vector<double>& counts) { return std::round(mean(c
 // The float's shortest decimal as a double, so that 0.1 is not written
 // 0.10000000149011612.
 double asWritten(float x) { return std::strtod(fmt::format("{}", x).c_str(), nullptr); }
-
-// The scene's camera turned about the vertical through its target.
-render::CameraPose orbited(const render::CameraPose& start, glm::vec3 target, float degrees) {
-    const glm::mat3 turn = glm::mat3(glm::rotate(glm::mat4(1.0f), glm::radians(degrees), glm::vec3(0, 1, 0)));
-    return {target + turn * (start.position - target), turn * start.forward, start.fovYDeg};
-}
 
 } // namespace
 

@@ -209,13 +209,35 @@ Result<Command> parseCommandLine(const std::vector<std::string>& args) {
     CLI::App* renderCmd = app.add_subcommand("render", "Render one frame headless to a PNG or JPEG");
     addSceneOptions(*renderCmd, render.scene, true);
     addCraterOptions(*renderCmd, render.craters);
-    renderCmd->add_option("--out", render.outPath, "Output .png or .jpg, or - for PNG on standard output")
+    renderCmd
+        ->add_option("--out", render.outPath,
+                     "Output .png or .jpg, or - for PNG on standard output; with --frames also a numbered "
+                     "frame-%04d.png, or a clip.mp4, clip.webm or clip.gif")
         ->required()
         ->check(kFilePath);
     addQualityOption(*renderCmd, render.jpegQuality);
-    addBoundedFloat(*renderCmd, "--time", render.timeS, {0.0f, 1.0e6f, true}, "Simulate to this time in seconds");
+    addBoundedFloat(*renderCmd, "--time", render.timeS, {0.0f, 1.0e6f, true},
+                    "Simulate to this time in seconds (a clip's first frame)");
     addCubeSizeOption(*renderCmd, render.cubeSize);
     addViewOption(*renderCmd, render.view);
+    addBoundedInt(*renderCmd, "--frames", render.frames, 1, 1000000,
+                  "Render N frames, --fps apart, in one run: a picture sequence or a clip", "one still");
+    CLI::Option* frames = renderCmd->get_option("--frames");
+    addBoundedFloat(*renderCmd, "--fps", render.fps, {0.0f, 1000.0f, false}, "Frames per second of --frames");
+    renderCmd->get_option("--fps")->needs(frames);
+    addBoundedInt(*renderCmd, "--crf", render.crf, 0, 63,
+                  "A clip's constant quality, lower is better: libx264/libx265 0..51, libvpx/libaom 0..63",
+                  "23 for libx264, 28 libx265, 31 libvpx-vp9, 30 libaom-av1, 10 libvpx")
+        ->needs(frames);
+    renderCmd
+        ->add_option("--video-codec", render.videoCodec,
+                     withDefault("FFmpeg encoder for a clip: libx264, libx265, libaom-av1 (.mp4); libvpx-vp9, "
+                                 "libvpx, libaom-av1 (.webm)",
+                                 "libx264 for .mp4, libvpx-vp9 for .webm"))
+        ->needs(frames);
+    addBoundedFloat(*renderCmd, "--camera-orbit", render.cameraOrbitDegPerS, {-36000.0f, 36000.0f, true},
+                    "Turn the camera about its target's vertical at this many degrees per second");
+    renderCmd->add_flag("--quiet", render.quiet, "No progress line on a terminal while --frames renders");
 
     CLI::App* benchCmd = app.add_subcommand("bench", "Render frames headless and print timings as JSON");
     addSceneOptions(*benchCmd, bench.scene, true);
@@ -267,6 +289,7 @@ Result<Command> parseCommandLine(const std::vector<std::string>& args) {
     }
     if (const auto misplaced = optionBeforeCommand(commands, active())) return Error{*misplaced};
     render.jpegQualityGiven = renderCmd->count("--quality") > 0;
+    render.framesGiven = renderCmd->count("--frames") > 0;
     if (renderCmd->parsed()) return Command{render};
     if (benchCmd->parsed()) {
         // Craters on a ball that is not there would time work no frame shows.

@@ -55,6 +55,15 @@ struct RenderCommand {
     double timeS = 0.0;
     int cubeSize = 0; // 0: auto
     render::MirrorView view = render::MirrorView::Shaded;
+    // --frames N given: a sequence or clip, frame k at timeS + k / fps.
+    // Without it, one still, as render has always drawn.
+    int frames = 1;
+    bool framesGiven = false;
+    double fps = 30.0;
+    int crf = -1;                    // -1: the codec's default
+    std::string videoCodec;          // empty: the container's default
+    float cameraOrbitDegPerS = 0.0f; // the camera turns about its target's vertical, from time 0
+    bool quiet = false;              // no progress line
     bool operator==(const RenderCommand&) const = default;
 };
 

@@ -18,14 +18,6 @@ namespace dimple::cli {
 
 namespace {
 
-// "x.JPG" and "x.jpg" are the same kind of file to a person.
-std::string lowerExtension(const std::string& path) {
-    std::string extension = std::filesystem::path(path).extension().string();
-    std::transform(extension.begin(), extension.end(), extension.begin(),
-                   [](unsigned char c) { return char(std::tolower(c)); });
-    return extension;
-}
-
 std::optional<app::PictureFormat> formatOf(const std::string& path) {
     const std::string extension = lowerExtension(path);
     if (extension == ".png") return app::PictureFormat::Png;
@@ -39,7 +31,15 @@ Status writeStandardOutput(std::span<const std::uint8_t> bytes) {
     return Ok{};
 }
 
-// The directory must exist and be writable; an existing path must be a file.
+} // namespace
+
+std::string lowerExtension(const std::string& path) {
+    std::string extension = std::filesystem::path(path).extension().string();
+    std::transform(extension.begin(), extension.end(), extension.begin(),
+                   [](unsigned char c) { return char(std::tolower(c)); });
+    return extension;
+}
+
 Status checkOutputPath(const std::string& path) {
     namespace fs = std::filesystem;
     if (path.empty()) return Error{"output path is empty"};
@@ -53,8 +53,6 @@ Status checkOutputPath(const std::string& path) {
         return Error{fmt::format("{}: cannot write into {}: {}", path, dir.string(), std::strerror(errno))};
     return Ok{};
 }
-
-} // namespace
 
 Result<PictureOutput> checkPictureOutput(const std::string& path, const PictureOption& option) {
     PictureOutput out{path, {}};

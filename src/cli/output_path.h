@@ -30,6 +30,12 @@ struct PictureOption {
     int jpegQuality = 0; // --quality; 0: not given (app::kDefaultJpegQuality)
 };
 
+// The extension, lower case: "x.JPG" and "x.jpg" are the same kind of file to a person.
+std::string lowerExtension(const std::string& path);
+
+// The directory must exist and be writable; an existing path must be a file.
+Status checkOutputPath(const std::string& path);
+
 // A file's directory must exist and be writable, and an existing path must be
 // a file. --quality is refused for PNG, which it would not change, and "-"
 // when standard output is a terminal.

@@ -2,8 +2,11 @@
 #include "app/screenshot.h"
 #include "app/session.h"
 #include "app/surface_editor.h"
+#include "cli/frame_output.h"
 #include "cli/headless.h"
+#include "cli/interrupt.h"
 #include "cli/output_path.h"
+#include "cli/progress.h"
 #include "gl/debug.h"
 #include "gl/egl_context.h"
 #include "gl/limits.h"
@@ -15,26 +18,15 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <unistd.h>
 
 namespace dimple::cli {
 
 using app::initialCamera;
 using app::loadSession;
+using app::orbited;
 
 namespace {
-
-// --shoot-at: fired together at time 0 from the camera, by the window's
-// gun. What has landed on the mirror by --time dents it; what is still
-// flying or resting is drawn.
-Result<std::vector<Object>> shoot(render::SurfaceEdits& edits, const render::Renderer& renderer, const Scene& scene,
-                                  const RenderCommand& command) {
-    const CraterOptions& o = command.craters;
-    app::Gun gun({.speed = o.projectileSpeed, .gravity = o.gravity}, renderer);
-    if (auto fired = gun.fireVolley(scene.camera.position, o.shootAt); !fired) return fired.error();
-    const app::Gun::Frame frame = gun.update(initialCamera(scene), scene, command.timeS, {o.radius, o.depth});
-    for (const EditCommand& press : frame.presses) edits.apply(press);
-    return std::vector<Object>(frame.shots.begin(), frame.shots.end());
-}
 
 // Neither file need exist yet: the paths are compared as the OS would resolve them.
 bool sameFile(const std::string& a, const std::string& b) {
@@ -43,6 +35,22 @@ bool sameFile(const std::string& a, const std::string& b) {
     const auto pb = std::filesystem::weakly_canonical(std::filesystem::absolute(b), eb);
     return !ea && !eb && pa == pb;
 }
+
+// One frame of `render`, a still's or a clip's: what to draw in, its pixels
+// (RGBA8, top row first) out. Supersampling (--samples) wraps this.
+std::vector<std::uint8_t> renderFrame(render::Renderer& renderer, const render::FrameContext& frame,
+                                      const render::RenderTarget& target) {
+    renderer.render(frame, target);
+    return render::readPixels(target);
+}
+
+// The progress line is for a person watching a clip render.
+bool showProgress(const RenderCommand& command) {
+    return command.framesGiven && command.frames > 1 && !command.quiet && ::isatty(STDERR_FILENO);
+}
+
+// Ctrl+C: the frames done are kept, and the status says the run was cut short, as a shell's 128 + SIGINT.
+constexpr int kInterruptedStatus = 130;
 
 } // namespace
 
@@ -68,9 +76,8 @@ int fail(const Error& error) {
 }
 
 int runRender(const RenderCommand& command) {
-    const auto out =
-        checkPictureOutput(command.outPath, {"--out", true, command.jpegQualityGiven ? command.jpegQuality : 0});
-    if (!out) return fail(out.error());
+    auto output = chooseFrameOutput(command);
+    if (!output) return fail(output.error());
     const std::string& mapOut = command.craters.saveNormalMapPath;
     if (!mapOut.empty()) {
         if (auto writable = checkNormalMapOutput(mapOut); !writable) return fail(writable.error());
@@ -79,37 +86,56 @@ int runRender(const RenderCommand& command) {
     }
     auto headless = startHeadless(command.scene, command.cubeSize);
     if (!headless) return fail(headless.error());
-    app::Session& session = headless->session;
+    const Scene& scene = headless->session.scene;
 
-    render::Renderer renderer({command.cubeSize}, session.normalMap);
+    render::Renderer renderer({command.cubeSize}, headless->session.normalMap);
     // The window's edits, without the history nobody here could use.
     render::SurfaceEdits edits(renderer, render::History::None);
-    const app::CraterSize craterSize{command.craters.radius, command.craters.depth};
-    if (auto pressed = app::pressCraters(edits, renderer, session.scene, command.craters.directions, craterSize);
-        !pressed)
+    const CraterOptions& craters = command.craters;
+    const app::CraterSize craterSize{craters.radius, craters.depth};
+    if (auto pressed = app::pressCraters(edits, renderer, scene, craters.directions, craterSize); !pressed)
         return fail(pressed.error());
-    const auto projectiles = shoot(edits, renderer, session.scene, command);
-    if (!projectiles) return fail(projectiles.error());
+    // --shoot-at: fired together at time 0 from the camera, by the window's
+    // gun, so that a clip's frame is the still `--time` gives for its time.
+    // What has landed on the mirror by a frame's time dents it; what is
+    // still flying or resting is drawn.
+    app::Gun gun({.speed = craters.projectileSpeed, .gravity = craters.gravity}, renderer);
+    if (auto fired = gun.fireVolley(scene.camera.position, craters.shootAt); !fired) return fail(fired.error());
+
+    render::OffscreenTarget target(command.scene.size.x, command.scene.size.y);
+    const render::CameraPose start = initialCamera(scene);
+    Progress progress(command.frames, showProgress(command));
+    const InterruptCatcher interrupt;
+    int done = 0;
+    for (; done < command.frames && !interrupt.requested(); ++done) {
+        const double timeS = command.timeS + done / command.fps;
+        // Unturned, the still's camera is exactly the scene's.
+        const render::CameraPose camera =
+            command.cameraOrbitDegPerS == 0.0f
+                ? start
+                : orbited(start, scene.camera.target, float(timeS) * command.cameraOrbitDegPerS);
+        const app::Gun::Frame shots = gun.update(camera, scene, timeS, craterSize);
+        for (const EditCommand& press : shots.presses) edits.apply(press);
+        const render::FrameContext frame{
+            scene, timeS,       camera,   command.scene.size, command.view, scene.mirrors[0].reflections,
+            true,  shots.shots, shots.ids};
+        if (auto added = (*output)->add(renderFrame(renderer, frame, target.target()), done); !added)
+            return fail(added.error());
+        progress.frameDone(done + 1);
+    }
+    progress.end();
     std::vector<std::uint8_t> mapBytes;
     if (!mapOut.empty()) {
         auto encoded = encodeNormalMap(mapOut, renderer.normalMap(0).download());
         if (!encoded) return fail(encoded.error());
         mapBytes = std::move(encoded).value();
     }
-    render::OffscreenTarget target(command.scene.size.x, command.scene.size.y);
-    const render::FrameContext frame{session.scene,
-                                     command.timeS,
-                                     initialCamera(session.scene),
-                                     command.scene.size,
-                                     command.view,
-                                     session.scene.mirrors[0].reflections,
-                                     true,
-                                     *projectiles};
-    renderer.render(frame, target.target());
-    const auto picture = app::encodeScreenshot(out->name(), target.target(), out->encoding);
-    if (!picture) return fail(picture.error());
-    if (auto written = writeOutputs(*out, *picture, mapOut, mapBytes); !written) return fail(written.error());
-    return 0;
+    if (auto finished = (*output)->finish(mapOut, mapBytes); !finished) return fail(finished.error());
+    if (done == command.frames) return 0;
+    const std::string kept = (*output)->kept(done);
+    std::fprintf(stderr, "dimple: interrupted after %d of %d frames: %s\n", done, command.frames,
+                 kept.empty() ? "nothing was written" : kept.c_str());
+    return kInterruptedStatus;
 }
 
 } // namespace dimple::cli
