@@ -4,7 +4,8 @@ include(GoogleTest)
 file(GLOB SUPPORT_SOURCES CONFIGURE_DEPENDS support/*.cpp)
 add_library(dimple_test_support STATIC ${SUPPORT_SOURCES})
 target_include_directories(dimple_test_support PUBLIC .)
-target_link_libraries(dimple_test_support PUBLIC dimple_core GTest::gtest)
+# FFmpeg: decoding the clips dimple writes, as a player would (support/decoded_video.h).
+target_link_libraries(dimple_test_support PUBLIC dimple_core GTest::gtest PRIVATE PkgConfig::FFMPEG)
 # support/source_tree.h: where the README, scenes and scripts the tests
 # hold to the program are (on this one file, so that moving the tree rebuilds
 # only it).

@@ -71,7 +71,7 @@ std::vector<std::string> baseArgs(const std::string& command) {
 Command withoutGivenFlags(Command c) {
     if (auto* w = std::get_if<WindowCommand>(&c))
         w->sizeGiven = w->craterRadiusGiven = w->craterDepthGiven = w->jpegQualityGiven = false;
-    if (auto* r = std::get_if<RenderCommand>(&c)) r->jpegQualityGiven = false;
+    if (auto* r = std::get_if<RenderCommand>(&c)) r->jpegQualityGiven = r->framesGiven = false;
     return c;
 }
 
@@ -80,10 +80,11 @@ Command withoutGivenFlags(Command c) {
 TEST(CommandLine, AShownDefaultGivenExplicitlyChangesNothing) {
     // Defaults said in words ("the scene's", "none", "until closed"), and a flag.
     const std::vector<std::string> describedInWords = {
-        "--scene",         "--normal-map",  "--reflections",     "--camera-position",      "--camera-target",
-        "--crater",        "--shoot-at",    "--save-normal-map", "--screenshot",           "--normal-map-size",
-        "--no-ball",       "--quality",     "window --size",     "window --crater-radius", "window --crater-depth",
-        "window --frames", "--camera-index"};
+        "--scene", "--normal-map", "--reflections", "--camera-position", "--camera-target", "--crater", "--shoot-at",
+        "--save-normal-map", "--screenshot", "--normal-map-size", "--no-ball", "--quality", "window --size",
+        "window --crater-radius", "window --crater-depth", "window --frames", "--camera-index", "--quiet",
+        // render's clip options: each needs --frames beside it.
+        "--fps", "--crf", "--video-codec"};
     int checked = 0;
     for (const HelpEntry& e : helpEntries()) {
         const auto value = shownDefault(e);
@@ -113,8 +114,9 @@ std::string errorOf(const std::vector<std::string>& args) {
 }
 
 TEST(CommandLine, AnOptionOfAnotherCommandSaysWhoseItIs) {
-    EXPECT_EQ(errorOf({"render", "--frames", "3", "--out", "x.png"}),
-              "--frames is an option of the window and bench, not render");
+    EXPECT_EQ(errorOf({"render", "--orbit", "30", "--out", "x.png"}), "--orbit is an option of bench, not render");
+    EXPECT_EQ(errorOf({"render", "--fps-cap", "30", "--out", "x.png"}),
+              "--fps-cap is an option of the window, not render");
     EXPECT_EQ(errorOf({"--out", "x.png"}), "--out is an option of render, not the window");
     EXPECT_EQ(errorOf({"bench", "--screenshot=x.png"}), "--screenshot is an option of the window, not bench");
     EXPECT_EQ(errorOf({"bench", "--crater", "1,0,0"}), "--crater is an option of the window and render, not bench");

@@ -221,7 +221,8 @@ Result<Command> parseCommandLine(const std::vector<std::string>& args) {
     addCubeSizeOption(*renderCmd, render.cubeSize);
     addViewOption(*renderCmd, render.view);
     addBoundedInt(*renderCmd, "--frames", render.frames, 1, 1000000,
-                  "Render N frames, --fps apart, in one run: a picture sequence or a clip", "one still");
+                  "Render N frames, --fps apart, in one run, to a picture sequence or a clip (given at all, even "
+                  "1: --out may be a sequence or clip)");
     CLI::Option* frames = renderCmd->get_option("--frames");
     addBoundedFloat(*renderCmd, "--fps", render.fps, {0.0f, 1000.0f, false}, "Frames per second of --frames");
     renderCmd->get_option("--fps")->needs(frames);
@@ -237,7 +238,8 @@ Result<Command> parseCommandLine(const std::vector<std::string>& args) {
         ->needs(frames);
     addBoundedFloat(*renderCmd, "--camera-orbit", render.cameraOrbitDegPerS, {-36000.0f, 36000.0f, true},
                     "Turn the camera about its target's vertical at this many degrees per second");
-    renderCmd->add_flag("--quiet", render.quiet, "No progress line on a terminal while --frames renders");
+    renderCmd->add_flag("--quiet", render.quiet,
+                        withDefault("No progress line on a terminal while --frames renders", "off"));
 
     CLI::App* benchCmd = app.add_subcommand("bench", "Render frames headless and print timings as JSON");
     addSceneOptions(*benchCmd, bench.scene, true);

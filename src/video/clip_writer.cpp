@@ -154,6 +154,8 @@ Result<std::unique_ptr<ClipWriter>> prepareVideo(const ClipSettings& settings, c
                        pixelFormatFor(**codec), {}};
     if (auto quality = addQuality(settings, **codec, setup); !quality) return quality.error();
     if (settings.realTime) addRealTimeOptions((*codec)->name, setup);
+    // x265 prints its settings and statistics itself, past FFmpeg's log level.
+    if (std::string_view((*codec)->name) == "libx265") setup.options.emplace_back("x265-params", "log-level=none");
     auto file = EncodedFile::prepare(setup);
     if (!file) return file.error();
     SwsContext* convert =

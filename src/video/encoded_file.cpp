@@ -56,10 +56,13 @@ Result<std::unique_ptr<EncodedFile>> EncodedFile::prepare(const EncoderSetup& se
     const AVDictionaryEntry* unused = av_dict_get(options, "", nullptr, AV_DICT_IGNORE_SUFFIX);
     const std::string unusedKey = unused ? unused->key : "";
     av_dict_free(&options);
-    if (opened < 0)
+    if (opened < 0) {
+        // The usual cause, which the library's own words do not name.
+        const bool odd = setup.format == AV_PIX_FMT_YUV420P && (setup.size.x % 2 != 0 || setup.size.y % 2 != 0);
         return Error{fmt::format("{}: {} cannot encode {}x{} at {}/{} fps: {}", setup.path, setup.codec->name,
                                  setup.size.x, setup.size.y, setup.frameRate.num, setup.frameRate.den,
-                                 avError(opened))};
+                                 odd ? "its 4:2:0 colour needs an even width and height" : avError(opened))};
+    }
     // An option the encoder ignored would be a setting silently not applied.
     if (!unusedKey.empty())
         return Error{fmt::format("{}: {} takes no option {}", setup.path, setup.codec->name, unusedKey)};
