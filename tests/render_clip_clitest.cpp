@@ -47,7 +47,7 @@ DecodedVideo decoded(const std::string& path) {
 // resolution at every coloured edge of so small a frame; x264's choices
 // vary a little with its thread count, hence the 3 dB to spare. A wrong
 // colour matrix or range costs more than that, and a frame of the wrong
-// time (the orbits moved by a second) measures 27.
+// time (the last frame against the first's still) measures 27.
 constexpr double kMp4PsnrDb = 28.0;
 
 TEST(RenderClip, AThreeSecondMp4PlaysWithTheFramesSizeAndRateAsked) {

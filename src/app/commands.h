@@ -9,6 +9,7 @@ namespace dimple::app {
 enum class Action {
     Quit,
     Screenshot,
+    ToggleRecording, // the window's frames to an MP4 (app/recording.h)
     ToggleNormals,
     ToggleReflections,
     TogglePanel,

@@ -1,5 +1,6 @@
 #include "app/gui_panel.h"
 
+#include <fmt/format.h>
 #include <imgui.h>
 
 #include <algorithm>
@@ -32,6 +33,7 @@ const char* const kHelp[][2] = {
     {"C", "centre / corrected reflections"},
     {"Tab", "show / hide the panel"},
     {"F1", "show / hide this help"},
+    {"F9", "start / stop recording the window to dimple-YYYYMMDD-HHMMSS.mp4 (30 fps)"},
     {"F12", "save a screenshot in the current directory"},
     {"Home", "put the camera back where it started"},
     {"P", "print the camera as --camera-position/--camera-target flags"},
@@ -48,9 +50,13 @@ void copyInto(std::array<char, 1024>& field, const std::string& text) {
 
 } // namespace
 
-void GuiPanel::recordFrameTime(float ms) {
+void GuiPanel::recordFrameTime(float ms, bool recording) {
     frameMs_[std::size_t(graphHead_)] = ms;
     graphHead_ = (graphHead_ + 1) % kGraphFrames;
+    // About a second of frames at 60 fps: steady enough to read, quick to follow.
+    constexpr float kWeight = 1.0f / 60.0f;
+    float& mean = recording ? recordingMs_ : plainMs_;
+    mean = mean == 0.0f ? ms : mean + kWeight * (ms - mean);
 }
 
 void GuiPanel::note(std::string text, bool error, double nowS) {
@@ -96,6 +102,7 @@ void GuiPanel::drawStats(const PanelReadout& r) {
     const float ms = frameMs_[std::size_t((graphHead_ + kGraphFrames - 1) % kGraphFrames)];
     ImGui::Text("%.0f FPS  (%.2f ms)", ms > 0.0f ? 1000.0f / ms : 0.0f, ms);
     ImGui::PlotLines("##frame", frameMs_.data(), kGraphFrames, graphHead_, "frame ms", 0.0f, FLT_MAX, {0, 50});
+    if (recordingMs_ > 0.0f) ImGui::Text("frame %.2f ms, %.2f ms while recording (F9)", plainMs_, recordingMs_);
     const render::PassTimes& t = r.stats.ms;
     ImGui::Text("capture %.2f  main %.2f  mirror %.2f", t.capture, t.main, t.mirror);
     // Craters come now and then: the last one's time, not this frame's.
@@ -281,6 +288,19 @@ void drawHelp() {
         ImGui::EndTable();
     }
     ImGui::End();
+}
+
+void drawRecordingBadge(double elapsedS, int dropped) {
+    const ImGuiViewport& view = *ImGui::GetMainViewport();
+    ImDrawList& draw = *ImGui::GetForegroundDrawList();
+    const long whole = long(elapsedS);
+    const std::string text = dropped > 0 ? fmt::format("REC {}:{:02d}  {} dropped", whole / 60, whole % 60, dropped)
+                                         : fmt::format("REC {}:{:02d}", whole / 60, whole % 60);
+    const ImVec2 textSize = ImGui::CalcTextSize(text.c_str());
+    const float radius = textSize.y * 0.4f;
+    const ImVec2 textAt{view.Pos.x + view.Size.x - textSize.x - 12.0f, view.Pos.y + 10.0f};
+    draw.AddCircleFilled({textAt.x - radius - 6.0f, textAt.y + textSize.y * 0.5f}, radius, IM_COL32(230, 30, 30, 255));
+    draw.AddText(textAt, IM_COL32(255, 255, 255, 255), text.c_str());
 }
 
 } // namespace dimple::app

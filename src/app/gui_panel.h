@@ -46,8 +46,9 @@ public:
     bool panelOpen = false;
     bool helpOpen = false;
 
-    // Milliseconds the last frame took, for the graph.
-    void recordFrameTime(float ms);
+    // Milliseconds the last frame took, for the graph, and whether F9 was
+    // recording it: the panel shows the frame time with and without.
+    void recordFrameTime(float ms, bool recording = false);
     // Shown on screen for a few seconds (and printed by the caller).
     void note(std::string text, bool error, double nowS);
     // Remembered in the path fields, for the next load.
@@ -76,6 +77,8 @@ private:
     static void drawForeignAutosave(const SurfaceEditor::ForeignAutosave& foreign, std::vector<Command>& out);
 
     static constexpr int kGraphFrames = 120;
+    // Running means (the last second or so) of frames not recorded and recorded; 0: none yet.
+    float plainMs_ = 0.0f, recordingMs_ = 0.0f;
     std::array<float, kGraphFrames> frameMs_{};
     int graphHead_ = 0;
     std::string note_;
@@ -91,5 +94,9 @@ private:
 
 // The overlay F1 shows: every key and mouse action.
 void drawHelp();
+
+// While F9 records: a red dot and the time recorded, top right, drawn after
+// the frame was read back, so not in the clip.
+void drawRecordingBadge(double elapsedS, int dropped);
 
 } // namespace dimple::app

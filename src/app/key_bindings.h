@@ -27,7 +27,7 @@ struct ButtonEvent {
 // next crater; Ctrl+Z undo; Ctrl+Shift+Z redo; R reset; Ctrl+S save; L
 // loads the normal_map.png offered at start; Ctrl+R / Ctrl+D recover /
 // discard an autosave that was not restored; N normals; C centre /
-// corrected; Tab panel; F1 help; F12 screenshot; Home camera to its start;
+// corrected; Tab panel; F1 help; F9 start / stop recording; F12 screenshot; Home camera to its start;
 // P print the camera as flags; Alt frees the cursor;
 // Escape quits. Releases, and any other key, are nothing.
 std::optional<Action> actionForKey(const KeyEvent& key);

@@ -12,11 +12,11 @@
 
 namespace dimple::app {
 
-std::string screenshotFileName() {
+std::string screenshotFileName(std::string_view extension) {
     const std::time_t now = std::time(nullptr);
     const std::string stem = fmt::format("dimple-{:%Y%m%d-%H%M%S}", fmt::localtime(now));
-    std::string name = stem + ".png";
-    for (int i = 2; std::filesystem::exists(name); ++i) name = fmt::format("{}-{}.png", stem, i);
+    std::string name = stem + std::string(extension);
+    for (int i = 2; std::filesystem::exists(name); ++i) name = fmt::format("{}-{}{}", stem, i, extension);
     return name;
 }
 

@@ -5,6 +5,7 @@
 
 #include <span>
 #include <string>
+#include <string_view>
 
 namespace dimple::app {
 
@@ -20,8 +21,9 @@ struct PictureEncoding {
     int jpegQuality = kDefaultJpegQuality; // 1..100, JPEG only
 };
 
-// "dimple-YYYYMMDD-HHMMSS.png" in the current directory, numbered if taken.
-std::string screenshotFileName();
+// "dimple-YYYYMMDD-HHMMSS.png" (or the extension given) in the current
+// directory, numbered if taken.
+std::string screenshotFileName(std::string_view extension = ".png");
 
 // The target's pixels as an 8-bit RGB PNG or a JPEG, written atomically.
 Status saveScreenshot(const std::string& path, const render::RenderTarget& target, const PictureEncoding& encoding);

@@ -16,9 +16,9 @@ constexpr int kMaxRange = 10000;
 
 int keyNamed(std::string_view name) {
     static const std::pair<std::string_view, int> kNamed[] = {
-        {"F1", GLFW_KEY_F1},         {"F12", GLFW_KEY_F12},          {"Tab", GLFW_KEY_TAB},
-        {"Escape", GLFW_KEY_ESCAPE}, {"Space", GLFW_KEY_SPACE},      {"Alt", GLFW_KEY_LEFT_ALT},
-        {"Plus", GLFW_KEY_KP_ADD},   {"Minus", GLFW_KEY_KP_SUBTRACT}};
+        {"F1", GLFW_KEY_F1},        {"F9", GLFW_KEY_F9},         {"F12", GLFW_KEY_F12},
+        {"Tab", GLFW_KEY_TAB},      {"Escape", GLFW_KEY_ESCAPE}, {"Space", GLFW_KEY_SPACE},
+        {"Alt", GLFW_KEY_LEFT_ALT}, {"Plus", GLFW_KEY_KP_ADD},   {"Minus", GLFW_KEY_KP_SUBTRACT}};
     for (const auto& [n, key] : kNamed)
         if (n == name) return key;
     if (name.size() == 1 && name[0] >= 'A' && name[0] <= 'Z') return GLFW_KEY_A + (name[0] - 'A');

@@ -3,7 +3,7 @@
 // DIMPLE_TEST_EVENTS environment variable lists events and the frame (from
 // 1) whose input they join, e.g. "F1@2,Tab@3,Ctrl+S@4,drop=/tmp/map.png@5";
 // FRAME may be a range A-B, one event per frame. Events:
-// - key names (F1, F12, Tab, Escape, Space, Alt, Plus, Minus, and single
+// - key names (F1, F9, F12, Tab, Escape, Space, Alt, Plus, Minus, and single
 //   letters), each optionally after Ctrl+ and/or Shift+: a press, no release;
 // - drop=PATH: a file dropped on the window;
 // - minimise: the framebuffer reads 0x0 that frame, as GLFW reports it for

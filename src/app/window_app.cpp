@@ -103,13 +103,14 @@ int WindowApp::run() {
         const auto frameStart = Clock::now();
         const float dt = std::chrono::duration<float>(frameStart - last).count();
         last = frameStart;
-        panel_.recordFrameTime(dt * 1000.0f);
+        panel_.recordFrameTime(dt * 1000.0f, recording_ != nullptr);
         if (const auto rate = fps.tick(frameStart)) window_.setTitle(fmt::format("dimple - {:.0f} FPS", *rate));
         ++frame;
 
         if (const auto size = scriptedResize(script_, frame)) window_.setSize(*size);
         InputState input = window_.poll();
         addScriptedInput(script_, frame, input);
+        framebufferSize_ = input.framebufferSize;
         handleInput(input, dt);
         simTimeS_ += dt;
         const Gun::Frame fired = gun_.update(camera_.pose(), session_.scene, simTimeS_, editor_->craterSize());
@@ -129,6 +130,7 @@ int WindowApp::run() {
                                        values_.reflections, true,      fired.shots,    fired.ids};
         const render::RenderTarget backBuffer{0, size.x, size.y};
         renderer_.render(ctx, backBuffer);
+        recordFrame(size);
         // A free cursor is for the panel: no crosshair to aim with.
         if (window_.cursorCaptured()) overlay_.drawCrosshair(0, size.x, size.y);
         drawGui(renderer_.lastStats());
@@ -139,6 +141,7 @@ int WindowApp::run() {
         if (lastFrame) window_.requestClose();
         if (budget > Clock::duration::zero()) std::this_thread::sleep_until(frameStart + budget);
     }
+    if (recording_) stopRecording();
     return status;
 }
 
@@ -192,6 +195,7 @@ void WindowApp::drawGui(const render::FrameStats& stats) {
                      editor_->unsaved(), editor_->autosavePath(), editor_->foreignAutosave(), offeredMap_,
                      camera_.pose().position, camera_.target()},
                     simTimeS_);
+    if (recording_) drawRecordingBadge(recording_->elapsedS(simTimeS_), recording_->dropped());
     gui_.endFrame();
     applyPanelValues();
     for (const Command& command : commands) apply(command);
@@ -211,6 +215,44 @@ bool WindowApp::takeScreenshot(const render::RenderTarget& target, bool lastFram
     std::printf("%s\n", path.c_str());
     panel_.note("saved a screenshot to " + path, false, simTimeS_);
     return true;
+}
+
+void WindowApp::toggleRecording() {
+    if (recording_) {
+        stopRecording();
+        return;
+    }
+    auto started = WindowRecording::start(framebufferSize_, simTimeS_);
+    if (!started) {
+        report(started.error().message, true);
+        return;
+    }
+    recording_ = std::move(started).value();
+    report(fmt::format("recording to {} at {} fps (F9 stops)", recording_->path(), kRecordingFps), false);
+}
+
+void WindowApp::recordFrame(glm::ivec2 framebufferSize) {
+    if (!recording_) return;
+    // The clip's size is fixed from its first frame.
+    if (framebufferSize != recording_->windowSize()) return stopRecording("the window changed size");
+    if (recording_->failed()) return stopRecording();
+    recording_->frameDrawn(0, simTimeS_);
+}
+
+void WindowApp::stopRecording(const std::string& why) {
+    auto summary = recording_->stop();
+    recording_.reset();
+    if (!summary) {
+        report(summary.error().message, true);
+        return;
+    }
+    const std::string dropped =
+        summary->dropped == 0
+            ? "none dropped"
+            : fmt::format("{} dropped: the encoder fell behind, the frame before held", summary->dropped);
+    report(fmt::format("recorded {}: {} frames, {:.2f} s, {}{}", summary->path, summary->frames, summary->seconds,
+                       dropped, why.empty() ? "" : "; stopped as " + why),
+           false);
 }
 
 StoredSettings WindowApp::remembered() const {

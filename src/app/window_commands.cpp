@@ -18,6 +18,7 @@ void WindowApp::apply(const Command& command) {
     switch (command.action) {
     case Action::Quit: window_.requestClose(); break;
     case Action::Screenshot: screenshotRequested_ = true; break;
+    case Action::ToggleRecording: toggleRecording(); break;
     case Action::ToggleNormals:
         values_.mirrorView =
             values_.mirrorView == render::MirrorView::Shaded ? render::MirrorView::Normals : render::MirrorView::Shaded;

@@ -7,6 +7,7 @@
 #include "app/gui.h"
 #include "app/gui_panel.h"
 #include "app/gun.h"
+#include "app/recording.h"
 #include "app/settings.h"
 #include "app/test_events.h"
 #include "app/window.h"
@@ -53,6 +54,11 @@ private:
     void applyPanelValues();
     void drawGui(const render::FrameStats& stats);
     bool takeScreenshot(const render::RenderTarget& target, bool lastFrame);
+    void toggleRecording();
+    // After the scene is drawn, before anything goes over it.
+    void recordFrame(glm::ivec2 framebufferSize);
+    // `why` (not empty) says why it stopped without F9.
+    void stopRecording(const std::string& why = {});
 
     Window& window_;
     Session session_;
@@ -71,6 +77,8 @@ private:
     std::vector<ScriptedEvent> script_;
     double simTimeS_ = 0.0;
     bool screenshotRequested_ = false;
+    std::unique_ptr<WindowRecording> recording_; // null: not recording
+    glm::ivec2 framebufferSize_{0};
     bool closeWarned_ = false;
     int appliedCubeSize_; // 0: auto
 };
