@@ -95,6 +95,19 @@ TEST(RenderClip, SequenceFramesAreExactlyTheStillsOfTheirTimes) {
     EXPECT_GT(differingBytes(readRgbPng(dir.file("frame-0000.png")), readRgbPng(dir.file("frame-0005.png"))), 0u);
 }
 
+// The turntable: the camera turns about its target's vertical by the rate
+// times the frame's time, so a full turn is back where it started and half
+// a turn looks at the scene from the other side.
+TEST(RenderClip, CameraOrbitTurnsTheCameraAboutItsTarget) {
+    const TempDir dir;
+    const RgbImage start = still(dir, 1.0);
+    const auto turned = [&](const char* degPerS) { return still(dir, 1.0, {"--camera-orbit", degPerS}); };
+    // A float rotation by 360 degrees is not exactly none: a pixel or two at
+    // an edge falls the other way (68 dB measured). Half a turn measures 16.
+    EXPECT_GE(psnrDb(turned("360"), start), 40.0);
+    EXPECT_LT(psnrDb(turned("180"), start), 25.0);
+}
+
 TEST(RenderClip, AGifHasTheFramesAndSizeAskedAndThePicturesColours) {
     const TempDir dir;
     const ProcessResult r = runDimple(renderArgs(dir.file("clip.gif"), {"--frames", "12", "--fps", "12"}));
