@@ -221,8 +221,8 @@ Result<Command> parseCommandLine(const std::vector<std::string>& args) {
     addCubeSizeOption(*renderCmd, render.cubeSize);
     addViewOption(*renderCmd, render.view);
     addBoundedInt(*renderCmd, "--frames", render.frames, 1, 1000000,
-                  "Render N frames, --fps apart, in one run, to a picture sequence or a clip (given at all, even "
-                  "1: --out may be a sequence or clip)");
+                  "Render N frames, --fps apart, in one run; given (even as 1), --out may name a picture "
+                  "sequence or a clip");
     CLI::Option* frames = renderCmd->get_option("--frames");
     addBoundedFloat(*renderCmd, "--fps", render.fps, {0.0f, 1000.0f, false}, "Frames per second of --frames");
     renderCmd->get_option("--fps")->needs(frames);
