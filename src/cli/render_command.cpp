@@ -18,6 +18,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <unistd.h>
 
 namespace dimple::cli {
@@ -105,9 +106,11 @@ int runRender(const RenderCommand& command) {
     render::OffscreenTarget target(command.scene.size.x, command.scene.size.y);
     const render::CameraPose start = initialCamera(scene);
     Progress progress(command.frames, showProgress(command));
-    const InterruptCatcher interrupt;
+    // A still is one frame, which Ctrl+C ends at once, as it always has.
+    std::optional<InterruptCatcher> interrupt;
+    if (command.framesGiven) interrupt.emplace();
     int done = 0;
-    for (; done < command.frames && !interrupt.requested(); ++done) {
+    for (; done < command.frames && !(interrupt && interrupt->requested()); ++done) {
         const double timeS = command.timeS + done / command.fps;
         // Unturned, the still's camera is exactly the scene's.
         const render::CameraPose camera =
