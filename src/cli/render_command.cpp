@@ -53,6 +53,22 @@ bool showProgress(const RenderCommand& command) {
 // Ctrl+C: the frames done are kept, and the status says the run was cut short, as a shell's 128 + SIGINT.
 constexpr int kInterruptedStatus = 130;
 
+Status checkMapOutput(const RenderCommand& command) {
+    const std::string& mapOut = command.craters.saveNormalMapPath;
+    if (mapOut.empty()) return Ok{};
+    if (auto writable = checkNormalMapOutput(mapOut); !writable) return writable;
+    if (sameFile(mapOut, command.outPath))
+        return Error{"--out and --save-normal-map both name " + mapOut + ": one would overwrite the other"};
+    return Ok{};
+}
+
+// --camera-orbit's turn at a frame's time; unturned, the still's camera is exactly the scene's.
+render::CameraPose cameraAt(const RenderCommand& command, const Scene& scene, double timeS) {
+    const render::CameraPose start = initialCamera(scene);
+    if (command.cameraOrbitDegPerS == 0.0f) return start;
+    return orbited(start, scene.camera.target, float(timeS) * command.cameraOrbitDegPerS);
+}
+
 } // namespace
 
 Result<Headless> startHeadless(const SceneOptions& scene, int cubeSize) {
@@ -79,12 +95,7 @@ int fail(const Error& error) {
 int runRender(const RenderCommand& command) {
     auto output = chooseFrameOutput(command);
     if (!output) return fail(output.error());
-    const std::string& mapOut = command.craters.saveNormalMapPath;
-    if (!mapOut.empty()) {
-        if (auto writable = checkNormalMapOutput(mapOut); !writable) return fail(writable.error());
-        if (sameFile(mapOut, command.outPath))
-            return fail(Error{"--out and --save-normal-map both name " + mapOut + ": one would overwrite the other"});
-    }
+    if (auto map = checkMapOutput(command); !map) return fail(map.error());
     auto headless = startHeadless(command.scene, command.cubeSize);
     if (!headless) return fail(headless.error());
     const Scene& scene = headless->session.scene;
@@ -104,7 +115,6 @@ int runRender(const RenderCommand& command) {
     if (auto fired = gun.fireVolley(scene.camera.position, craters.shootAt); !fired) return fail(fired.error());
 
     render::OffscreenTarget target(command.scene.size.x, command.scene.size.y);
-    const render::CameraPose start = initialCamera(scene);
     Progress progress(command.frames, showProgress(command));
     // A still is one frame, which Ctrl+C ends at once, as it always has.
     std::optional<InterruptCatcher> interrupt;
@@ -112,21 +122,20 @@ int runRender(const RenderCommand& command) {
     int done = 0;
     for (; done < command.frames && !(interrupt && interrupt->requested()); ++done) {
         const double timeS = command.timeS + done / command.fps;
-        // Unturned, the still's camera is exactly the scene's.
-        const render::CameraPose camera =
-            command.cameraOrbitDegPerS == 0.0f
-                ? start
-                : orbited(start, scene.camera.target, float(timeS) * command.cameraOrbitDegPerS);
+        const render::CameraPose camera = cameraAt(command, scene, timeS);
         const app::Gun::Frame shots = gun.update(camera, scene, timeS, craterSize);
         for (const EditCommand& press : shots.presses) edits.apply(press);
         const render::FrameContext frame{
             scene, timeS,       camera,   command.scene.size, command.view, scene.mirrors[0].reflections,
             true,  shots.shots, shots.ids};
-        if (auto added = (*output)->add(renderFrame(renderer, frame, target.target()), done); !added)
+        if (auto added = (*output)->add(renderFrame(renderer, frame, target.target()), done); !added) {
+            progress.end(); // the error starts a line of its own
             return fail(added.error());
+        }
         progress.frameDone(done + 1);
     }
     progress.end();
+    const std::string& mapOut = command.craters.saveNormalMapPath;
     std::vector<std::uint8_t> mapBytes;
     if (!mapOut.empty()) {
         auto encoded = encodeNormalMap(mapOut, renderer.normalMap(0).download());

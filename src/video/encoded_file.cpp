@@ -8,6 +8,7 @@ extern "C" {
 
 #include <cstdio>
 #include <mutex>
+#include <string_view>
 
 namespace dimple::video {
 
@@ -94,6 +95,9 @@ Status EncodedFile::openFile() {
     stream_ = avformat_new_stream(format_, nullptr);
     if (!stream_) return failed("cannot add its video stream", AVERROR(ENOMEM));
     avcodec_parameters_from_context(stream_->codecpar, codec_.get());
+    // Apple's players open H.265 in an MP4 only under this tag, the one the spec prefers.
+    if (setup_.codec->id == AV_CODEC_ID_HEVC && std::string_view(setup_.muxer) == "mp4")
+        stream_->codecpar->codec_tag = MKTAG('h', 'v', 'c', '1');
     stream_->time_base = codec_->time_base;
     stream_->avg_frame_rate = setup_.frameRate;
     opened_ = true;
