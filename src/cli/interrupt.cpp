@@ -6,7 +6,15 @@ namespace {
 
 volatile std::sig_atomic_t interrupted = 0;
 
-void onInterrupt(int) { interrupted = 1; }
+// A second Ctrl+C is someone who will not wait for the file to be finished:
+// it ends the process as SIGINT always did.
+void onInterrupt(int signal) {
+    if (interrupted) {
+        std::signal(signal, SIG_DFL);
+        std::raise(signal);
+    }
+    interrupted = 1;
+}
 
 } // namespace
 

@@ -1,8 +1,8 @@
 #pragma once
 // Ctrl+C while frames render: the run stops after the frame it is on and
 // finishes its file, which then plays, rather than dying with a clip that
-// has no index. Only while an InterruptCatcher lives; after it, SIGINT is
-// what it was.
+// has no index; a second Ctrl+C ends it at once. Only while an
+// InterruptCatcher lives; after it, SIGINT is what it was.
 
 #include <csignal>
 
