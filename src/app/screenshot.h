@@ -3,7 +3,9 @@
 #include "core/result.h"
 #include "render/offscreen_target.h"
 
+#include <span>
 #include <string>
+#include <string_view>
 
 namespace dimple::app {
 
@@ -19,8 +21,9 @@ struct PictureEncoding {
     int jpegQuality = kDefaultJpegQuality; // 1..100, JPEG only
 };
 
-// "dimple-YYYYMMDD-HHMMSS.png" in the current directory, numbered if taken.
-std::string screenshotFileName();
+// "dimple-YYYYMMDD-HHMMSS.png" (or the extension given) in the current
+// directory, numbered if taken.
+std::string screenshotFileName(std::string_view extension = ".png");
 
 // The target's pixels as an 8-bit RGB PNG or a JPEG, written atomically.
 Status saveScreenshot(const std::string& path, const render::RenderTarget& target, const PictureEncoding& encoding);
@@ -28,5 +31,8 @@ Status saveScreenshot(const std::string& path, const render::RenderTarget& targe
 // is what an error names.
 Result<std::vector<std::uint8_t>> encodeScreenshot(const std::string& name, const render::RenderTarget& target,
                                                    const PictureEncoding& encoding);
+// The same from pixels already read: RGBA8, top row first, width x height.
+Result<std::vector<std::uint8_t>> encodePicture(const std::string& name, std::span<const std::uint8_t> rgba, int width,
+                                                int height, const PictureEncoding& encoding);
 
 } // namespace dimple::app
