@@ -6,6 +6,7 @@
 #include "gl/debug.h"
 #include "gl/fenced_time.h"
 #include "render/renderer.h"
+#include "render/supersampler.h"
 #include "render/surface_edits.h"
 #include "scene/scene_json.h"
 
@@ -107,6 +108,7 @@ int runBench(const BenchCommand& command) {
 
     render::Renderer renderer(command.cubeSize, session.normalMap);
     render::OffscreenTarget target(command.scene.size.x, command.scene.size.y);
+    render::Supersampler supersampler(command.samples);
     const render::CameraPose startCamera = initialCamera(session.scene);
     CraterRain rain(renderer, session.scene, command.craters, command.craterRadius, command.frames);
 
@@ -142,8 +144,8 @@ int runBench(const BenchCommand& command) {
         // frame time includes those fences, which on llvmpipe cost little
         // because its passes run to completion anyway.
         const double stampMs = rain.stampForFrame(std::max(i, 0), i >= 0);
-        const double ms = gl::fencedMs([&] { renderer.render(frame, target.target()); });
-        const render::FrameStats& s = renderer.lastStats();
+        const double ms = gl::fencedMs([&] { supersampler.render(renderer, frame, target.target()); });
+        const render::FrameStats& s = supersampler.lastStats();
         if (i < 0) {
             if (i > -kWarmupFrames) {
                 std::array<double, 4>& sum = i < kFirstQueryFrame ? fencedMs : queriedMs;
@@ -175,6 +177,7 @@ int runBench(const BenchCommand& command) {
     out["frames"] = command.frames;
     out["orbit"] = asWritten(command.orbitDegPerS);
     out["capture"] = command.capture;
+    out["samples"] = command.samples;
     out["normal_map_size"] = fmt::format("{}x{}", renderer.normalMap(0).width(), renderer.normalMap(0).height());
     out["reflections"] = reflectionModeName(session.scene.mirrors[0].reflections);
     out["ball"] = !command.noBall;

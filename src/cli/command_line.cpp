@@ -4,6 +4,7 @@
 #include "cli/option_values.h"
 #include "cli/unexpected_arguments.h"
 #include "cli/version.h"
+#include "core/sample_pattern.h"
 #include "scene/jpeg_image.h"
 #include "scene/scene_json.h"
 
@@ -178,6 +179,21 @@ void addViewOption(CLI::App& app, render::MirrorView& view) {
                     view == render::MirrorView::Shaded ? "shaded" : "normals"));
 }
 
+void addSamplesOption(CLI::App& command, int& samples) {
+    command
+        .add_option_function<std::string>(
+            "--samples",
+            [&samples](const std::string& s) {
+                const int n = orThrow(parseInt(s, s), "--samples");
+                if (!isSampleCount(n))
+                    throw CLI::ValidationError("--samples", fmt::format("{} is not 1, 2, 4, 8 or 16", s));
+                samples = n;
+            },
+            withDefault("Supersample each frame with N samples per pixel: 1 (off), 2, 4, 8 or 16",
+                        fmt::format("{}", samples)))
+        ->type_name("N");
+}
+
 // --out's and --screenshot's, for a .jpg or .jpeg.
 void addQualityOption(CLI::App& command, int& quality) {
     addBoundedInt(command, "--quality", quality, kMinJpegQuality, kMaxJpegQuality, "JPEG quality",
@@ -216,6 +232,7 @@ Result<Command> parseCommandLine(const std::vector<std::string>& args) {
     addBoundedFloat(*renderCmd, "--time", render.timeS, {0.0f, 1.0e6f, true}, "Simulate to this time in seconds");
     addCubeSizeOption(*renderCmd, render.cubeSize);
     addViewOption(*renderCmd, render.view);
+    addSamplesOption(*renderCmd, render.samples);
 
     CLI::App* benchCmd = app.add_subcommand("bench", "Render frames headless and print timings as JSON");
     addSceneOptions(*benchCmd, bench.scene, true);
@@ -244,6 +261,7 @@ Result<Command> parseCommandLine(const std::vector<std::string>& args) {
         withDefault("faces (a pass per cube face), or auto, the same", bench.capture));
     addBoundedFloat(*benchCmd, "--orbit", bench.orbitDegPerS, {-36000.0f, 36000.0f, true},
                     "Circle the camera about its target's vertical at this many degrees per second");
+    addSamplesOption(*benchCmd, bench.samples);
 
     app.require_subcommand(0, 1);
     const CLI::App* const commands[] = {&app, renderCmd, benchCmd};

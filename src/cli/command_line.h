@@ -46,6 +46,10 @@ struct WindowCommand {
     bool operator==(const WindowCommand&) const = default;
 };
 
+// render's anti-aliasing when --samples is left out (the README's
+// Anti-aliasing says what it costs).
+inline constexpr int kRenderSamples = 4;
+
 struct RenderCommand {
     SceneOptions scene;
     CraterOptions craters;
@@ -55,6 +59,7 @@ struct RenderCommand {
     double timeS = 0.0;
     int cubeSize = 0; // 0: auto
     render::MirrorView view = render::MirrorView::Shaded;
+    int samples = kRenderSamples; // --samples: supersampling, one of kSampleCounts
     bool operator==(const RenderCommand&) const = default;
 };
 
@@ -70,6 +75,7 @@ struct BenchCommand {
     // As asked, for the report: "auto" or "faces", which capture alike (one
     // pass per face) since the layered capture was measured and removed.
     std::string capture = "auto";
+    int samples = 1; // --samples: supersampling, as render's
     bool operator==(const BenchCommand&) const = default;
 };
 

@@ -8,6 +8,7 @@
 #include "gl/egl_context.h"
 #include "gl/limits.h"
 #include "render/renderer.h"
+#include "render/supersampler.h"
 #include "render/surface_edits.h"
 
 #include <fmt/format.h>
@@ -105,7 +106,7 @@ int runRender(const RenderCommand& command) {
                                      session.scene.mirrors[0].reflections,
                                      true,
                                      *projectiles};
-    renderer.render(frame, target.target());
+    render::Supersampler(command.samples).render(renderer, frame, target.target());
     const auto picture = app::encodeScreenshot(out->name(), target.target(), out->encoding);
     if (!picture) return fail(picture.error());
     if (auto written = writeOutputs(*out, *picture, mapOut, mapBytes); !written) return fail(written.error());

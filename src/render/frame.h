@@ -51,6 +51,9 @@ struct FrameContext {
     // (Projectiles' serials), so the capture tracks it as it moves; empty:
     // by its place in the list, for a single frame.
     std::span<const std::uint64_t> transientIds = {};
+    // Where in each pixel this frame samples, from the pixel's centre in
+    // pixels: one sample of a supersampled frame (render/supersampler.h).
+    glm::vec2 jitterPx{0.0f};
 };
 
 // Milliseconds per pass, measured as the renderer's timing mode says.

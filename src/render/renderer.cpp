@@ -29,10 +29,12 @@ SceneBlock sceneBlock(const Scene& scene) {
 
 } // namespace
 
-View cameraView(const CameraPose& camera, glm::ivec2 size) {
+View cameraView(const CameraPose& camera, glm::ivec2 size, glm::vec2 jitterPx) {
     const float aspect = float(size.x) / float(std::max(size.y, 1));
-    return makeView(camera.position, lookAlong(camera.position, camera.forward),
-                    perspectiveInfinite(glm::radians(camera.fovYDeg), aspect, kMainNearPlane), 0, size.y);
+    const glm::vec2 jitterNdc = 2.0f * jitterPx / glm::vec2(glm::max(size, glm::ivec2(1)));
+    const glm::mat4 proj = glm::translate(glm::mat4(1.0f), glm::vec3(jitterNdc, 0.0f)) *
+                           perspectiveInfinite(glm::radians(camera.fovYDeg), aspect, kMainNearPlane);
+    return makeView(camera.position, lookAlong(camera.position, camera.forward), proj, 0, size.y);
 }
 
 Renderer::Mirror::Mirror(int cubeSize, const NormalMapImage& normalMap)
@@ -161,11 +163,16 @@ void Renderer::drawMirror(Mirror& m, const MirrorParams& mirror, const FrameCont
                           const ViewBlock& cameraBlock) {
     const MirrorInputs inputs{cameraBlock, mirrorBlock(mirror, frame.reflections, frame.mirrorView), frame.size,
                               m.environmentRevision, m.normalMap.revision()};
-    const bool reused = m.reuse.restore(inputs, mainColor_.id(), mainDepth_.id());
+    // A supersampled frame's samples each see the scene from their own
+    // subpixel offset: keeping one would only cost a copy, since the next
+    // sample, shifted, can never use it.
+    const bool jittered = frame.jitterPx != glm::vec2(0.0f);
+    const bool reused = !jittered && m.reuse.restore(inputs, mainColor_.id(), mainDepth_.id());
     stats_.mirrorReused = stats_.mirrorReused && reused;
     if (reused) return;
     const bool drawn = mirrorPass_.draw(camera, views_, inputs.mirror, m.capture->texture(),
                                         m.capture->distanceTexture(), m.normalMap.texture(), stats_);
+    if (jittered) return;
     const PixelRect rect =
         drawn ? pixelBounds(camera.viewProj, {mirror.captureCenter, mirror.radius}, frame.size) : PixelRect{};
     m.reuse.keep(inputs, rect, mainColor_.id(), mainDepth_.id());
@@ -188,7 +195,7 @@ void Renderer::render(const FrameContext& frame, const RenderTarget& target) {
             capture(mirrors_[m], mirrorParams(scene.mirrors[m]), hashBytes(&block, sizeof(block), scene_.lightsLook()));
 
     ensureMainTarget(frame.size.x, frame.size.y);
-    const View camera = cameraView(frame.camera, frame.size);
+    const View camera = cameraView(frame.camera, frame.size, frame.jitterPx);
     const ViewBlock cameraBlock = viewBlock(camera);
     views_.write(camera.uniformSlot, cameraBlock);
     glBindFramebuffer(GL_FRAMEBUFFER, mainFramebuffer_.id());

@@ -126,6 +126,7 @@ private:
     FrameStats stats_;
 };
 
-View cameraView(const CameraPose& camera, glm::ivec2 size);
+// jitterPx moves the image by that much, in pixels, without moving the camera.
+View cameraView(const CameraPose& camera, glm::ivec2 size, glm::vec2 jitterPx = glm::vec2(0.0f));
 
 } // namespace dimple::render
