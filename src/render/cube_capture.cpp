@@ -18,15 +18,18 @@ void checkComplete(GLuint framebuffer) {
 
 } // namespace
 
-CubeCapture::CubeCapture(int size)
-    : size_(size), color_(gl::Texture::create(GL_TEXTURE_CUBE_MAP, "environment cube")),
+CubeCapture::CubeCapture(int size, bool mipmapped)
+    : size_(size), mipmapped_(mipmapped), color_(gl::Texture::create(GL_TEXTURE_CUBE_MAP, "environment cube")),
       depth_(gl::Texture::create(GL_TEXTURE_CUBE_MAP, "environment depth")),
       distance_(gl::Texture::create(GL_TEXTURE_CUBE_MAP, "environment distance")) {
-    // One level: a perfect mirror samples level 0 only, and mip generation
-    // of a 512 cube costs as much as rendering it on llvmpipe.
-    glTextureStorage2D(color_.id(), 1, GL_RGBA16F, size, size);
+    // Otherwise one level: a frame of one sample per pixel reads level 0
+    // only, and mip generation of a 512 cube costs as much as rendering it
+    // on llvmpipe.
+    int levels = 1;
+    while (mipmapped && (size >> levels) > 0) ++levels;
+    glTextureStorage2D(color_.id(), levels, GL_RGBA16F, size, size);
     glTextureStorage2D(depth_.id(), 1, GL_DEPTH_COMPONENT32F, size, size);
-    glTextureParameteri(color_.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTextureParameteri(color_.id(), GL_TEXTURE_MIN_FILTER, mipmapped ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR);
     glTextureParameteri(color_.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     glTextureParameteri(color_.id(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
     glTextureParameteri(color_.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
@@ -77,6 +80,7 @@ void CubeCapture::draw(glm::vec3 center, float mirrorRadius, int faceMask, const
         scene.draw(view, views, stats);
     }
     glDisable(GL_SCISSOR_TEST);
+    if (mipmapped_) glGenerateTextureMipmap(color_.id());
 }
 
 } // namespace dimple::render

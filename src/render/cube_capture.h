@@ -17,9 +17,13 @@ class CubeCapture {
 public:
     static constexpr int kFirstViewSlot = 1; // view slots 1..6; slot 0 is the main camera
 
-    explicit CubeCapture(int size);
+    // Mipmapped: every capture also filters the colour cube down to 1x1,
+    // so the mirror can sample it by its pixels' footprint (supersampled
+    // frames; the levels cost about as much again as the faces on llvmpipe).
+    explicit CubeCapture(int size, bool mipmapped = false);
 
     int size() const { return size_; }
+    bool mipmapped() const { return mipmapped_; }
     GLuint texture() const { return color_.id(); }
     // The distance alone, R16F, for the corrected lookup to search: a
     // quarter of the colour cube's bytes, which made the search's scattered
@@ -41,6 +45,7 @@ public:
 
 private:
     int size_;
+    bool mipmapped_;
     gl::Texture color_;
     gl::Texture depth_;
     std::array<gl::Framebuffer, 6> faces_;

@@ -54,6 +54,9 @@ struct FrameContext {
     // Where in each pixel this frame samples, from the pixel's centre in
     // pixels: one sample of a supersampled frame (render/supersampler.h).
     glm::vec2 jitterPx{0.0f};
+    // The mirror samples its environment by each pixel's footprint, from a
+    // mipmapped cube, rather than at one point (CubeCapture's mipmapped).
+    bool footprintReflections = false;
 };
 
 // Milliseconds per pass, measured as the renderer's timing mode says.

@@ -80,11 +80,11 @@ void Renderer::invalidateCapture() {
 void Renderer::setCubeSize(int size) {
     autoCubeSize_ = size <= 0;
     for (Mirror& mirror : mirrors_)
-        if (size > 0 && size != mirror.capture->size()) replaceCapture(mirror, size);
+        if (size > 0 && size != mirror.capture->size()) replaceCapture(mirror, size, mirror.capture->mipmapped());
 }
 
-void Renderer::replaceCapture(Mirror& mirror, int size) {
-    mirror.capture = std::make_unique<CubeCapture>(size);
+void Renderer::replaceCapture(Mirror& mirror, int size, bool mipmapped) {
+    mirror.capture = std::make_unique<CubeCapture>(size, mipmapped);
     ++mirror.environmentRevision;
     // A new cube holds nothing yet. The tracker would see the size change at
     // the next capture, but not a size that went and came back in between
@@ -93,11 +93,13 @@ void Renderer::replaceCapture(Mirror& mirror, int size) {
 }
 
 void Renderer::chooseCubeSize(Mirror& mirror, const MirrorDesc& desc, const FrameContext& frame) {
+    if (frame.footprintReflections != mirror.capture->mipmapped())
+        replaceCapture(mirror, mirror.capture->size(), frame.footprintReflections);
     if (!autoCubeSize_) return;
     const float radiusPx = projectedRadiusPx(frame.camera.position, desc.center, desc.radius,
                                              glm::radians(frame.camera.fovYDeg), frame.size.y);
     const int size = autoCubeSize(radiusPx, mirror.capture->size());
-    if (size != mirror.capture->size()) replaceCapture(mirror, size);
+    if (size != mirror.capture->size()) replaceCapture(mirror, size, frame.footprintReflections);
 }
 
 void Renderer::ensureMainTarget(int width, int height) {

@@ -84,7 +84,7 @@ private:
     void capture(Mirror& mirror, const MirrorParams& params, std::uint64_t sceneHash);
     void drawMirror(Mirror& mirror, const MirrorParams& params, const FrameContext& frame, const View& camera,
                     const ViewBlock& cameraBlock);
-    void replaceCapture(Mirror& mirror, int size);
+    void replaceCapture(Mirror& mirror, int size, bool mipmapped);
     enum Pass { kCapture, kMain, kMirror, kPresent, kPasses };
     // Into stats_, as the timing mode says.
     template <typename F> void timed(Pass pass, F&& draw);

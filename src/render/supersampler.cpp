@@ -70,6 +70,7 @@ void Supersampler::render(Renderer& renderer, const FrameContext& frame, const R
     for (const glm::vec2 offset : offsets_) {
         FrameContext sample = frame;
         sample.jitterPx = offset;
+        sample.footprintReflections = true;
         renderer.render(sample, {sampleFramebuffer_.id(), size_.x, size_.y});
         addStats(stats_, renderer.lastStats());
         accumulate();

@@ -1,5 +1,6 @@
 #include "gl/gl_fixture.h"
 
+#include "render/supersampler.h"
 #include "scene/normal_map_file.h"
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -44,19 +45,23 @@ glm::ivec2 projectToPixel(const Scene& scene, glm::vec3 p, glm::ivec2 size) {
     return {int((ndc.x * 0.5f + 0.5f) * float(size.x)), int((0.5f - ndc.y * 0.5f) * float(size.y))};
 }
 
+RgbImage readImage(const render::RenderTarget& target) {
+    const auto rgba = render::readPixels(target);
+    RgbImage image;
+    image.width = target.width;
+    image.height = target.height;
+    image.rgb.resize(std::size_t(target.width) * std::size_t(target.height) * 3);
+    for (std::size_t i = 0, n = std::size_t(target.width) * std::size_t(target.height); i < n; ++i)
+        for (std::size_t c = 0; c < 3; ++c) image.rgb[3 * i + c] = rgba[4 * i + c];
+    return image;
+}
+
 RgbImage renderFrame(render::Renderer& renderer, const Scene& scene, const FrameRequest& r) {
     renderer.setCubeSize(r.cubeSize);
     render::OffscreenTarget target(r.size.x, r.size.y);
     const render::FrameContext frame{scene, r.timeS, sceneCamera(scene), r.size, r.view, r.reflections, r.drawBall};
-    renderer.render(frame, target.target());
-    const auto rgba = render::readPixels(target.target());
-    RgbImage image;
-    image.width = r.size.x;
-    image.height = r.size.y;
-    image.rgb.resize(std::size_t(r.size.x) * std::size_t(r.size.y) * 3);
-    for (std::size_t i = 0, n = std::size_t(r.size.x) * std::size_t(r.size.y); i < n; ++i)
-        for (std::size_t c = 0; c < 3; ++c) image.rgb[3 * i + c] = rgba[4 * i + c];
-    return image;
+    render::Supersampler(r.samples).render(renderer, frame, target.target());
+    return readImage(target.target());
 }
 
 RgbImage renderFrame(const Scene& scene, const FrameRequest& request) {

@@ -36,8 +36,11 @@ struct FrameRequest {
     render::MirrorView view = render::MirrorView::Shaded;
     int cubeSize = 512;
     bool drawBall = true;
+    int samples = 1; // render::Supersampler's, as --samples
 };
 
+// A target's pixels, as the image files the tests compare.
+RgbImage readImage(const render::RenderTarget& target);
 // Renders one frame the way `dimple render` does and reads it back.
 RgbImage renderFrame(render::Renderer& renderer, const Scene& scene, const FrameRequest& request);
 // Same, with a renderer made for the occasion (flat normal map).
