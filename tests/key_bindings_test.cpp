@@ -40,6 +40,7 @@ const Binding kBindings[] = {
     {"Tab", {GLFW_KEY_TAB, 0, true}, Action::TogglePanel},
     {"F1", {GLFW_KEY_F1, 0, true}, Action::ToggleHelp},
     {"F12", {GLFW_KEY_F12, 0, true}, Action::Screenshot},
+    {"ShiftF12", {GLFW_KEY_F12, GLFW_MOD_SHIFT, true}, Action::ScreenshotWithOverlays},
     {"Home", {GLFW_KEY_HOME, 0, true}, Action::ResetCamera},
     {"P", {GLFW_KEY_P, 0, true}, Action::PrintCamera},
     {"LeftAlt", {GLFW_KEY_LEFT_ALT, 0, true}, Action::ToggleCursor},

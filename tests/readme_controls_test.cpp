@@ -36,17 +36,19 @@ std::string keyName(int key) {
     }
 }
 
-// Every key, alone, with Ctrl and with Ctrl+Shift, that gives a command; a
-// modifier that changes nothing is not named (Shift+Space is Space).
+// Every key, alone, with Shift, with Ctrl and with Ctrl+Shift, that gives a
+// command; a modifier that changes nothing is not named (Shift+Space is Space).
 std::set<std::string> boundKeys() {
     std::set<std::string> names;
     for (int key = GLFW_KEY_SPACE; key <= GLFW_KEY_LAST; ++key) {
         const auto alone = actionForKey({key, 0, true});
+        const auto shift = actionForKey({key, GLFW_MOD_SHIFT, true});
         const auto ctrl = actionForKey({key, GLFW_MOD_CONTROL, true});
         const auto ctrlShift = actionForKey({key, GLFW_MOD_CONTROL | GLFW_MOD_SHIFT, true});
         if (alone) names.insert(keyName(key));
+        if (shift && shift != alone) names.insert("Shift+" + keyName(key));
         if (ctrl && ctrl != alone) names.insert("Ctrl+" + keyName(key));
-        if (ctrlShift && ctrlShift != ctrl) names.insert("Ctrl+Shift+" + keyName(key));
+        if (ctrlShift && ctrlShift != ctrl && ctrlShift != shift) names.insert("Ctrl+Shift+" + keyName(key));
     }
     return names;
 }

@@ -92,6 +92,27 @@ TEST_F(Window, ScreenshotShowsTheSameSceneAsTheHeadlessRender) {
     EXPECT_GT(m.rest, 0.9);
 }
 
+// F12 saves what a recording would show: the scene, without the panel,
+// the help or the note the last screenshot left on screen; Shift+F12 keeps
+// them. The scene is still, so each F12 shot is the headless render's.
+TEST_F(Window, F12ShowsTheSceneAloneAndShiftF12TheWindow) {
+    const std::string scene = std::string(DIMPLE_SOURCE_DIR) + "/scenes/static.json", still = dir.file("still.png");
+    const ProcessResult w = runInWindow({"--scene", scene, "--size", "320x180", "--frames", "9"}, dir.path(),
+                                        "Tab@1,F1@2,F12@3,F12@5,Shift+F12@7");
+    ASSERT_EQ(w.status, 0) << w.err;
+    std::vector<std::string> shots;
+    for (std::size_t at = 0, end; (end = w.out.find('\n', at)) != std::string::npos; at = end + 1)
+        if (const std::string line = w.out.substr(at, end - at); line.ends_with(".png")) shots.push_back(line);
+    ASSERT_EQ(shots.size(), 3u) << w.out;
+    ASSERT_EQ(runDimple({"render", "--scene", scene, "--out", still, "--size", "320x180"}).status, 0);
+    const RgbImage scene0 = readRgbPng(still);
+    // Only rounding between the window's framebuffer and the offscreen target differs.
+    EXPECT_GT(shareWithin(readRgbPng(dir.file(shots[0])), scene0, 2), 0.99) << "the first F12, with panel and help";
+    EXPECT_GT(shareWithin(readRgbPng(dir.file(shots[1])), scene0, 2), 0.99) << "F12 with the first's note showing";
+    // The panel and help cover a good part of a window this small.
+    EXPECT_LT(shareWithin(readRgbPng(dir.file(shots[2])), scene0, 2), 0.9) << "Shift+F12 keeps them";
+}
+
 // The normals view is where craters are inspected: the window opens in it
 // with --view normals, as render does, and shows what render shows.
 TEST_F(Window, ViewNormalsOpensInTheNormalsView) {

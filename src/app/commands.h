@@ -8,7 +8,8 @@ namespace dimple::app {
 
 enum class Action {
     Quit,
-    Screenshot,
+    Screenshot,             // the scene alone: no panel, help, notes or crosshair
+    ScreenshotWithOverlays, // the window as it looks
     ToggleNormals,
     ToggleReflections,
     TogglePanel,

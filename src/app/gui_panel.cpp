@@ -1,5 +1,7 @@
 #include "app/gui_panel.h"
 
+#include "core/sample_pattern.h"
+
 #include <imgui.h>
 
 #include <algorithm>
@@ -32,7 +34,8 @@ const char* const kHelp[][2] = {
     {"C", "centre / corrected reflections"},
     {"Tab", "show / hide the panel"},
     {"F1", "show / hide this help"},
-    {"F12", "save a screenshot in the current directory"},
+    {"F12", "save a screenshot of the scene (no panel, help or notes) in the current directory"},
+    {"Shift+F12", "save a screenshot of the window as it looks, panel, help and notes included"},
     {"Home", "put the camera back where it started"},
     {"P", "print the camera as --camera-position/--camera-target flags"},
     {"Drop a .png", "load it as the normal map"},
@@ -126,6 +129,12 @@ void GuiPanel::drawView(PanelValues& v, const render::FrameStats& stats) {
     // The cube's update policy: off, only the texels that changed are drawn
     // again; on, all six faces every frame, to see what that saves.
     ImGui::Checkbox("recapture every face each frame", &v.recaptureEverything);
+    // Each sample draws the frame again (all but the capture): the frame
+    // time above shows what the choice costs.
+    static constexpr const char* kSampleNames[] = {"off", "2x", "4x", "8x", "16x"};
+    int chosen = int(std::ranges::find(kSampleCounts, v.samples) - std::begin(kSampleCounts));
+    if (ImGui::Combo("anti-aliasing (supersampling)", &chosen, kSampleNames, IM_ARRAYSIZE(kSampleNames)))
+        v.samples = kSampleCounts[chosen];
 }
 
 void GuiPanel::drawEdits(PanelValues& v, const PanelReadout& r, std::vector<Command>& out) {

@@ -23,6 +23,7 @@ struct PanelValues {
     bool autoCubeSize = true;
     bool recaptureEverything = false; // the cube's update policy: off, only what changed
     int fixedCubeSize = 256;
+    int samples = 4; // supersampling, one of kSampleCounts
     CraterSize craterSize;
     float projectileSpeed = 20.0f;
     float gravity = 9.81f;

@@ -29,7 +29,7 @@ std::optional<Action> actionForKey(const KeyEvent& key) {
     case GLFW_KEY_C: return Action::ToggleReflections;
     case GLFW_KEY_TAB: return Action::TogglePanel;
     case GLFW_KEY_F1: return Action::ToggleHelp;
-    case GLFW_KEY_F12: return Action::Screenshot;
+    case GLFW_KEY_F12: return shift ? Action::ScreenshotWithOverlays : Action::Screenshot;
     case GLFW_KEY_HOME: return Action::ResetCamera;
     case GLFW_KEY_P: return Action::PrintCamera;
     case GLFW_KEY_LEFT_ALT:

@@ -2,6 +2,7 @@
 
 #include "app/xdg_dirs.h"
 #include "core/read_file.h"
+#include "core/sample_pattern.h"
 
 #include "core/atomic_file.h"
 
@@ -46,6 +47,8 @@ StoredSettings fromJson(const json& j) {
     s.craterSize.depthM = j.value("crater_depth", s.craterSize.depthM);
     if (!(s.craterSize.radiusM > 0.0f && s.craterSize.depthM > 0.0f))
         throw std::invalid_argument("crater_radius and crater_depth must be positive");
+    s.samples = j.value("samples", s.samples);
+    if (!isSampleCount(s.samples)) throw std::invalid_argument("samples must be 1, 2, 4, 8 or 16");
     s.windowSize = pairOf(j, "window_size");
     if (s.windowSize && (s.windowSize->x <= 0 || s.windowSize->y <= 0))
         throw std::invalid_argument("window_size must be positive");
@@ -82,6 +85,7 @@ Status writeSettings(const std::string& path, const StoredSettings& s) {
     json j = {{"panel_open", s.panelOpen},
               {"crater_radius", shortest(s.craterSize.radiusM)},
               {"crater_depth", shortest(s.craterSize.depthM)},
+              {"samples", s.samples},
               {"last_normal_map", s.lastNormalMap},
               {"last_scene", s.lastScene}};
     if (s.windowSize) j["window_size"] = pair(*s.windowSize);

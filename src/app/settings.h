@@ -1,8 +1,8 @@
 #pragma once
 // What the window remembers between runs, in
 // $XDG_CONFIG_HOME/dimple/settings.json (~/.config/dimple/ without it):
-// whether the panel was open, the crater size, the window's size and place,
-// and the files last loaded. Command-line flags win over what is stored.
+// whether the panel was open, the crater size, the anti-aliasing, the
+// window's size and place, and the files last loaded. Command-line flags win over what is stored.
 
 #include "app/surface_editor.h"
 #include "core/result.h"
@@ -17,6 +17,9 @@ namespace dimple::app {
 struct StoredSettings {
     bool panelOpen = false;
     CraterSize craterSize;
+    // Supersampling, one of kSampleCounts: 4 by default, where the mirror's
+    // speckles fall to the exact trace's (README, Anti-aliasing).
+    int samples = 4;
     std::optional<glm::ivec2> windowSize;
     std::optional<glm::ivec2> windowPos;
     std::string lastNormalMap;

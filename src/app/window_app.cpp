@@ -63,6 +63,7 @@ WindowApp::WindowApp(Window& window, Session session, const WindowSettings& sett
     values_.autoCubeSize = settings.cubeSize == 0;
     if (settings.cubeSize > 0) values_.fixedCubeSize = settings.cubeSize;
     values_.craterSize = stored.craterSize;
+    values_.samples = stored.samples;
     if (settings.craterRadiusGiven) values_.craterSize.radiusM = settings.craterSize.radiusM;
     if (settings.craterDepthGiven) values_.craterSize.depthM = settings.craterSize.depthM;
     values_.mirrorView = settings.mirrorView;
@@ -128,13 +129,15 @@ int WindowApp::run() {
         const render::FrameContext ctx{session_.scene,      simTimeS_, camera_.pose(), size,     values_.mirrorView,
                                        values_.reflections, true,      fired.shots,    fired.ids};
         const render::RenderTarget backBuffer{0, size.x, size.y};
-        renderer_.render(ctx, backBuffer);
+        supersampler_.render(renderer_, ctx, backBuffer);
+        const bool lastFrame = settings_.frames > 0 && frame >= settings_.frames;
+        bool shot = takeScreenshot(backBuffer, false, Action::Screenshot);
         // A free cursor is for the panel: no crosshair to aim with.
         if (window_.cursorCaptured()) overlay_.drawCrosshair(0, size.x, size.y);
-        drawGui(renderer_.lastStats());
+        drawGui(supersampler_.lastStats());
 
-        const bool lastFrame = settings_.frames > 0 && frame >= settings_.frames;
-        if (!takeScreenshot(backBuffer, lastFrame) && lastFrame) status = 2;
+        shot = takeScreenshot(backBuffer, lastFrame, Action::ScreenshotWithOverlays) && shot;
+        if (!shot && lastFrame) status = 2;
         window_.swap();
         if (lastFrame) window_.requestClose();
         if (budget > Clock::duration::zero()) std::this_thread::sleep_until(frameStart + budget);
@@ -175,6 +178,7 @@ void WindowApp::applyPanelValues() {
     const int cubeSize = values_.autoCubeSize ? 0 : values_.fixedCubeSize;
     if (cubeSize != appliedCubeSize_) renderer_.setCubeSize(appliedCubeSize_ = cubeSize);
     renderer_.setRecaptureEverything(values_.recaptureEverything);
+    if (values_.samples != supersampler_.samples()) supersampler_.setSamples(values_.samples);
     const ProjectileSettings& shots = gun_.settings();
     if (shots.speed != values_.projectileSpeed || shots.gravity != values_.gravity) {
         ProjectileSettings changed = shots;
@@ -197,11 +201,13 @@ void WindowApp::drawGui(const render::FrameStats& stats) {
     for (const Command& command : commands) apply(command);
 }
 
-// Returns false when a screenshot failed.
-bool WindowApp::takeScreenshot(const render::RenderTarget& target, bool lastFrame) {
+// Returns false when a screenshot failed. Called twice a frame: with the
+// scene alone, and again over the crosshair and GUI, where --screenshot's
+// last frame is taken as the window shows it.
+bool WindowApp::takeScreenshot(const render::RenderTarget& target, bool lastFrame, Action kind) {
     const bool onExit = lastFrame && !settings_.screenshotPath.empty();
-    if (!screenshotRequested_ && !onExit) return true;
-    screenshotRequested_ = false;
+    if (screenshotRequested_ != kind && !onExit) return true;
+    if (screenshotRequested_ == kind) screenshotRequested_.reset();
     const std::string path = onExit ? settings_.screenshotPath : screenshotFileName();
     auto saved = saveScreenshot(path, target, onExit ? settings_.screenshotEncoding : PictureEncoding{});
     if (!saved) {
@@ -217,6 +223,7 @@ StoredSettings WindowApp::remembered() const {
     StoredSettings s = stored_;
     s.panelOpen = panel_.panelOpen;
     s.craterSize = values_.craterSize;
+    s.samples = values_.samples;
     // Only a size the person gave the window: a one-off --size, or a
     // remembered size cut down to this monitor, is not theirs to keep.
     if (window_.resized()) s.windowSize = window_.size();

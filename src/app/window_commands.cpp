@@ -17,7 +17,8 @@ constexpr float kCraterScaleStep = 1.25f;
 void WindowApp::apply(const Command& command) {
     switch (command.action) {
     case Action::Quit: window_.requestClose(); break;
-    case Action::Screenshot: screenshotRequested_ = true; break;
+    case Action::Screenshot:
+    case Action::ScreenshotWithOverlays: screenshotRequested_ = command.action; break;
     case Action::ToggleNormals:
         values_.mirrorView =
             values_.mirrorView == render::MirrorView::Shaded ? render::MirrorView::Normals : render::MirrorView::Shaded;

@@ -13,6 +13,7 @@
 #include "app/window_app.h"
 #include "render/overlay_pass.h"
 #include "render/renderer.h"
+#include "render/supersampler.h"
 
 #include <optional>
 #include <vector>
@@ -52,13 +53,14 @@ private:
     void warn(const std::string& text);
     void applyPanelValues();
     void drawGui(const render::FrameStats& stats);
-    bool takeScreenshot(const render::RenderTarget& target, bool lastFrame);
+    bool takeScreenshot(const render::RenderTarget& target, bool lastFrame, Action kind);
 
     Window& window_;
     Session session_;
     const WindowSettings& settings_;
     StoredSettings stored_;
     render::Renderer renderer_;
+    render::Supersampler supersampler_;
     render::OverlayPass overlay_;
     Gui gui_;
     GuiPanel panel_;
@@ -70,7 +72,9 @@ private:
     Gun gun_;
     std::vector<ScriptedEvent> script_;
     double simTimeS_ = 0.0;
-    bool screenshotRequested_ = false;
+    // F12: the scene alone, taken before the crosshair and the GUI are
+    // drawn over it; Shift+F12: the window as it looks.
+    std::optional<Action> screenshotRequested_;
     bool closeWarned_ = false;
     int appliedCubeSize_; // 0: auto
 };
