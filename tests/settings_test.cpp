@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <string>
 
 namespace dimple::app {
@@ -54,6 +55,29 @@ TEST(Settings, EveryCraterSizeReadsBackAsTheSameFloat) {
         EXPECT_EQ(read->craterSize.radiusM, size.radiusM) << "step " << step;
         EXPECT_EQ(read->craterSize.depthM, size.depthM) << "step " << step;
     }
+}
+
+TEST(Settings, TheAntiAliasingReadsBack) {
+    const test::TempDir dir;
+    const std::string path = dir.file("dimple/settings.json");
+    StoredSettings s;
+    s.samples = 16;
+    ASSERT_TRUE(writeSettings(path, s));
+    const Result<StoredSettings> read = readSettings(path);
+    ASSERT_TRUE(read) << read.error().message;
+    EXPECT_EQ(read->samples, 16);
+}
+
+// A count the panel cannot offer is a file someone edited by hand: said so,
+// naming it, and the window starts on the defaults.
+TEST(Settings, ASampleCountThePanelLacksIsAnError) {
+    const test::TempDir dir;
+    const std::string path = dir.file("settings.json");
+    std::ofstream(path) << R"({"samples": 3})";
+    const Result<StoredSettings> read = readSettings(path);
+    ASSERT_FALSE(read);
+    EXPECT_NE(read.error().message.find(path), std::string::npos) << read.error().message;
+    EXPECT_NE(read.error().message.find("samples"), std::string::npos) << read.error().message;
 }
 
 } // namespace
