@@ -97,6 +97,10 @@ const BadInputCase kBadInputCases[] = {
     // quietly measure one method twice.
     {"BenchCaptureLayeredRemoved", {"bench", "--capture", "layered"}, "the layered capture was removed"},
     {"BenchOrbitNotANumber", {"bench", "--orbit", "nan"}, "nan"},
+    {"SamplesNotOffered", {"render", "--out", "{OUT}", "--samples", "3"}, "--samples: 3 is not 1, 2, 4, 8 or 16"},
+    {"SamplesZero", {"render", "--out", "{OUT}", "--samples", "0"}, "--samples: 0 is not 1, 2, 4, 8 or 16"},
+    {"SamplesNotANumber", {"render", "--out", "{OUT}", "--samples", "4x"}, "4x"},
+    {"BenchSamplesTooMany", {"bench", "--samples", "32"}, "--samples: 32 is not"},
     {"BenchNormalMapTooNarrow", {"bench", "--normal-map-size", "3"}, "--normal-map-size"},
     {"BenchNormalMapAndItsSize", {"bench", "--normal-map", "{IN}/m.png", "--normal-map-size", "64"}, "excludes"},
     {"BenchCratersWithoutTheBall", {"bench", "--no-ball", "--craters", "2"}, "no ball"},
