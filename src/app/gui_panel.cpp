@@ -129,11 +129,11 @@ void GuiPanel::drawView(PanelValues& v, const render::FrameStats& stats) {
     // The cube's update policy: off, only the texels that changed are drawn
     // again; on, all six faces every frame, to see what that saves.
     ImGui::Checkbox("recapture every face each frame", &v.recaptureEverything);
-    // Each sample draws the frame again (all but the capture): the frame
+    // Supersampling. Each sample draws the frame again (all but the capture): the frame
     // time above shows what the choice costs.
     static constexpr const char* kSampleNames[] = {"off", "2x", "4x", "8x", "16x"};
     int chosen = int(std::ranges::find(kSampleCounts, v.samples) - std::begin(kSampleCounts));
-    if (ImGui::Combo("anti-aliasing (supersampling)", &chosen, kSampleNames, IM_ARRAYSIZE(kSampleNames)))
+    if (ImGui::Combo("anti-aliasing", &chosen, kSampleNames, IM_ARRAYSIZE(kSampleNames)))
         v.samples = kSampleCounts[chosen];
 }
 
