@@ -1,6 +1,7 @@
 // Shutdown releases everything (sokol's shutdown_releases_all_objects): the
 // wrappers count every GL object, so a renderer that has drawn frames at
-// several sizes and cube resolutions must leave the count where it found it.
+// several sizes, cube resolutions and sample counts must leave the count
+// where it found it.
 
 #include "gl/gl_fixture.h"
 
@@ -28,6 +29,9 @@ TEST_F(LeakTest, ARendererThatDrewAtSeveralSizesReleasesEveryGlObject) {
         renderFrame(renderer, scene, {.size = {64, 36}, .cubeSize = 32});
         renderFrame(renderer, scene, {.size = {96, 54}, .cubeSize = 64});
         renderFrame(renderer, scene, {.size = {64, 36}, .cubeSize = 0});
+        // Supersampled: its sample and sum targets, and a mipmapped cube
+        // in place of the one-level one.
+        renderFrame(renderer, scene, {.size = {96, 54}, .cubeSize = 0, .samples = 4});
         EXPECT_GT(gl::liveObjectCount(), live);
     }
     EXPECT_EQ(gl::liveObjectCount(), live);
