@@ -192,6 +192,21 @@ TEST(Cli, FailedRenderLeavesTheExistingFileAsItWas) {
     }
 }
 
+// The README's promise: a still is anti-aliased unless asked otherwise, at
+// four samples, and one sample is the unsmoothed frame.
+TEST(Cli, RenderSupersamplesFourTimesByDefault) {
+    const TempDir dir;
+    const auto rendered = [&](const std::string& name, std::vector<std::string> extra) {
+        std::vector<std::string> args = {"render", "--out", dir.file(name), "--size", "160x90"};
+        args.insert(args.end(), extra.begin(), extra.end());
+        EXPECT_EQ(runDimple(args).status, 0);
+        return readFileBytes(dir.file(name));
+    };
+    const auto byDefault = rendered("default.png", {});
+    EXPECT_EQ(byDefault, rendered("four.png", {"--samples", "4"}));
+    EXPECT_NE(byDefault, rendered("one.png", {"--samples", "1"}));
+}
+
 TEST(Cli, HelpExitsZero) {
     // Each help names the command's own options: the window's, render's --out, bench's --no-ball.
     const std::pair<std::vector<std::string>, const char*> helps[] = {
