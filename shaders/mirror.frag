@@ -46,7 +46,8 @@ void main() {
     // has levels (supersampled frames): its texels are point samples of the
     // scene themselves, and a pixel-wide filter of them still speckles. A
     // cube of one level reads level 0 as textureLod(.., 0) did.
-    vec3 reflected = textureGrad(u_environment, lookup, 2.0 * dFdx(lookup), 2.0 * dFdy(lookup)).rgb * u_mirror.params.x;
+    vec3 footprintX = 2.0 * dFdx(lookup), footprintY = 2.0 * dFdy(lookup);
+    vec3 reflected = textureGrad(u_environment, lookup, footprintX, footprintY).rgb * u_mirror.params.x;
 
     // The seed's grey: grows with the angle between mapped and geometric normal.
     float departure = acos(clamp(dot(n, frame[2]), -1.0, 1.0)) / (0.5 * 3.14159265);
