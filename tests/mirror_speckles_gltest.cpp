@@ -5,6 +5,7 @@
 // twice over plus 0.02% of the mirror's pixels: the bound.
 // DIMPLE_SPECKLE_IMAGES=DIR writes each case's frames (1 sample, 4, the trace) there.
 
+#include "app/settings.h"
 #include "cli/command_line.h"
 #include "gl/gl_fixture.h"
 #include "scene/normal_map_file.h"
@@ -58,6 +59,11 @@ TEST_P(MirrorSpeckles, AntiAliasedFallToTheBound) {
                 c.scene.name.c_str(), reflectionModeName(c.mode), exact, aliased, kSamples, smooth, bound,
                 mirrorPixels);
     EXPECT_LE(smooth, bound);
+}
+
+// The window draws through the same Supersampler: its default is held to the bound too.
+TEST(MirrorSpecklesDefaults, TheWindowStartsWithTheSamplesTheBoundIsFor) {
+    EXPECT_EQ(app::StoredSettings{}.samples, kSamples);
 }
 
 std::vector<Case> cases() {
