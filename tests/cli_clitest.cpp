@@ -97,6 +97,10 @@ const BadInputCase kBadInputCases[] = {
     // quietly measure one method twice.
     {"BenchCaptureLayeredRemoved", {"bench", "--capture", "layered"}, "the layered capture was removed"},
     {"BenchOrbitNotANumber", {"bench", "--orbit", "nan"}, "nan"},
+    {"SamplesNotOffered", {"render", "--out", "{OUT}", "--samples", "3"}, "--samples: 3 is not 1, 2, 4, 8 or 16"},
+    {"SamplesZero", {"render", "--out", "{OUT}", "--samples", "0"}, "--samples: 0 is not 1, 2, 4, 8 or 16"},
+    {"SamplesNotANumber", {"render", "--out", "{OUT}", "--samples", "4x"}, "4x"},
+    {"BenchSamplesTooMany", {"bench", "--samples", "32"}, "--samples: 32 is not"},
     {"BenchNormalMapTooNarrow", {"bench", "--normal-map-size", "3"}, "--normal-map-size"},
     {"BenchNormalMapAndItsSize", {"bench", "--normal-map", "{IN}/m.png", "--normal-map-size", "64"}, "excludes"},
     {"BenchCratersWithoutTheBall", {"bench", "--no-ball", "--craters", "2"}, "no ball"},
@@ -209,6 +213,21 @@ TEST(Cli, FailedRenderLeavesTheExistingFileAsItWas) {
         EXPECT_EQ(readFileBytes(path), before);
         EXPECT_EQ(dir.entries(), (std::vector<std::string>{"broken.json", "out.png"}));
     }
+}
+
+// The README's promise: a still is anti-aliased unless asked otherwise, at
+// four samples, and one sample is the unsmoothed frame.
+TEST(Cli, RenderSupersamplesFourTimesByDefault) {
+    const TempDir dir;
+    const auto rendered = [&](const std::string& name, std::vector<std::string> extra) {
+        std::vector<std::string> args = {"render", "--out", dir.file(name), "--size", "160x90"};
+        args.insert(args.end(), extra.begin(), extra.end());
+        EXPECT_EQ(runDimple(args).status, 0);
+        return readFileBytes(dir.file(name));
+    };
+    const auto byDefault = rendered("default.png", {});
+    EXPECT_EQ(byDefault, rendered("four.png", {"--samples", "4"}));
+    EXPECT_NE(byDefault, rendered("one.png", {"--samples", "1"}));
 }
 
 TEST(Cli, HelpExitsZero) {

@@ -8,8 +8,9 @@ namespace dimple::app {
 
 enum class Action {
     Quit,
-    Screenshot,
-    ToggleRecording, // the window's frames to an MP4 (app/recording.h)
+    Screenshot,             // the scene alone: no panel, help, notes or crosshair
+    ScreenshotWithOverlays, // the window as it looks
+    ToggleRecording,        // the window's frames to an MP4 (app/recording.h)
     ToggleNormals,
     ToggleReflections,
     TogglePanel,

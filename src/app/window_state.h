@@ -14,6 +14,7 @@
 #include "app/window_app.h"
 #include "render/overlay_pass.h"
 #include "render/renderer.h"
+#include "render/supersampler.h"
 
 #include <optional>
 #include <vector>
@@ -53,7 +54,7 @@ private:
     void warn(const std::string& text);
     void applyPanelValues();
     void drawGui(const render::FrameStats& stats);
-    bool takeScreenshot(const render::RenderTarget& target, bool lastFrame);
+    bool takeScreenshot(const render::RenderTarget& target, bool lastFrame, Action kind);
     void toggleRecording();
     // After the scene is drawn, before anything goes over it.
     void recordFrame(glm::ivec2 framebufferSize);
@@ -65,6 +66,7 @@ private:
     const WindowSettings& settings_;
     StoredSettings stored_;
     render::Renderer renderer_;
+    render::Supersampler supersampler_;
     render::OverlayPass overlay_;
     Gui gui_;
     GuiPanel panel_;
@@ -76,7 +78,9 @@ private:
     Gun gun_;
     std::vector<ScriptedEvent> script_;
     double simTimeS_ = 0.0;
-    bool screenshotRequested_ = false;
+    // F12: the scene alone, taken before the crosshair and the GUI are
+    // drawn over it; Shift+F12: the window as it looks.
+    std::optional<Action> screenshotRequested_;
     std::unique_ptr<WindowRecording> recording_; // null: not recording
     glm::ivec2 framebufferSize_{0};
     bool closeWarned_ = false;

@@ -48,6 +48,10 @@ struct WindowCommand {
     bool operator==(const WindowCommand&) const = default;
 };
 
+// render's anti-aliasing when --samples is left out (the README's
+// Anti-aliasing says what it costs).
+inline constexpr int kRenderSamples = 4;
+
 struct RenderCommand {
     SceneOptions scene;
     CraterOptions craters;
@@ -66,6 +70,7 @@ struct RenderCommand {
     std::string videoCodec;          // empty: the container's default
     float cameraOrbitDegPerS = 0.0f; // the camera turns about its target's vertical, from time 0
     bool quiet = false;              // no progress line
+    int samples = kRenderSamples;    // --samples: supersampling, one of kSampleCounts
     bool operator==(const RenderCommand&) const = default;
 };
 
@@ -81,6 +86,7 @@ struct BenchCommand {
     // As asked, for the report: "auto" or "faces", which capture alike (one
     // pass per face) since the layered capture was measured and removed.
     std::string capture = "auto";
+    int samples = 1; // --samples: supersampling, as render's
     bool operator==(const BenchCommand&) const = default;
 };
 

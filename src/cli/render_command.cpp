@@ -11,6 +11,7 @@
 #include "gl/egl_context.h"
 #include "gl/limits.h"
 #include "render/renderer.h"
+#include "render/supersampler.h"
 #include "render/surface_edits.h"
 
 #include <fmt/format.h>
@@ -38,10 +39,10 @@ bool sameFile(const std::string& a, const std::string& b) {
 }
 
 // One frame of `render`, a still's or a clip's: what to draw in, its pixels
-// (RGBA8, top row first) out. Supersampling (--samples) wraps this.
-std::vector<std::uint8_t> renderFrame(render::Renderer& renderer, const render::FrameContext& frame,
-                                      const render::RenderTarget& target) {
-    renderer.render(frame, target);
+// (RGBA8, top row first) out, supersampled as --samples says.
+std::vector<std::uint8_t> renderFrame(render::Supersampler& supersampler, render::Renderer& renderer,
+                                      const render::FrameContext& frame, const render::RenderTarget& target) {
+    supersampler.render(renderer, frame, target);
     return render::readPixels(target);
 }
 
@@ -115,6 +116,8 @@ int runRender(const RenderCommand& command) {
     if (auto fired = gun.fireVolley(scene.camera.position, craters.shootAt); !fired) return fail(fired.error());
 
     render::OffscreenTarget target(command.scene.size.x, command.scene.size.y);
+    // One for the whole clip: its targets are made once.
+    render::Supersampler supersampler(command.samples);
     Progress progress(command.frames, showProgress(command));
     // A still is one frame, which Ctrl+C ends at once, as it always has.
     std::optional<InterruptCatcher> interrupt;
@@ -128,7 +131,7 @@ int runRender(const RenderCommand& command) {
         const render::FrameContext frame{
             scene, timeS,       camera,   command.scene.size, command.view, scene.mirrors[0].reflections,
             true,  shots.shots, shots.ids};
-        if (auto added = (*output)->add(renderFrame(renderer, frame, target.target()), done); !added) {
+        if (auto added = (*output)->add(renderFrame(supersampler, renderer, frame, target.target()), done); !added) {
             progress.end(); // the error starts a line of its own
             return fail(added.error());
         }
