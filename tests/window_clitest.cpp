@@ -30,10 +30,13 @@ struct Agreement {
 // would pass a black or stale one. So the pixels the mirror covers (from a
 // render of the normals view, which shows it alone on black) are compared
 // apart from the rest.
+// `scene`: the scene file both pictures show; empty, the demo.
 Agreement agreementInAndOutOfTheMirror(const RgbImage& a, const RgbImage& b, const std::string& size,
-                                       const TempDir& dir, int levels) {
+                                       const TempDir& dir, int levels, const std::string& scene = {}) {
     const std::string maskPath = dir.file("mirror-mask.png");
-    const ProcessResult r = runDimple({"render", "--out", maskPath, "--size", size, "--view", "normals"});
+    std::vector<std::string> args{"render", "--out", maskPath, "--size", size, "--view", "normals"};
+    if (!scene.empty()) args.insert(args.end(), {"--scene", scene});
+    const ProcessResult r = runDimple(args);
     EXPECT_EQ(r.status, 0) << r.err;
     const RgbImage mask = readRgbPng(maskPath);
     std::filesystem::remove(maskPath);
@@ -135,18 +138,21 @@ TEST_F(Window, ViewNormalsOpensInTheNormalsView) {
 // Minimised (the framebuffer reads 0x0), defocused, shrunk to one pixel and
 // grown again: none of it stops the window drawing the scene at its size.
 TEST_F(Window, MinimiseFocusLossAndResizesLeaveTheSceneIntact) {
+    // A still scene: 40 frames take a loaded machine seconds of real time,
+    // and the demo's orbiting objects would move that far.
+    const std::string scene = std::string(DIMPLE_SOURCE_DIR) + "/scenes/static.json";
     const std::string shot = dir.file("shot.png"), still = dir.file("still.png");
     const ProcessResult window =
-        runInWindow({"--frames", "40", "--screenshot", shot, "--size", "320x200"}, dir.path(),
+        runInWindow({"--scene", scene, "--frames", "40", "--screenshot", shot, "--size", "320x200"}, dir.path(),
                     "minimise@3-8,unfocus@9,resize=1x1@12,resize=900x500@16,resize=640x360@22,minimise@24");
     ASSERT_EQ(window.status, 0) << window.err;
     EXPECT_EQ(window.err.find("error"), std::string::npos) << window.err;
-    const ProcessResult render = runDimple({"render", "--out", still, "--size", "640x360"});
+    const ProcessResult render = runDimple({"render", "--scene", scene, "--out", still, "--size", "640x360"});
     ASSERT_EQ(render.status, 0) << render.err;
     const RgbImage a = readRgbPng(shot), b = readRgbPng(still);
     ASSERT_EQ(a.width, 640);
     ASSERT_EQ(a.height, 360);
-    const Agreement m = agreementInAndOutOfTheMirror(a, b, "640x360", dir, 8);
+    const Agreement m = agreementInAndOutOfTheMirror(a, b, "640x360", dir, 8, scene);
     EXPECT_GT(m.mirror, 0.9);
     EXPECT_GT(m.rest, 0.9);
 }
