@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <map>
 #include <string>
 
 namespace dimple::test {
@@ -37,6 +38,17 @@ constexpr double kCentreDeficit = 0.03;
 // centre's: its distances snap far silhouettes to their texels, which moves
 // some edge pixels to the other side.
 constexpr double kFarLoss = 0.003;
+
+// Each scene's corrected share at 3ad53f5, before issue #16 made the mirror
+// pass cheaper (DIMPLE_PRINT_ACCURACY's figures, to four places). #16 allows
+// a cheaper search to lose at most kSpeedLoss of it in any scene. These are
+// the state the issue measures against, not figures to refresh as the code
+// changes. A scene added since has only the targets above.
+constexpr double kSpeedLoss = 0.003;
+const std::map<std::string, double> kBeforeSpeedWork = {
+    {"near_boxes", 0.9737},    {"spheres_around", 0.9768}, {"above_below", 0.9771}, {"room", 0.9849},
+    {"grazing_close", 0.9762}, {"grazing_low", 0.9789},    {"far_objects", 0.9952}, {"gltf_models", 0.9708},
+};
 
 const char* envOrNull(const char* name) {
     const char* v = std::getenv(name);
@@ -174,6 +186,8 @@ TEST_P(ReflectionAccuracy, CorrectedMatchesTheTracer) {
     ASSERT_GE(f.corrected.pixels, kMinBallPixels) << "the ball must fill a fair part of the frame";
     EXPECT_GE(f.outside.share(), kOutsideMin) << "the scene or camera conventions disagree with the tracer";
     EXPECT_GE(f.corrected.share(), kCorrectedMin);
+    if (const auto before = kBeforeSpeedWork.find(c.name); before != kBeforeSpeedWork.end())
+        EXPECT_GE(f.corrected.share(), before->second - kSpeedLoss) << "lost to the speed work (#16)";
     EXPECT_EQ(blackPixels(corrected, ref.ballMask), 0);
     if (c.nearObjectsMatter) {
         EXPECT_LT(f.centre.share(), f.corrected.share() - kCentreDeficit)
