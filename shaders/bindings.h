@@ -67,6 +67,8 @@
 #define TEX_SOURCE 2      // whatever a full-screen pass reads
 #define TEX_DISTANCE 3    // the capture's distance alone, R16F (CubeCapture::distanceTexture)
 #define TEX_MATERIAL 4    // a glTF material's textures: units TEX_MATERIAL + TEXTURE_*
+#define TEX_MIRROR_SEARCH (TEX_MATERIAL + MATERIAL_TEXTURES) // the mirror's reduced-rate search, R32F
+
 
 // Sky texels in the distance cube: farther than anything in a scene,
 // and still finite in half floats (max 65504).

@@ -37,6 +37,7 @@ layout(binding = TEX_DISTANCE) uniform samplerCube u_distances;
 
 const int SEARCH_STEPS = 12;
 const int REFINE_STEPS = 3;
+const int SEARCH_TAPS = SEARCH_STEPS + REFINE_STEPS;
 // How far behind a near surface, relative to its distance, a ray still hits
 // the object. Chosen on the accuracy scenes: 0.05 loses the sides of near
 // boxes the centre cannot see, 0.3 the background just behind them.
@@ -57,8 +58,11 @@ vec3 inPlane(RayPlane s, vec2 a) {
     return a.x * s.e1 + a.y * s.e2;
 }
 
-// p: the surface point relative to the capture centre; r: unit reflected direction.
-vec3 correctedDirection(vec3 p, vec3 r) {
+// p: the surface point relative to the capture centre; r: unit reflected
+// direction; taps: SEARCH_TAPS, or 0 where the answer is not wanted (the
+// loop is the search's cost, and llvmpipe skips a loop no lane enters but
+// not a branch some lane does not take).
+vec3 correctedDirection(vec3 p, vec3 r, int taps) {
     float rho = length(p);
     vec3 e1 = p / rho;
     float cosTheta = dot(e1, r);
@@ -81,7 +85,7 @@ vec3 correctedDirection(vec3 p, vec3 r) {
     // the search loop cost ten times as much. A ray that passes behind an
     // object still gets all its steps, but no refining of a second crossing
     // (allowing for it cost 3% of the pass and changed no figure in the tests).
-    for (int i = 0; i < SEARCH_STEPS + REFINE_STEPS; ++i) {
+    for (int i = 0; i < taps; ++i) {
         bool stepping = refined < 0;
         walk = stepping ? vec2(walk.x * turn.x - walk.y * turn.y, walk.y * turn.x + walk.x * turn.y) : walk;
         // gLo < 0 <= gHi always, so the secant's division is safe.
@@ -114,4 +118,53 @@ vec3 correctedDirection(vec3 p, vec3 r) {
     }
     // Out of taps: a crossing being refined is the best there is.
     return inPlane(s, refined >= 0 ? hi : behind);
+}
+
+// Searching at reduced rate. The search pass (mirror_search.frag) searches
+// once per block of u_mirror.search.x pixels a side and keeps where along
+// its ray it met the scene. The reflected image is smoother than the screen:
+// where the four searches around a pixel met one surface at nearly one
+// distance, the pixel's own ray meets it between them, so their distance,
+// interpolated, taken along the pixel's own reflected ray, is the search's
+// answer. Where they disagree (an object's outline, the sky beyond it, the
+// mirror's own outline, where the blocks outside it were not searched) the
+// pixel searches itself, so no edge is interpolated across.
+
+layout(binding = TEX_MIRROR_SEARCH) uniform sampler2D u_searchHits;
+
+// Farther along the ray than anything, so that p + t r is r's direction to
+// float precision: the sky's hit, and that of a ray leaving radially.
+const float FAR_HIT = 1e9;
+// The relative spread of four neighbouring hits still taken as one smooth
+// surface. Interpolating hits that differ by s misplaces the pixel's by
+// about s^2 / 8 of its distance: at 0.05, 3e-4, a fifth of a texel of a
+// 1024-texel face.
+const float SMOOTH_SPREAD = 0.05;
+
+// Where along the ray from p in direction r the direction `lookup` (from the
+// centre) points: t with p + t r parallel to lookup.
+float rayParameter(vec3 p, vec3 r, vec3 lookup) {
+    vec3 rl = cross(r, lookup);
+    float rl2 = dot(rl, rl);
+    if (rl2 < 1e-12 * dot(lookup, lookup)) return FAR_HIT;
+    return clamp(-dot(cross(p, lookup), rl) / rl2, 0.0, FAR_HIT);
+}
+
+vec3 shadedDirection(vec3 p, vec3 r) {
+    float scale = u_mirror.search.x;
+    vec2 at = gl_FragCoord.xy / scale - 0.5;
+    ivec2 base = ivec2(floor(at));
+    vec2 f = at - vec2(base);
+    ivec2 last = textureSize(u_searchHits, 0) - 1;
+    vec4 h = vec4(texelFetch(u_searchHits, clamp(base, ivec2(0), last), 0).r,
+                  texelFetch(u_searchHits, clamp(base + ivec2(1, 0), ivec2(0), last), 0).r,
+                  texelFetch(u_searchHits, clamp(base + ivec2(0, 1), ivec2(0), last), 0).r,
+                  texelFetch(u_searchHits, clamp(base + ivec2(1, 1), ivec2(0), last), 0).r);
+    float lo = min(min(h.x, h.y), min(h.z, h.w));
+    float hi = max(max(h.x, h.y), max(h.z, h.w));
+    // Outside the sphere the search target keeps its clear, -1.
+    bool oneSurface = scale > 1.0 && lo >= 0.0 && hi <= lo * (1.0 + SMOOTH_SPREAD);
+    float t = mix(mix(h.x, h.y, f.x), mix(h.z, h.w, f.x), f.y);
+    vec3 searched = correctedDirection(p, r, oneSurface ? 0 : SEARCH_TAPS);
+    return oneSurface ? p + t * r : searched;
 }

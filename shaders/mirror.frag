@@ -1,10 +1,10 @@
 #version 450 core
 #include "common.glsl"
 #include "mirror.glsl"
+#include "mirror_surface.glsl"
 #include "corrected_reflection.glsl"
 
 layout(binding = TEX_ENVIRONMENT) uniform samplerCube u_environment;
-layout(binding = TEX_NORMAL_MAP) uniform sampler2D u_normalMap;
 
 in vec3 v_world;
 
@@ -13,40 +13,26 @@ layout(location = 0) out vec4 o_color;
 layout(depth_less) out float gl_FragDepth;
 
 void main() {
-    vec3 incoming = normalize(v_world - u_view.eye.xyz);
-    vec3 surface;
-    if (!spherePoint(incoming, surface)) discard;
-    vec3 world = u_mirror.centerRadius.xyz + surface;
-    vec4 clip = u_view.viewProj * vec4(world, 1.0);
-    // In front of the near plane, as the clipper would have it.
-    if (clip.z < -clip.w) discard;
-    gl_FragDepth = 0.5 * clip.z / clip.w + 0.5;
-
-    SurfaceFrame at = sphereFrame(surface);
-    mat3 frame = tangentFrame(surface, at.tangent);
-    // Level 0 by hand: the map has no mips, and the derivatives of u jump
-    // where it wraps.
-    vec3 mapped = textureLod(u_normalMap, at.uv, 0.0).xyz;
-    // A flat map's (0,0,1) gives back the geometric normal exactly.
-    vec3 n = normalize(frame * mapped);
+    MirrorPoint m;
+    if (!mirrorPoint(v_world, m)) discard;
+    gl_FragDepth = 0.5 * m.clip.z / m.clip.w + 0.5;
 
     if (int(u_mirror.params.w) == VIEW_NORMALS) {
-        vec3 viewNormal = normalize(mat3(u_view.view) * n);
+        vec3 viewNormal = normalize(mat3(u_view.view) * m.normal);
         // Encoded for display: the present pass turns linear into sRGB, so
         // hand it the linear value whose sRGB code is n * 0.5 + 0.5.
         o_color = vec4(srgbToLinear(viewNormal * 0.5 + 0.5), 0.0);
         return;
     }
 
-    vec3 r = reflect(incoming, n);
+    vec3 r = reflect(m.incoming, m.normal);
     vec3 lookup = r;
-    if (int(u_mirror.params.z) == REFLECT_CORRECTED)
-        lookup = correctedDirection(surface, r);
+    if (int(u_mirror.params.z) == REFLECT_CORRECTED) lookup = shadedDirection(m.surface, r);
     vec3 reflected = textureLod(u_environment, lookup, 0.0).rgb * u_mirror.params.x;
 
     // The seed's grey: grows with the angle between mapped and geometric normal.
-    float departure = acos(clamp(dot(n, frame[2]), -1.0, 1.0)) / (0.5 * 3.14159265);
+    float departure = acos(clamp(dot(m.normal, m.geometric), -1.0, 1.0)) / (0.5 * 3.14159265);
     float grey = clamp(u_mirror.params.y * departure, 0.0, 1.0);
     vec3 color = mix(reflected, vec3(0.18), grey);
-    o_color = vec4(color, distance(world, u_view.eye.xyz));
+    o_color = vec4(color, distance(m.world, u_view.eye.xyz));
 }

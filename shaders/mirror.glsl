@@ -5,6 +5,7 @@ layout(std140, binding = UBO_MIRROR) uniform Mirror {
     mat4 model;        // object -> world
     vec4 centerRadius; // world centre of the capture and the sphere, xyz; w the sphere's radius
     vec4 params;       // x reflectance, y tint, z reflection mode, w view mode
+    vec4 search;       // x pixels a side of the corrected search's blocks; 1: every pixel searches
 } u_mirror;
 
 // Where the view ray first meets the sphere, relative to its centre; false

@@ -3,6 +3,8 @@
 #include "bindings.h"
 #include "gl/program.h"
 
+#include <stdexcept>
+
 namespace dimple::render {
 
 MirrorBlock mirrorBlock(const MirrorParams& m, ReflectionMode mode, MirrorView mirrorView) {
@@ -12,38 +14,75 @@ MirrorBlock mirrorBlock(const MirrorParams& m, ReflectionMode mode, MirrorView m
     block.params =
         glm::vec4(m.reflectance, m.tint, mode == ReflectionMode::Corrected ? REFLECT_CORRECTED : REFLECT_CENTRE,
                   mirrorView == MirrorView::Normals ? VIEW_NORMALS : VIEW_SHADED);
+    block.search = glm::vec4(1.0f, 0.0f, 0.0f, 0.0f);
     return block;
 }
 
-MirrorPass::MirrorPass()
-    : emptyVao_(gl::VertexArray::create("mirror vao")),
+MirrorPass::MirrorPass(int searchScale)
+    : searchScale_(searchScale), emptyVao_(gl::VertexArray::create("mirror vao")),
       program_(gl::linkProgram("mirror program", {"mirror.vert", "mirror.frag"})),
+      searchProgram_(gl::linkProgram("mirror search program", {"mirror.vert", "mirror_search.frag"})),
       uniforms_(gl::Buffer::create("mirror uniforms")) {
     glNamedBufferStorage(uniforms_.id(), sizeof(MirrorBlock), nullptr, GL_DYNAMIC_STORAGE_BIT);
 }
 
 bool MirrorPass::draw(const View& view, const gl::UniformSlots<ViewBlock>& views, const MirrorBlock& block,
-                      GLuint environment, GLuint distances, GLuint normalMap, FrameStats& stats) {
+                      GLuint environment, GLuint distances, GLuint normalMap, GLuint target, glm::ivec2 size,
+                      FrameStats& stats) {
     // From inside, no ray meets the sphere's outside, and its outline quad
     // does not exist.
     if (glm::distance(view.eye, glm::vec3(block.centerRadius)) <= block.centerRadius.w * (1.0f + 1e-4f)) return false;
-    glNamedBufferSubData(uniforms_.id(), 0, sizeof(block), &block);
+    const bool reducedRate = searchScale_ > 1 && block.params.z == REFLECT_CORRECTED && block.params.w == VIEW_SHADED;
+    MirrorBlock drawn = block;
+    drawn.search.x = reducedRate ? float(searchScale_) : 1.0f;
+    glNamedBufferSubData(uniforms_.id(), 0, sizeof(drawn), &drawn);
     views.bind(UBO_VIEW, view.uniformSlot);
     glBindBufferBase(GL_UNIFORM_BUFFER, UBO_MIRROR, uniforms_.id());
     glBindTextureUnit(TEX_ENVIRONMENT, environment);
     glBindTextureUnit(TEX_DISTANCE, distances);
     glBindTextureUnit(TEX_NORMAL_MAP, normalMap);
+    glDisable(GL_CULL_FACE);
+    glDisable(GL_BLEND);
+    glBindVertexArray(emptyVao_.id());
 
+    if (reducedRate) search(size, stats);
+    glBindFramebuffer(GL_FRAMEBUFFER, target);
+    glViewport(0, 0, size.x, size.y);
+    // Bound in either case: the shading program declares it.
+    glBindTextureUnit(TEX_MIRROR_SEARCH, searchHits_.id());
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
     glDepthMask(GL_TRUE);
-    glDisable(GL_CULL_FACE);
-    glDisable(GL_BLEND);
-    glUseProgram(program_.id());
-    glBindVertexArray(emptyVao_.id());
+    drawQuad(program_.id(), stats);
+    return true;
+}
+
+// The searches, one per block, into searchHits_; the blocks outside the
+// sphere keep -1, which tells the shading pass they were not searched.
+void MirrorPass::search(glm::ivec2 size, FrameStats& stats) {
+    const glm::ivec2 blocks = (size + searchScale_ - 1) / searchScale_;
+    if (blocks != searchSize_) {
+        searchSize_ = blocks;
+        searchHits_ = gl::Texture::create(GL_TEXTURE_2D, "mirror search hits");
+        glTextureStorage2D(searchHits_.id(), 1, GL_R32F, blocks.x, blocks.y);
+        searchTarget_ = gl::Framebuffer::create("mirror search");
+        glNamedFramebufferTexture(searchTarget_.id(), GL_COLOR_ATTACHMENT0, searchHits_.id(), 0);
+        if (glCheckNamedFramebufferStatus(searchTarget_.id(), GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+            throw std::runtime_error("mirror search framebuffer is incomplete");
+    }
+    static constexpr GLfloat kNotSearched[4] = {-1, -1, -1, -1};
+    glClearNamedFramebufferfv(searchTarget_.id(), GL_COLOR, 0, kNotSearched);
+    glBindFramebuffer(GL_FRAMEBUFFER, searchTarget_.id());
+    glViewport(0, 0, blocks.x, blocks.y);
+    glDisable(GL_DEPTH_TEST);
+    glBindTextureUnit(TEX_MIRROR_SEARCH, 0);
+    drawQuad(searchProgram_.id(), stats);
+}
+
+void MirrorPass::drawQuad(GLuint program, FrameStats& stats) {
+    glUseProgram(program);
     glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
     ++stats.drawCalls;
-    return true;
 }
 
 } // namespace dimple::render

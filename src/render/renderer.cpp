@@ -41,10 +41,11 @@ Renderer::Mirror::Mirror(int cubeSize, const NormalMapImage& normalMap)
 
 Renderer::Renderer(const RendererOptions& options, std::span<const NormalMapImage> normalMaps)
     : views_("view uniforms", ScenePass::kMaxViews), sceneUniforms_(gl::Buffer::create("scene uniforms")),
-      autoCubeSize_(options.cubeSize <= 0), queries_{gl::Query::create(GL_TIME_ELAPSED, "capture time"),
-                                                     gl::Query::create(GL_TIME_ELAPSED, "main time"),
-                                                     gl::Query::create(GL_TIME_ELAPSED, "mirror time"),
-                                                     gl::Query::create(GL_TIME_ELAPSED, "present time")} {
+      autoCubeSize_(options.cubeSize <= 0),
+      mirrorPass_(options.mirrorSearchScale), queries_{gl::Query::create(GL_TIME_ELAPSED, "capture time"),
+                                                       gl::Query::create(GL_TIME_ELAPSED, "main time"),
+                                                       gl::Query::create(GL_TIME_ELAPSED, "mirror time"),
+                                                       gl::Query::create(GL_TIME_ELAPSED, "present time")} {
     // Bilinear taps across a face edge must read the neighbouring face, or
     // every cube seam shows in the mirror.
     glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
@@ -164,8 +165,9 @@ void Renderer::drawMirror(Mirror& m, const MirrorParams& mirror, const FrameCont
     const bool reused = m.reuse.restore(inputs, mainColor_.id(), mainDepth_.id());
     stats_.mirrorReused = stats_.mirrorReused && reused;
     if (reused) return;
-    const bool drawn = mirrorPass_.draw(camera, views_, inputs.mirror, m.capture->texture(),
-                                        m.capture->distanceTexture(), m.normalMap.texture(), stats_);
+    const bool drawn =
+        mirrorPass_.draw(camera, views_, inputs.mirror, m.capture->texture(), m.capture->distanceTexture(),
+                         m.normalMap.texture(), mainFramebuffer_.id(), frame.size, stats_);
     const PixelRect rect =
         drawn ? pixelBounds(camera.viewProj, {mirror.captureCenter, mirror.radius}, frame.size) : PixelRect{};
     m.reuse.keep(inputs, rect, mainColor_.id(), mainDepth_.id());

@@ -35,6 +35,8 @@ struct RendererOptions {
     RendererOptions(int cubeSize = 0) : cubeSize(cubeSize) {}
 
     int cubeSize = 0; // 0: auto, from the mirror's size on screen
+    // Pixels a side of the blocks that share a corrected search; 1: every pixel searches.
+    int mirrorSearchScale = kMirrorSearchScale;
 };
 
 class Renderer {

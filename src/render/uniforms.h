@@ -65,6 +65,7 @@ struct MirrorBlock {
     glm::mat4 model;
     glm::vec4 centerRadius;
     glm::vec4 params; // reflectance, tint, reflection mode, view mode
+    glm::vec4 search; // x: pixels a side of the corrected search's blocks (MirrorPass), 1: every pixel
     bool operator==(const MirrorBlock&) const = default;
 };
 
@@ -73,6 +74,6 @@ static_assert(sizeof(SceneBlock) == 3 * 16);
 static_assert(sizeof(InstanceBlock) == 64 + 48 + 16);
 static_assert(sizeof(MaterialBlock) == 5 * 16 + 2 * MATERIAL_TEXTURES * 16);
 static_assert(sizeof(LightBlock) == 5 * 16);
-static_assert(sizeof(MirrorBlock) == 64 + 2 * 16);
+static_assert(sizeof(MirrorBlock) == 64 + 3 * 16);
 
 } // namespace dimple::render
