@@ -15,6 +15,7 @@
 // against counts of 7 to 334, covers that and no real growth.
 
 #include "gl/gl_fixture.h"
+#include "gl/mirror_mask.h"
 #include "scene/normal_map_file.h"
 #include "support/accuracy_scenes.h"
 
@@ -48,29 +49,15 @@ std::vector<SpeckleScene> speckleScenes() {
     return scenes;
 }
 
-// The mirror's pixels: the normals view draws the mirror alone on black, and
-// no unit normal encodes as black.
-std::vector<std::uint8_t> mirrorMask(render::Renderer& renderer, const Scene& scene) {
-    FrameRequest request;
-    request.size = {kWidth, kHeight};
-    request.cubeSize = kCubeSize;
-    request.view = render::MirrorView::Normals;
-    const RgbImage normals = renderFrame(renderer, scene, request);
-    std::vector<std::uint8_t> mask(std::size_t(kWidth) * kHeight);
-    for (std::size_t i = 0; i < mask.size(); ++i)
-        mask[i] = normals.rgb[3 * i] != 0 || normals.rgb[3 * i + 1] != 0 || normals.rgb[3 * i + 2] != 0;
-    return mask;
-}
-
 class MirrorSpeckles : public GlTest, public ::testing::WithParamInterface<SpeckleScene> {};
 
 TEST_P(MirrorSpeckles, NoMoreThanBeforeTheSpeedWork) {
     const SpeckleScene& s = GetParam();
     render::Renderer renderer({kCubeSize}, flatNormalMap(64, 32));
-    const std::vector<std::uint8_t> mask = mirrorMask(renderer, s.scene);
     FrameRequest request;
     request.size = {kWidth, kHeight};
     request.cubeSize = kCubeSize;
+    const std::vector<std::uint8_t> mask = mirrorMask(renderer, s.scene, request);
     const int speckles = countSpeckles(renderFrame(renderer, s.scene, request), mask, kSpeckleThreshold);
     std::printf("speckles %-15s %d (%d before)\n", s.name.c_str(), speckles, kBeforeSpeedWork.at(s.name));
     EXPECT_LE(speckles, kBeforeSpeedWork.at(s.name) + kMargin);
