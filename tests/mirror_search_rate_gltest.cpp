@@ -61,12 +61,14 @@ TEST_F(MirrorSearchRate, TheCloseUpStaysWithin38DbOfEveryPixelSearching) {
     EXPECT_GE(psnr, 38.0);
 }
 
-// Pixels along a row of the mirror between 1/8 and 7/8 of the way from
-// black to white: how wide the reflected edge is drawn. The 4 pixels
-// nearest the mirror's outline are left out, where it meets the black sky.
+// Along a row of the mirror: the pixels between 1/8 and 7/8 of the way from
+// black to white (how wide the reflected edge is drawn) and the first white
+// one (where it is). The 4 pixels nearest the mirror's outline are left out,
+// where it meets the black sky.
 struct EdgeRow {
     int soft = 0;
-    bool dark = false, bright = false;
+    int firstBright = -1;
+    bool dark = false;
 };
 
 EdgeRow edgeRow(const RgbImage& image, const std::vector<std::uint8_t>& mask, int y) {
@@ -80,7 +82,7 @@ EdgeRow edgeRow(const RgbImage& image, const std::vector<std::uint8_t>& mask, in
         const int v = std::max({c.x, c.y, c.z});
         row.soft += v >= 32 && v <= 223;
         row.dark = row.dark || v < 32;
-        row.bright = row.bright || v > 223;
+        if (row.firstBright < 0 && v > 223) row.firstBright = x;
     }
     return row;
 }
@@ -88,7 +90,11 @@ EdgeRow edgeRow(const RgbImage& image, const std::vector<std::uint8_t>& mask, in
 // A white wall beside the camera, near the mirror, on a black sky: its
 // reflected edge crosses the mirror's middle rows. Where the searches of
 // neighbouring blocks disagree, as across that edge, a pixel searches
-// itself, so the edge must be no wider than when every pixel does.
+// itself, so the edge must be no wider than when every pixel does, and in
+// the same place: to a pixel, for a single-precision hair either way. (The
+// shading pass takes up a block's distance, never its colour, so what this
+// holds is that nothing blends colours across the edge; interpolating
+// distances across it shows in the close-up's PSNR above.)
 TEST_F(MirrorSearchRate, AReflectedEdgeStaysAsSharp) {
     Scene scene;
     scene.sky = {glm::vec3(0.0f), glm::vec3(0.0f)};
@@ -101,7 +107,8 @@ TEST_F(MirrorSearchRate, AReflectedEdgeStaysAsSharp) {
     int blocks = 0, everyPixel = 0;
     for (int y = request.size.y / 2 - 8; y <= request.size.y / 2 + 8; ++y) {
         const EdgeRow a = edgeRow(p.blocks, p.mirror, y), b = edgeRow(p.everyPixel, p.mirror, y);
-        ASSERT_TRUE(b.dark && b.bright) << "row " << y << " must cross the reflected edge";
+        ASSERT_TRUE(b.dark && b.firstBright >= 0) << "row " << y << " must cross the reflected edge";
+        EXPECT_NEAR(a.firstBright, b.firstBright, 1) << "row " << y;
         blocks += a.soft;
         everyPixel += b.soft;
     }
