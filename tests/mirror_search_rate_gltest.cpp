@@ -98,14 +98,14 @@ EdgeRow edgeRow(const RgbImage& image, const std::vector<std::uint8_t>& mask, in
 TEST_F(MirrorSearchRate, AReflectedEdgeStaysAsSharp) {
     Scene scene;
     scene.sky = {glm::vec3(0.0f), glm::vec3(0.0f)};
-    scene.camera = {{0.0f, 1.0f, 4.0f}, {0.0f, 1.0f, 0.0f}, 60.0f};
+    scene.camera = {{0.0f, 1.0f, 3.0f}, {0.0f, 1.0f, 0.0f}, 60.0f};
     scene.objects = {unlitBox({2.5f, 1.0f, 4.0f}, {3.0f, 10.0f, 3.0f}, glm::vec3(1.0f))};
     FrameRequest request;
-    request.size = {640, 360};
+    request.size = {1280, 720}; // the mirror 220 pixels in radius: large enough to search per block
     request.cubeSize = 0;
     const Pictures p = render(scene, request);
     int blocks = 0, everyPixel = 0;
-    for (int y = request.size.y / 2 - 8; y <= request.size.y / 2 + 8; ++y) {
+    for (int y = request.size.y / 2 - 16; y <= request.size.y / 2 + 16; y += 2) {
         const EdgeRow a = edgeRow(p.blocks, p.mirror, y), b = edgeRow(p.everyPixel, p.mirror, y);
         ASSERT_TRUE(b.dark && b.firstBright >= 0) << "row " << y << " must cross the reflected edge";
         EXPECT_NEAR(a.firstBright, b.firstBright, 1) << "row " << y;

@@ -3,9 +3,28 @@
 #include "bindings.h"
 #include "gl/program.h"
 
+#include <cmath>
 #include <stdexcept>
 
 namespace dimple::render {
+
+namespace {
+
+// The reduced-rate search pays for its own pass and for the pixels that still
+// search themselves, which lie along the mirror's outline and reflected
+// edges: a small mirror is mostly those. It cost the demo's mirror (105
+// pixels in radius at 1280x720) 12% more than every pixel searching, and
+// saved the close-up's (326 pixels) 8% (process CPU time, README,
+// "Mirror pass levers"); this lies between, nearer the demo.
+constexpr float kReducedRateRadiusPx = 200.0f;
+
+// The sphere's radius on screen, in pixels, seen from outside it.
+float radiusPx(const View& view, glm::vec3 center, float radius) {
+    const float d = glm::distance(view.eye, center);
+    return view.focalPx * radius / std::sqrt(d * d - radius * radius);
+}
+
+} // namespace
 
 MirrorBlock mirrorBlock(const MirrorParams& m, ReflectionMode mode, MirrorView mirrorView) {
     MirrorBlock block;
@@ -32,7 +51,9 @@ bool MirrorPass::draw(const View& view, const gl::UniformSlots<ViewBlock>& views
     // From inside, no ray meets the sphere's outside, and its outline quad
     // does not exist.
     if (glm::distance(view.eye, glm::vec3(block.centerRadius)) <= block.centerRadius.w * (1.0f + 1e-4f)) return false;
-    const bool reducedRate = searchScale_ > 1 && block.params.z == REFLECT_CORRECTED && block.params.w == VIEW_SHADED;
+    const bool reducedRate =
+        searchScale_ > 1 && block.params.z == REFLECT_CORRECTED && block.params.w == VIEW_SHADED &&
+        radiusPx(view, glm::vec3(block.centerRadius), block.centerRadius.w) >= kReducedRateRadiusPx;
     MirrorBlock drawn = block;
     drawn.search.x = reducedRate ? float(searchScale_) : 1.0f;
     glNamedBufferSubData(uniforms_.id(), 0, sizeof(drawn), &drawn);
