@@ -2,9 +2,10 @@
 #include "common.glsl"
 #include "mirror.glsl"
 #include "mirror_surface.glsl"
-#include "corrected_reflection.glsl"
 
-layout(binding = TEX_ENVIRONMENT) uniform samplerCube u_environment;
+// The centre approximation, and the normals view; the corrected lookup has a
+// program of its own (mirror_corrected.frag), so that neither pays for the
+// other's branch: llvmpipe ran the corrected one's texel fetches even here.
 
 in vec3 v_world;
 
@@ -15,7 +16,8 @@ layout(depth_less) out float gl_FragDepth;
 void main() {
     MirrorPoint m;
     if (!mirrorPoint(v_world, m)) discard;
-    gl_FragDepth = 0.5 * m.clip.z / m.clip.w + 0.5;
+    mirrorNormal(m);
+    gl_FragDepth = mirrorDepth(m);
 
     if (int(u_mirror.params.w) == VIEW_NORMALS) {
         vec3 viewNormal = normalize(mat3(u_view.view) * m.normal);
@@ -24,15 +26,5 @@ void main() {
         o_color = vec4(srgbToLinear(viewNormal * 0.5 + 0.5), 0.0);
         return;
     }
-
-    vec3 r = reflect(m.incoming, m.normal);
-    vec3 lookup = r;
-    if (int(u_mirror.params.z) == REFLECT_CORRECTED) lookup = shadedDirection(m.surface, r);
-    vec3 reflected = textureLod(u_environment, lookup, 0.0).rgb * u_mirror.params.x;
-
-    // The seed's grey: grows with the angle between mapped and geometric normal.
-    float departure = acos(clamp(dot(m.normal, m.geometric), -1.0, 1.0)) / (0.5 * 3.14159265);
-    float grey = clamp(u_mirror.params.y * departure, 0.0, 1.0);
-    vec3 color = mix(reflected, vec3(0.18), grey);
-    o_color = vec4(color, distance(m.world, u_view.eye.xyz));
+    o_color = mirrorColor(m, reflect(m.incoming, m.normal));
 }

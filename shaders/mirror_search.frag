@@ -15,6 +15,7 @@ layout(location = 0) out float o_hit;
 void main() {
     MirrorPoint m;
     if (!mirrorPoint(v_world, m)) discard;
+    mirrorNormal(m);
     vec3 r = reflect(m.incoming, m.normal);
     o_hit = rayParameter(m.surface, r, correctedDirection(m.surface, r, SEARCH_TAPS));
 }

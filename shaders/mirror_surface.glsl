@@ -1,8 +1,10 @@
 // The point of the mirror under a pixel and its normal through the normal
-// map: what the shading pass and the search pass (mirror_search.frag) both
-// start from, so that the two see the same surface.
+// map: what the shading passes (mirror.frag, mirror_corrected.frag) and the
+// search pass (mirror_search.frag) all start from, so that they see the same
+// surface; and the colour both shading passes give it.
 
 layout(binding = TEX_NORMAL_MAP) uniform sampler2D u_normalMap;
+layout(binding = TEX_ENVIRONMENT) uniform samplerCube u_environment;
 
 struct MirrorPoint {
     vec3 incoming;  // unit view ray
@@ -14,15 +16,19 @@ struct MirrorPoint {
 };
 
 // False where the view ray through `onQuad` misses the sphere or meets it in
-// front of the near plane.
+// front of the near plane. The caller discards those pixels before asking
+// for the normal (mirrorNormal): llvmpipe skips the rest of a shader only
+// for pixels already discarded, and a fifth of the quad lies off the sphere.
 bool mirrorPoint(vec3 onQuad, out MirrorPoint m) {
     m.incoming = normalize(onQuad - u_view.eye.xyz);
     if (!spherePoint(m.incoming, m.surface)) return false;
     m.world = u_mirror.centerRadius.xyz + m.surface;
     m.clip = u_view.viewProj * vec4(m.world, 1.0);
     // In front of the near plane, as the clipper would have it.
-    if (m.clip.z < -m.clip.w) return false;
+    return m.clip.z >= -m.clip.w;
+}
 
+void mirrorNormal(inout MirrorPoint m) {
     SurfaceFrame at = sphereFrame(m.surface);
     mat3 frame = tangentFrame(m.surface, at.tangent);
     // Level 0 by hand: the map has no mips, and the derivatives of u jump
@@ -31,5 +37,18 @@ bool mirrorPoint(vec3 onQuad, out MirrorPoint m) {
     // A flat map's (0,0,1) gives back the geometric normal exactly.
     m.normal = normalize(frame * mapped);
     m.geometric = frame[2];
-    return true;
+}
+
+float mirrorDepth(MirrorPoint m) {
+    return 0.5 * m.clip.z / m.clip.w + 0.5;
+}
+
+// The reflection seen in direction `lookup`, and the seed's grey, which
+// grows with the angle between mapped and geometric normal. Alpha carries the
+// distance from the eye.
+vec4 mirrorColor(MirrorPoint m, vec3 lookup) {
+    vec3 reflected = textureLod(u_environment, lookup, 0.0).rgb * u_mirror.params.x;
+    float departure = acos(clamp(dot(m.normal, m.geometric), -1.0, 1.0)) / (0.5 * 3.14159265);
+    float grey = clamp(u_mirror.params.y * departure, 0.0, 1.0);
+    return vec4(mix(reflected, vec3(0.18), grey), distance(m.world, u_view.eye.xyz));
 }

@@ -186,8 +186,9 @@ TEST_P(ReflectionAccuracy, CorrectedMatchesTheTracer) {
     ASSERT_GE(f.corrected.pixels, kMinBallPixels) << "the ball must fill a fair part of the frame";
     EXPECT_GE(f.outside.share(), kOutsideMin) << "the scene or camera conventions disagree with the tracer";
     EXPECT_GE(f.corrected.share(), kCorrectedMin);
-    if (const auto before = kBeforeSpeedWork.find(c.name); before != kBeforeSpeedWork.end())
+    if (const auto before = kBeforeSpeedWork.find(c.name); before != kBeforeSpeedWork.end()) {
         EXPECT_GE(f.corrected.share(), before->second - kSpeedLoss) << "lost to the speed work (#16)";
+    }
     EXPECT_EQ(blackPixels(corrected, ref.ballMask), 0);
     if (c.nearObjectsMatter) {
         EXPECT_LT(f.centre.share(), f.corrected.share() - kCentreDeficit)

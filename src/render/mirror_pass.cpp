@@ -40,6 +40,7 @@ MirrorBlock mirrorBlock(const MirrorParams& m, ReflectionMode mode, MirrorView m
 MirrorPass::MirrorPass(int searchScale)
     : searchScale_(searchScale), emptyVao_(gl::VertexArray::create("mirror vao")),
       program_(gl::linkProgram("mirror program", {"mirror.vert", "mirror.frag"})),
+      correctedProgram_(gl::linkProgram("mirror corrected program", {"mirror.vert", "mirror_corrected.frag"})),
       searchProgram_(gl::linkProgram("mirror search program", {"mirror.vert", "mirror_search.frag"})),
       uniforms_(gl::Buffer::create("mirror uniforms")) {
     glNamedBufferStorage(uniforms_.id(), sizeof(MirrorBlock), nullptr, GL_DYNAMIC_STORAGE_BIT);
@@ -51,8 +52,9 @@ bool MirrorPass::draw(const View& view, const gl::UniformSlots<ViewBlock>& views
     // From inside, no ray meets the sphere's outside, and its outline quad
     // does not exist.
     if (glm::distance(view.eye, glm::vec3(block.centerRadius)) <= block.centerRadius.w * (1.0f + 1e-4f)) return false;
+    const bool corrected = block.params.z == REFLECT_CORRECTED && block.params.w == VIEW_SHADED;
     const bool reducedRate =
-        searchScale_ > 1 && block.params.z == REFLECT_CORRECTED && block.params.w == VIEW_SHADED &&
+        corrected && searchScale_ > 1 &&
         radiusPx(view, glm::vec3(block.centerRadius), block.centerRadius.w) >= kReducedRateRadiusPx;
     MirrorBlock drawn = block;
     drawn.search.x = reducedRate ? float(searchScale_) : 1.0f;
@@ -69,12 +71,12 @@ bool MirrorPass::draw(const View& view, const gl::UniformSlots<ViewBlock>& views
     if (reducedRate) search(size, stats);
     glBindFramebuffer(GL_FRAMEBUFFER, target);
     glViewport(0, 0, size.x, size.y);
-    // Bound in either case: the shading program declares it.
+    // Bound whenever the corrected program draws: it declares the unit.
     glBindTextureUnit(TEX_MIRROR_SEARCH, searchHits_.id());
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
     glDepthMask(GL_TRUE);
-    drawQuad(program_.id(), stats);
+    drawQuad(corrected ? correctedProgram_.id() : program_.id(), stats);
     return true;
 }
 

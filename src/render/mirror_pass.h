@@ -42,6 +42,7 @@ private:
     int searchScale_;
     gl::VertexArray emptyVao_;
     gl::Program program_;
+    gl::Program correctedProgram_;
     gl::Program searchProgram_;
     gl::Buffer uniforms_;
     glm::ivec2 searchSize_{0, 0};
