@@ -69,7 +69,6 @@
 #define TEX_MATERIAL 4    // a glTF material's textures: units TEX_MATERIAL + TEXTURE_*
 #define TEX_MIRROR_SEARCH (TEX_MATERIAL + MATERIAL_TEXTURES) // the mirror's reduced-rate search, R32F
 
-
 // Sky texels in the distance cube: farther than anything in a scene,
 // and still finite in half floats (max 65504).
 #define SKY_DISTANCE 60000.0
