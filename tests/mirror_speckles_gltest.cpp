@@ -1,81 +1,70 @@
-// The mirror aliases most: isolated pixels of a reflected object's colour
-// beside its reflection (issue #21's speckles, countSpeckles). Supersampled
-// as `render` is by default (--samples 4), the mirror may show no more of
-// them than the exact trace of the same pixels, without anti-aliasing,
-// twice over plus 0.02% of the mirror's pixels: the issue's bound.
-// DIMPLE_SPECKLE_IMAGES=DIR writes each case's frames (1 sample, 4, the trace) there.
+// Speckles must not grow (issue #16): a cheaper mirror pass may not buy its
+// speed with sparkles. A speckle is a mirror pixel whose colour differs by
+// more than 48 of 255 from each of its 8 neighbours (countSpeckles, the one
+// definition #16 and #21 share). The demo scene and every accuracy scene are
+// rendered corrected, as a person sees them by default, at the accuracy
+// suite's conditions, and their speckles inside the mirror counted.
+//
+// The limits are the counts at 3ad53f5, before #16's mirror work, on Mesa
+// llvmpipe. They are not figures the present code happened to reach: they
+// are the state the issue forbids exceeding, so they stay fixed while the
+// code changes. Each has a margin of kMargin speckles, for another GL's
+// rounding: a speckle is a pixel on the edge of a reflected object or a
+// checker cell, and a single-precision lookup that lands a hair to the other
+// side of a texel boundary moves such a pixel in or out of the count. Two,
+// against counts of 7 to 334, covers that and no real growth.
 
-#include "app/settings.h"
-#include "cli/command_line.h"
 #include "gl/gl_fixture.h"
+#include "gl/mirror_mask.h"
 #include "scene/normal_map_file.h"
-#include "scene/scene_json.h"
 #include "support/accuracy_scenes.h"
-#include "support/reference_tracer.h"
 
 #include <cstdio>
-#include <cstdlib>
+#include <map>
+#include <string>
 
 namespace dimple::test {
 namespace {
 
-// The issue's measuring conditions: 640x360, the default (auto) cube size.
-constexpr int kWidth = 640, kHeight = 360;
-constexpr int kThreshold = 48; // of 255, in some channel
-constexpr int kSamples = 4;
-static_assert(cli::kRenderSamples == kSamples, "the bound is render's default's");
+constexpr int kWidth = 640, kHeight = 360, kCubeSize = 0; // the accuracy suite's: auto cube
+constexpr int kSpeckleThreshold = 48;                     // the issue's definition
+constexpr int kMargin = 2;
 
-struct Case {
-    AccuracyScene scene;
-    ReflectionMode mode;
+// Speckles in each scene at 3ad53f5 (this test's own count, printed below).
+const std::map<std::string, int> kBeforeSpeedWork = {
+    {"demo", 56},           {"near_boxes", 102},  {"spheres_around", 149}, {"above_below", 182}, {"room", 129},
+    {"grazing_close", 256}, {"grazing_low", 334}, {"far_objects", 7},      {"gltf_models", 118},
 };
 
-class MirrorSpeckles : public GlTest, public ::testing::WithParamInterface<Case> {};
+struct SpeckleScene {
+    std::string name;
+    Scene scene;
+};
 
-TEST_P(MirrorSpeckles, AntiAliasedFallToTheBound) {
-    const Case& c = GetParam();
-    const ReferenceFrame ref = traceReference(c.scene.scene, kWidth, kHeight, 0.0);
-    render::Renderer renderer({0}, flatNormalMap(64, 32));
+inline void PrintTo(const SpeckleScene& s, std::ostream* os) { *os << s.name; }
+
+std::vector<SpeckleScene> speckleScenes() {
+    std::vector<SpeckleScene> scenes{{"demo", demoScene()}};
+    for (AccuracyScene& a : accuracyScenes()) scenes.push_back({a.name, std::move(a.scene)});
+    return scenes;
+}
+
+class MirrorSpeckles : public GlTest, public ::testing::WithParamInterface<SpeckleScene> {};
+
+TEST_P(MirrorSpeckles, NoMoreThanBeforeTheSpeedWork) {
+    const SpeckleScene& s = GetParam();
+    render::Renderer renderer({kCubeSize}, flatNormalMap(64, 32));
     FrameRequest request;
     request.size = {kWidth, kHeight};
-    request.cubeSize = 0;
-    request.reflections = c.mode;
-    const RgbImage one = renderFrame(renderer, c.scene.scene, request);
-    const int aliased = countSpeckles(one, ref.ballMask, kThreshold);
-    request.samples = kSamples;
-    const RgbImage four = renderFrame(renderer, c.scene.scene, request);
-    const int smooth = countSpeckles(four, ref.ballMask, kThreshold);
-    if (const char* dir = std::getenv("DIMPLE_SPECKLE_IMAGES")) {
-        const std::string base = std::string(dir) + "/" + c.scene.name + "-" + reflectionModeName(c.mode);
-        writeDebugImage(base + "-1.png", one);
-        writeDebugImage(base + "-4.png", four);
-        writeDebugImage(base + "-ref.png", ref.image);
-    }
-    const int exact = countSpeckles(ref.image, ref.ballMask, kThreshold);
-    int mirrorPixels = 0;
-    for (const std::uint8_t m : ref.ballMask) mirrorPixels += m;
-    const double bound = 2.0 * exact + 0.0002 * mirrorPixels;
-    std::printf("speckles %-15s %-9s exact %3d, 1 sample %3d, %d samples %3d (bound %.1f of %d mirror pixels)\n",
-                c.scene.name.c_str(), reflectionModeName(c.mode), exact, aliased, kSamples, smooth, bound,
-                mirrorPixels);
-    EXPECT_LE(smooth, bound);
+    request.cubeSize = kCubeSize;
+    const std::vector<std::uint8_t> mask = mirrorMask(renderer, s.scene, request);
+    const int speckles = countSpeckles(renderFrame(renderer, s.scene, request), mask, kSpeckleThreshold);
+    std::printf("speckles %-15s %d (%d before)\n", s.name.c_str(), speckles, kBeforeSpeedWork.at(s.name));
+    EXPECT_LE(speckles, kBeforeSpeedWork.at(s.name) + kMargin);
 }
 
-// The window draws through the same Supersampler: its default is held to the bound too.
-TEST(MirrorSpecklesDefaults, TheWindowStartsWithTheSamplesTheBoundIsFor) {
-    EXPECT_EQ(app::StoredSettings{}.samples, kSamples);
-}
-
-std::vector<Case> cases() {
-    std::vector<Case> all;
-    for (const AccuracyScene& s : accuracyScenes())
-        for (const ReflectionMode mode : {ReflectionMode::Corrected, ReflectionMode::Centre}) all.push_back({s, mode});
-    return all;
-}
-
-INSTANTIATE_TEST_SUITE_P(Scenes, MirrorSpeckles, ::testing::ValuesIn(cases()), [](const auto& info) {
-    return info.param.scene.name + "_" + reflectionModeName(info.param.mode);
-});
+INSTANTIATE_TEST_SUITE_P(Scenes, MirrorSpeckles, ::testing::ValuesIn(speckleScenes()),
+                         [](const auto& info) { return info.param.name; });
 
 } // namespace
 } // namespace dimple::test
