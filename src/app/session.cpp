@@ -1,11 +1,55 @@
 #include "app/session.h"
 
 #include "scene/gltf_world.h"
+#include "scene/mirror_mesh.h"
 #include "scene/scene_json.h"
 
 #include <fmt/format.h>
 
+#include <algorithm>
+
 namespace dimple::app {
+
+MirrorMeshSource mirrorMeshArgument(const std::string& value) {
+    MirrorMeshSource source;
+    source.path = value;
+    const std::size_t colon = value.rfind(':');
+    if (!isGltfPath(value) && colon != std::string::npos) {
+        source.path = value.substr(0, colon);
+        source.node = value.substr(colon + 1);
+    }
+    return source;
+}
+
+namespace {
+
+// --mirror-mesh: the scene's ball keeps its look (tint, reflectance,
+// reflections), but not its map, which was painted for the sphere's UVs.
+Status replaceBall(MirrorDesc& ball, const std::string& argument) {
+    ball.meshSource = mirrorMeshArgument(argument);
+    ball.normalMap.clear();
+    ball.normalMapSize.reset();
+    if (auto body = loadMirrorBody(ball); !body) return Error{"--mirror-mesh: " + body.error().message};
+    return Ok{};
+}
+
+Result<NormalMapImage> builtInMap(const MirrorDesc& ball, int maxTextureSize) {
+    if (ball.mesh && ball.mesh->normalTexture) {
+        const NormalMapImage& map = *ball.mesh->normalTexture;
+        if (std::max(map.width, map.height) > maxTextureSize)
+            return Error{fmt::format("{}: its normalTexture is {}x{}, larger than this GPU's {} a side",
+                                     ball.meshSource->path, map.width, map.height, maxTextureSize)};
+        return map;
+    }
+    const glm::ivec2 size = ball.normalMapSize.value_or(
+        glm::ivec2(kDefaultNormalMapWidth, ball.mesh ? kDefaultNormalMapWidth : kDefaultNormalMapWidth / 2));
+    if (std::max(size.x, size.y) > maxTextureSize)
+        return Error{fmt::format("ball.normal_map_size [{}, {}]: larger than this GPU's {} a side", size.x, size.y,
+                                 maxTextureSize)};
+    return flatNormalMap(size.x, size.y);
+}
+
+} // namespace
 
 Result<Session> loadSession(const SceneOptions& options, int maxTextureSize) {
     Session session;
@@ -20,6 +64,8 @@ Result<Session> loadSession(const SceneOptions& options, int maxTextureSize) {
         session.scene = std::move(scene).value();
     }
     Scene& scene = session.scene;
+    if (!options.mirrorMesh.empty())
+        if (auto replaced = replaceBall(scene.mirrors[0], options.mirrorMesh); !replaced) return replaced.error();
     if (options.reflections) scene.mirrors[0].reflections = *options.reflections;
     if (options.cameraPosition) scene.camera.position = *options.cameraPosition;
     if (options.cameraTarget) scene.camera.target = *options.cameraTarget;
@@ -29,7 +75,9 @@ Result<Session> loadSession(const SceneOptions& options, int maxTextureSize) {
 
     session.normalMapPath = options.normalMapPath.empty() ? scene.mirrors[0].normalMap : options.normalMapPath;
     if (session.normalMapPath.empty()) {
-        session.normalMap = flatNormalMap(kDefaultNormalMapWidth, kDefaultNormalMapWidth / 2);
+        auto map = builtInMap(scene.mirrors[0], maxTextureSize);
+        if (!map) return map.error();
+        session.normalMap = std::move(map).value();
     } else {
         auto map = loadNormalMap(session.normalMapPath, maxTextureSize);
         if (!map) return map.error();
@@ -48,6 +96,10 @@ std::vector<std::string> modelWarnings(const Scene& scene) {
     std::vector<std::string> warnings;
     for (const SceneModel& model : scene.models)
         for (const std::string& warning : model.asset->warnings) warnings.push_back(model.path + ": " + warning);
+    for (const MirrorDesc& mirror : scene.mirrors)
+        if (mirror.mesh)
+            for (const std::string& warning : mirror.mesh->warnings)
+                warnings.push_back(mirror.meshSource->path + ": " + warning);
     return warnings;
 }
 

@@ -20,12 +20,15 @@ struct SceneOptions {
     std::optional<ReflectionMode> reflections;
     std::optional<glm::vec3> cameraPosition;
     std::optional<glm::vec3> cameraTarget;
-    int cameraIndex = -1; // --camera-index, a glTF scene's camera; -1: its first, else framed on the model
+    int cameraIndex = -1;   // --camera-index, a glTF scene's camera; -1: its first, else framed on the model
+    std::string mirrorMesh; // --mirror-mesh FILE[:NODE]: replaces the ball with that mesh, placed as in its file
     bool operator==(const SceneOptions&) const = default;
 };
 
 // The built-in map's size; assets/flat_normal.png is the same map as a file
-// to start hand-editing from. 2:1, the sphere's UV layout.
+// to start hand-editing from. 2:1, the sphere's UV layout; a mesh mirror's
+// is square, as UV atlases are: 1024 x 1024 texels, 4 MiB of 8-bit RGBA,
+// gives a crater of 0.15 m on a one-metre mesh a hundred texels across.
 inline constexpr int kDefaultNormalMapWidth = 1024;
 
 struct Session {
@@ -33,6 +36,10 @@ struct Session {
     std::string normalMapPath; // empty: the built-in flat map
     NormalMapImage normalMap;
 };
+
+// --mirror-mesh's FILE[:NODE]: a value that is itself a .glb or .gltf path
+// is all file; otherwise the node follows the last colon.
+MirrorMeshSource mirrorMeshArgument(const std::string& value);
 
 // A scenePath ending .glb or .gltf (any case) opens that file as the whole
 // world (scene/gltf_world.h); anything else is a scene file.

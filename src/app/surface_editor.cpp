@@ -30,7 +30,7 @@ Result<edit::Press> craterFromCentre(const render::Renderer& renderer, const Sce
     if (!hit)
         return Error{fmt::format("--crater {},{},{}: the ray from the ball's centre never meets its surface",
                                  direction.x, direction.y, direction.z)};
-    return edit::Press{kMirror, craterAt(*hit, size.radiusM, size.depthM, mirror.radius)};
+    return edit::Press{kMirror, craterAt(*hit, size.radiusM, size.depthM, mirrorMetresPerUnit(mirror))};
 }
 
 Status pressCraters(render::SurfaceEdits& edits, const render::Renderer& renderer, const Scene& scene,
@@ -65,7 +65,7 @@ bool SurfaceEditor::pressAtCrosshair(const Scene& scene, const render::CameraPos
     // A miss does nothing.
     const auto pick = pickNearestMirror(renderer_.mirrorBodies(scene), {camera.position, camera.forward});
     return pick && edits_.apply(edit::Press{pick->mirror, craterAt(pick->hit, size_.radiusM, size_.depthM,
-                                                                   scene.mirrors[pick->mirror].radius)});
+                                                                   mirrorMetresPerUnit(scene.mirrors[pick->mirror]))});
 }
 
 Status SurfaceEditor::saveAs(const std::string& path, SaveGuard& files) {

@@ -56,8 +56,9 @@ private:
 
 WindowApp::WindowApp(Window& window, Session session, const WindowSettings& settings, const StoredSettings& stored)
     : window_(window), session_(std::move(session)), settings_(settings), stored_(stored),
-      renderer_({settings.cubeSize}, session_.normalMap), gui_(window.handle()), camera_(initialCamera(session_.scene)),
-      gun_(settings.projectiles, renderer_), appliedCubeSize_(settings.cubeSize) {
+      renderer_({settings.cubeSize}, session_.normalMap, session_.scene.mirrors[0]), gui_(window.handle()),
+      camera_(initialCamera(session_.scene)), gun_(settings.projectiles, renderer_),
+      appliedCubeSize_(settings.cubeSize) {
     values_.reflections = session_.scene.mirrors[0].reflections;
     values_.tint = session_.scene.mirrors[0].tint;
     values_.autoCubeSize = settings.cubeSize == 0;

@@ -105,7 +105,7 @@ int runBench(const BenchCommand& command) {
     if (command.normalMapWidth > 0)
         session.normalMap = flatNormalMap(command.normalMapWidth, std::max(command.normalMapWidth / 2, 2));
 
-    render::Renderer renderer(command.cubeSize, session.normalMap);
+    render::Renderer renderer(command.cubeSize, session.normalMap, session.scene.mirrors[0]);
     render::OffscreenTarget target(command.scene.size.x, command.scene.size.y);
     const render::CameraPose startCamera = initialCamera(session.scene);
     CraterRain rain(renderer, session.scene, command.craters, command.craterRadius, command.frames);

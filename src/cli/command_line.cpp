@@ -62,6 +62,10 @@ void addSceneOptions(CLI::App& app, SceneOptions& o, bool camera) {
     app.add_option("--normal-map", o.normalMapPath,
                    withDefault("Normal map PNG (8 or 16 bit, RGB or RGBA)", "the scene's ball.normal_map, else flat"))
         ->check(kFilePath);
+    app.add_option(
+           "--mirror-mesh", o.mirrorMesh,
+           withDefault("A glTF file's mesh as the mirror, FILE or FILE:NODE (a node's name)", "the scene's ball"))
+        ->type_name("FILE[:NODE]");
     const std::string size = fmt::format("{}x{}", o.size.x, o.size.y);
     app.add_option_function<std::string>(
         "--size", [&o](const std::string& s) { o.size = orThrow(parseSize(s), "--size"); },

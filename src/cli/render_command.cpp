@@ -81,7 +81,7 @@ int runRender(const RenderCommand& command) {
     if (!headless) return fail(headless.error());
     app::Session& session = headless->session;
 
-    render::Renderer renderer({command.cubeSize}, session.normalMap);
+    render::Renderer renderer({command.cubeSize}, session.normalMap, session.scene.mirrors[0]);
     // The window's edits, without the history nobody here could use.
     render::SurfaceEdits edits(renderer, render::History::None);
     const app::CraterSize craterSize{command.craters.radius, command.craters.depth};

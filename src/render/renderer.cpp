@@ -4,6 +4,7 @@
 #include "core/cube_size.h"
 #include "core/hash.h"
 #include "gl/fenced_time.h"
+#include "scene/mirror_mesh.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -35,11 +36,12 @@ View cameraView(const CameraPose& camera, glm::ivec2 size) {
                     perspectiveInfinite(glm::radians(camera.fovYDeg), aspect, kMainNearPlane), 0, size.y);
 }
 
-Renderer::Mirror::Mirror(int cubeSize, const NormalMapImage& normalMap)
-    : mesh(makeUvSphere(kMirrorSegments, kMirrorRings)), bvh(mesh), normalMap(normalMap),
-      capture(std::make_unique<CubeCapture>(cubeSize)) {}
+Renderer::Mirror::Mirror(int cubeSize, const NormalMapImage& normalMap, const MirrorDesc* body)
+    : mesh(body && body->mesh ? body->mesh->mesh : makeUvSphere(kMirrorSegments, kMirrorRings)), bvh(mesh),
+      normalMap(normalMap), capture(std::make_unique<CubeCapture>(cubeSize)) {}
 
-Renderer::Renderer(const RendererOptions& options, std::span<const NormalMapImage> normalMaps)
+Renderer::Renderer(const RendererOptions& options, std::span<const NormalMapImage> normalMaps,
+                   std::span<const MirrorDesc> bodies)
     : views_("view uniforms", ScenePass::kMaxViews), sceneUniforms_(gl::Buffer::create("scene uniforms")),
       autoCubeSize_(options.cubeSize <= 0), queries_{gl::Query::create(GL_TIME_ELAPSED, "capture time"),
                                                      gl::Query::create(GL_TIME_ELAPSED, "main time"),
@@ -50,8 +52,9 @@ Renderer::Renderer(const RendererOptions& options, std::span<const NormalMapImag
     glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
     glNamedBufferStorage(sceneUniforms_.id(), sizeof(SceneBlock), nullptr, GL_DYNAMIC_STORAGE_BIT);
     mirrors_.reserve(normalMaps.size());
-    for (const NormalMapImage& map : normalMaps)
-        mirrors_.emplace_back(options.cubeSize > 0 ? options.cubeSize : kMinAutoCubeSize, map);
+    for (std::size_t m = 0; m < normalMaps.size(); ++m)
+        mirrors_.emplace_back(options.cubeSize > 0 ? options.cubeSize : kMinAutoCubeSize, normalMaps[m],
+                              m < bodies.size() ? &bodies[m] : nullptr);
 }
 
 MirrorParams Renderer::mirrorParams(const MirrorDesc& mirror) {

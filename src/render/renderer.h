@@ -40,11 +40,14 @@ struct RendererOptions {
 class Renderer {
 public:
     // One mirror for each map, in Scene::mirrors' order: each frame's scene
-    // must list as many.
-    Renderer(const RendererOptions& options, std::span<const NormalMapImage> normalMaps);
+    // must list as many. A mirror takes its body from `bodies` (a mesh
+    // mirror's MirrorDesc::mesh), the sphere where that has no mesh or
+    // lists fewer.
+    Renderer(const RendererOptions& options, std::span<const NormalMapImage> normalMaps,
+             std::span<const MirrorDesc> bodies = {});
     // A scene of one mirror.
-    Renderer(const RendererOptions& options, const NormalMapImage& normalMap)
-        : Renderer(options, std::span(&normalMap, 1)) {}
+    Renderer(const RendererOptions& options, const NormalMapImage& normalMap, const MirrorDesc& body = {})
+        : Renderer(options, std::span(&normalMap, 1), std::span(&body, 1)) {}
     // The BVH refers to the mesh beside it, and editors, stamps and guns
     // to the BVH: the renderer stays where it was made.
     Renderer(const Renderer&) = delete;
@@ -95,7 +98,7 @@ private:
     // again, and its shaded pixels kept for reuse. The passes and the frame
     // are shared: each mirror of the scene holds one of these.
     struct Mirror {
-        Mirror(int cubeSize, const NormalMapImage& normalMap);
+        Mirror(int cubeSize, const NormalMapImage& normalMap, const MirrorDesc* body);
         Mesh mesh;
         MeshBvh bvh;
         NormalMap normalMap;

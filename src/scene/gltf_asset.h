@@ -141,7 +141,8 @@ struct GltfAsset {
     // The default scene's (else the first scene's) nodes, depth first in file order.
     int scene = -1; // -1: the file has no scenes; every root node is placed
     std::vector<GltfInstance> instances;
-    std::vector<GltfCamera> cameras; // perspective only; cameras.front() is the first
+    std::vector<std::string> nodeNames; // every node's, by index; "" where the file names none
+    std::vector<GltfCamera> cameras;    // perspective only; cameras.front() is the first
     std::vector<GltfLight> lights;
     glm::vec3 boundsMin{0.0f}, boundsMax{0.0f}; // of every instance, in the world; zero when none
     // What was read but not used (skins, animations, morph targets,

@@ -417,6 +417,7 @@ private:
     // Depth first with a stack of its own: a file may chain nodes deeper than the call stack goes.
     void placeScene() {
         std::vector<bool> placed(model_.nodes.size());
+        for (const tinygltf::Node& n : model_.nodes) asset_.nodeNames.push_back(n.name);
         std::vector<std::pair<int, glm::mat4>> stack;
         const std::vector<int> rootNodes = roots();
         for (auto it = rootNodes.rbegin(); it != rootNodes.rend(); ++it) stack.emplace_back(*it, glm::mat4(1.0f));

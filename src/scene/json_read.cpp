@@ -38,6 +38,12 @@ void requireNonZero(glm::vec3 v, const std::string& path) {
     if (v == glm::vec3(0.0f)) fail(path, "must not be zero, got " + show(v));
 }
 
+glm::vec3 readScale(const json& v, const std::string& path) {
+    if (v.is_number()) return glm::vec3(readNumber(v, path, positive));
+    if (v.is_array()) return readVector<3>(v, path, positive);
+    fail(path, "expected a number or an array of 3 numbers, got " + describe(v));
+}
+
 float readNumber(const json& v, const std::string& path, NumberRule rule) {
     if (!v.is_number()) fail(path, "expected a number, got " + describe(v));
     const double x = v.get<double>();

@@ -55,6 +55,9 @@ template <glm::length_t N> glm::vec<N, float> readVector(const json& v, const st
     return out;
 }
 
+// A "scale": one positive number for all three axes, or three.
+glm::vec3 readScale(const json& v, const std::string& path);
+
 // One JSON object whose keys must all be ones the reader knows; an unknown
 // one is named with the known key nearest to it, when one is near.
 class Fields {

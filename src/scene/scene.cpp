@@ -11,9 +11,22 @@
 
 namespace dimple {
 
+namespace {
+glm::mat4 turn(glm::vec3 rotationDeg) {
+    const glm::vec3 r = glm::radians(rotationDeg);
+    return glm::rotate(glm::mat4(1.0f), r.z, glm::vec3(0, 0, 1)) *
+           glm::rotate(glm::mat4(1.0f), r.y, glm::vec3(0, 1, 0)) *
+           glm::rotate(glm::mat4(1.0f), r.x, glm::vec3(1, 0, 0));
+}
+} // namespace
+
 glm::mat4 mirrorModel(const MirrorDesc& mirror) {
+    if (mirror.meshSource)
+        return glm::translate(glm::mat4(1.0f), mirror.meshSource->position) * turn(mirror.meshSource->rotationDeg);
     return glm::scale(glm::translate(glm::mat4(1.0f), mirror.center), glm::vec3(mirror.radius));
 }
+
+float mirrorMetresPerUnit(const MirrorDesc& mirror) { return mirror.meshSource ? 1.0f : mirror.radius; }
 
 glm::vec3 objectCenterAt(const Object& object, double timeS) {
     if (!object.orbit) return object.center;
@@ -27,11 +40,7 @@ glm::vec3 objectCenterAt(const Object& object, double timeS) {
 }
 
 glm::mat4 objectPlacement(const Object& object, double timeS) {
-    const glm::vec3 r = glm::radians(object.rotationDeg);
-    const glm::mat4 turn = glm::rotate(glm::mat4(1.0f), r.z, glm::vec3(0, 0, 1)) *
-                           glm::rotate(glm::mat4(1.0f), r.y, glm::vec3(0, 1, 0)) *
-                           glm::rotate(glm::mat4(1.0f), r.x, glm::vec3(1, 0, 0));
-    return glm::translate(glm::mat4(1.0f), objectCenterAt(object, timeS)) * turn *
+    return glm::translate(glm::mat4(1.0f), objectCenterAt(object, timeS)) * turn(object.rotationDeg) *
            glm::scale(glm::mat4(1.0f), object.scale);
 }
 

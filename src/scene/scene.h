@@ -46,10 +46,31 @@ struct Light {
     float innerConeDeg = 0.0f, outerConeDeg = 45.0f; // spot only, half-angles
 };
 
-// One mirror: a sphere, its surface and how it reflects.
+struct MirrorMesh; // scene/mirror_mesh.h
+
+// ball.mesh or --mirror-mesh: a glTF file's mesh as the mirror's body,
+// placed like a gltf object (scale, then the rotations, then the move).
+struct MirrorMeshSource {
+    std::string path; // as resolved against the scene file's folder
+    std::string node; // empty: the file's only mesh
+    glm::vec3 position{0.0f};
+    glm::vec3 rotationDeg{0.0f}; // about world X, then world Y, then world Z
+    glm::vec3 scale{1.0f};
+    std::optional<glm::vec3> captureCenter; // world; unset: the placed mesh's bounding-box centre
+};
+
+// One mirror: a sphere or a mesh, its surface and how it reflects.
 struct MirrorDesc {
+    // The sphere's centre and radius. A mesh mirror's are worked out when it
+    // loads (loadMirrorBody): its capture centre and a radius about it that
+    // reaches the whole mesh, so what sizes and places the cube serves both.
     glm::vec3 center{0.0f, 1.0f, 0.0f};
     float radius = 1.0f;
+    std::optional<MirrorMeshSource> meshSource;
+    std::shared_ptr<const MirrorMesh> mesh; // loaded from meshSource; null: the sphere
+    // ball.normal_map_size: the flat map's size when no file gives one;
+    // unset: kDefaultNormalMapWidth wide, 2:1 for the sphere, square for a mesh.
+    std::optional<glm::ivec2> normalMapSize;
     float reflectance = 1.0f;
     float tint = 1.0f;     // strength of the grey that grows as mapped normals depart
     std::string normalMap; // empty: the shipped flat map
@@ -107,8 +128,11 @@ struct Scene {
     std::vector<SceneModel> models;
 };
 
-// Object -> world for the mirror's unit-sphere mesh.
+// Object -> world for the mirror's mesh: the unit sphere's, or a mesh
+// mirror's rigid placement (its scale is in its vertices).
 glm::mat4 mirrorModel(const MirrorDesc& mirror);
+// Metres per object-space unit, what craters are sized by: the sphere's radius, 1 for a mesh.
+float mirrorMetresPerUnit(const MirrorDesc& mirror);
 
 // Where an object's centre is at time t: orbits turn counter-clockwise seen
 // from the axis tip, one turn per period, starting at `center`.

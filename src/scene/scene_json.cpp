@@ -1,11 +1,13 @@
 #include "scene/scene_json.h"
 
 #include "core/read_file.h"
+#include "scene/ball_json.h"
 #include "scene/gltf_file.h"
 #include "scene/gltf_world.h"
 #include "scene/json_document.h"
 #include "scene/json_read.h"
 #include "scene/light_json.h"
+#include "scene/mirror_mesh.h"
 
 #include <filesystem>
 #include <map>
@@ -32,28 +34,6 @@ Sky readSky(const json& v) {
     f.read("top", sky.top, unitRange);
     f.read("bottom", sky.bottom, unitRange);
     return sky;
-}
-
-MirrorDesc readBall(const json& v) {
-    const Fields f(v, "ball", {"center", "radius", "reflectance", "normal_map", "tint", "reflections"});
-    MirrorDesc ball;
-    f.read("center", ball.center, anyValue);
-    f.read("radius", ball.radius, positive);
-    f.read("reflectance", ball.reflectance, unitRange);
-    f.read("tint", ball.tint, nonNegative);
-    if (const json* map = f.find("normal_map")) {
-        // Empty already means "the shipped flat map"; saying so is leaving the key out.
-        if (!map->is_string() || map->get_ref<const std::string&>().empty())
-            fail(f.path("normal_map"), "expected a file path, got " + describe(*map));
-        ball.normalMap = map->get<std::string>();
-    }
-    if (const json* mode = f.find("reflections")) {
-        const auto named = mode->is_string() ? reflectionModeNamed(mode->get_ref<const std::string&>()) : std::nullopt;
-        if (!named)
-            fail(f.path("reflections"), R"(expected "centre" (or "center") or "corrected", got )" + describe(*mode));
-        ball.reflections = *named;
-    }
-    return ball;
 }
 
 Checker readChecker(const json& v, const std::string& path) {
@@ -99,14 +79,7 @@ Object readModel(const json& v, const std::string& path, std::vector<ModelRef>& 
     object.shape = Shape::Model;
     f.read("position", object.center, anyValue);
     f.read("rotation_deg", object.rotationDeg, anyValue);
-    if (const json* scale = f.find("scale")) {
-        if (scale->is_number())
-            object.scale = glm::vec3(readNumber(*scale, f.path("scale"), positive));
-        else if (scale->is_array())
-            object.scale = readVector<3>(*scale, f.path("scale"), positive);
-        else
-            fail(f.path("scale"), "expected a number or an array of 3 numbers, got " + describe(*scale));
-    }
+    if (const json* scale = f.find("scale")) object.scale = readScale(*scale, f.path("scale"));
     if (const json* orbit = f.find("orbit")) object.orbit = readOrbit(*orbit, f.path("orbit"));
     object.model = std::uint32_t(refs.size());
     refs.push_back({file->get<std::string>(), path});
@@ -231,8 +204,13 @@ Result<Scene> parseScene(std::string_view text, const std::string& source) {
     // parent_path() of a bare name is empty, and joining an absolute path
     // replaces the base: both keep the path as written.
     const std::filesystem::path folder = std::filesystem::path(source).parent_path();
-    for (MirrorDesc& mirror : scene.mirrors)
+    for (MirrorDesc& mirror : scene.mirrors) {
         if (!mirror.normalMap.empty()) mirror.normalMap = (folder / mirror.normalMap).string();
+        if (!mirror.meshSource) continue;
+        mirror.meshSource->path = (folder / mirror.meshSource->path).string();
+        if (auto body = loadMirrorBody(mirror); !body)
+            return Error{fmt::format("{}: ball.mesh: {}", source, body.error().message)};
+    }
     if (auto loaded = loadModels(scene, refs, folder, source); !loaded) return loaded.error();
     return scene;
 }

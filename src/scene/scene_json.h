@@ -19,11 +19,12 @@ inline constexpr std::size_t kMaxSceneBytes = std::size_t{16} << 20;
 inline constexpr int kMaxSceneNesting = 64;
 
 // Parses scene JSON text. `source` names the text in error messages, and a
-// relative ball.normal_map or gltf object's path resolves against source's
+// relative ball.normal_map, ball.mesh path or gltf object's path resolves against source's
 // directory: pass the file's path. A source with no directory ("scene.json",
 // "<stdin>") keeps the path as written. The glTF files the objects name are
 // loaded here, each once, into Scene::models; one that fails to load gives
-// "SOURCE: objects[i].path: " and the loader's own line.
+// "SOURCE: objects[i].path: " and the loader's own line; ball.mesh is loaded
+// too (scene/mirror_mesh.h), its errors after "SOURCE: ball.mesh: ".
 Result<Scene> parseScene(std::string_view text, const std::string& source);
 
 // Reads and parses a scene file; one that cannot be read gives
