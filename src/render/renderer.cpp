@@ -167,8 +167,13 @@ void Renderer::drawMirror(Mirror& m, const MirrorParams& mirror, const FrameCont
     const bool reused = m.reuse.restore(inputs, mainColor_.id(), mainDepth_.id());
     stats_.mirrorReused = stats_.mirrorReused && reused;
     if (reused) return;
-    const bool drawn = mirrorPass_.draw(camera, views_, inputs.mirror, m.capture->texture(),
-                                        m.capture->distanceTexture(), m.normalMap.texture(), stats_);
+    bool drawn = true;
+    if (m.surface)
+        mirrorMeshPass_.draw(camera, views_, inputs.mirror, *m.surface, m.mesh.indices.size(), m.capture->texture(),
+                             m.capture->distanceTexture(), m.normalMap.texture(), stats_);
+    else
+        drawn = mirrorPass_.draw(camera, views_, inputs.mirror, m.capture->texture(), m.capture->distanceTexture(),
+                                 m.normalMap.texture(), stats_);
     const PixelRect rect =
         drawn ? pixelBounds(camera.viewProj, {mirror.captureCenter, mirror.radius}, frame.size) : PixelRect{};
     m.reuse.keep(inputs, rect, mainColor_.id(), mainDepth_.id());

@@ -8,6 +8,7 @@
 
 #include "render/cube_capture.h"
 #include "render/frame.h"
+#include "render/mirror_mesh_pass.h"
 #include "render/mirror_pass.h"
 #include "render/mirror_reuse.h"
 #include "render/normal_map.h"
@@ -19,6 +20,7 @@
 
 #include <array>
 #include <memory>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -101,6 +103,8 @@ private:
         Mirror(int cubeSize, const NormalMapImage& normalMap, const MirrorDesc* body);
         Mesh mesh;
         MeshBvh bvh;
+        // A mesh mirror's triangles for its pass; none for the sphere, whose pass finds its exact surface.
+        std::optional<GpuMesh> surface;
         NormalMap normalMap;
         std::unique_ptr<CubeCapture> capture;
         CaptureTracker tracker;
@@ -116,6 +120,7 @@ private:
     bool autoCubeSize_ = false;
     bool recaptureEverything_ = false;
     MirrorPass mirrorPass_;
+    MirrorMeshPass mirrorMeshPass_;
     PresentPass present_;
 
     glm::ivec2 mainSize_{0, 0};
