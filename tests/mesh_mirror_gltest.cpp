@@ -61,11 +61,12 @@ TEST_F(MeshMirrorTest, AUvSphereMeshRendersAsTheAnalyticBall) {
         const std::vector<std::uint8_t> ballPixels = nonBlack(renderFrame(sphereScene, normals));
         // A 192 x 96 mesh's chords lie within 1.4e-4 radii of the sphere and
         // its interpolated normals within 0.01 degrees of the exact ones;
-        // the outline's pixels (2 px eroded away) may fall either side. What
-        // is left agrees to within 3 levels of 255 on 99% of the ball: the
-        // rest are the reflections' hard edges (the horizon, the boxes),
-        // which a hundredth of a degree moves by a pixel.
-        const MatchStats match = closeMatch(analytic, mesh, ballPixels, 2, 3);
+        // the outline's pixels (2 px eroded away) may fall either side. The
+        // normals view then agrees to a level of 255 everywhere (measured:
+        // all pixels). Shaded, the reflection's hard edges (the checker, the
+        // boxes), seen from points that moved that little, shift by part of
+        // a pixel: measured, 99.5% of the ball within 6 levels, 99.9% within 16.
+        const MatchStats match = closeMatch(analytic, mesh, ballPixels, 2, view == render::MirrorView::Normals ? 1 : 6);
         EXPECT_GT(match.pixels, 1500) << "the ball is about 50 pixels across";
         EXPECT_GT(match.share(), view == render::MirrorView::Normals ? 0.999 : 0.99);
     }

@@ -38,7 +38,9 @@ View cameraView(const CameraPose& camera, glm::ivec2 size) {
 
 Renderer::Mirror::Mirror(int cubeSize, const NormalMapImage& normalMap, const MirrorDesc* body)
     : mesh(body && body->mesh ? body->mesh->mesh : makeUvSphere(kMirrorSegments, kMirrorRings)), bvh(mesh),
-      normalMap(normalMap), capture(std::make_unique<CubeCapture>(cubeSize)) {}
+      normalMap(normalMap), capture(std::make_unique<CubeCapture>(cubeSize)) {
+    if (body && body->mesh) surface.emplace(mesh, "mirror mesh");
+}
 
 Renderer::Renderer(const RendererOptions& options, std::span<const NormalMapImage> normalMaps,
                    std::span<const MirrorDesc> bodies)
