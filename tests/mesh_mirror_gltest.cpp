@@ -8,7 +8,9 @@
 #include "scene/mirror_mesh.h"
 #include "sim/crater_profile.h"
 #include "sim/picking.h"
+#include "support/accuracy_scenes.h"
 #include "support/mirror_shapes.h"
+#include "support/reference_tracer.h"
 #include "support/temp_dir.h"
 
 namespace dimple::test {
@@ -70,6 +72,35 @@ TEST_F(MeshMirrorTest, AUvSphereMeshRendersAsTheAnalyticBall) {
         EXPECT_GT(match.pixels, 1500) << "the ball is about 50 pixels across";
         EXPECT_GT(match.share(), view == render::MirrorView::Normals ? 0.999 : 0.99);
     }
+}
+
+TEST_F(MeshMirrorTest, OnARoundedBoxCorrectedReflectionsBeatTheCentreAgainstTheTracer) {
+    // The accuracy suite's near boxes around a rounded box instead of the
+    // ball: flat faces reflect near objects far from where the centre puts them.
+    Scene scene = accuracyScenes().front().scene;
+    const MirrorDesc sphere = scene.mirrors[0];
+    scene.mirrors[0] = meshBall(sphere, roundedBox(glm::vec3(1.6f), 0.4f, 16), sphere.center, false);
+    FrameRequest request;
+    request.size = {320, 240};
+    const ReferenceFrame ref = traceReference(scene, request.size.x, request.size.y, 0.0);
+    render::Renderer renderer({request.cubeSize}, flatNormalMap(64, 64), scene.mirrors[0]);
+    request.reflections = ReflectionMode::Corrected;
+    const RgbImage corrected = renderFrame(renderer, scene, request);
+    request.reflections = ReflectionMode::Centre;
+    const RgbImage centre = renderFrame(renderer, scene, request);
+    const auto palette = scenePalette(scene);
+    // 2 px of silhouette band, as the sphere's accuracy tests leave.
+    const MatchStats c = snappedMatch(corrected, ref.image, ref.ballMask, palette, 2);
+    const MatchStats z = snappedMatch(centre, ref.image, ref.ballMask, palette, 2);
+    // Measured on llvmpipe: corrected 0.975, centre 0.707 of 9176 pixels.
+    // Corrected is held to 0.96, a point under the sphere's 0.97 for the
+    // facets (16 steps a face), whose normals the tracer interpolates as the
+    // pass does but whose silhouettes are polygons; the centre must stay at
+    // least 0.15 behind, half the gap measured, since that gap is what
+    // tracing from the surface point buys on a mirror that is not a sphere.
+    EXPECT_GT(c.pixels, 5000);
+    EXPECT_GE(c.share(), 0.96);
+    EXPECT_LT(z.share(), c.share() - 0.15);
 }
 
 // Texel -> the surface point, frame and island under its centre, rasterised

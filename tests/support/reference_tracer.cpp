@@ -1,5 +1,7 @@
 #include "support/reference_tracer.h"
+#include "scene/mirror_mesh.h"
 #include "support/reference_models.h"
+#include "support/triangle_bvh.h"
 
 #include <algorithm>
 #include <cmath>
@@ -237,6 +239,39 @@ struct Tracer {
     }
 };
 
+// A mesh mirror as the renderer draws it: its triangles where the mirror
+// pass puts them (mirrorModel), the normal interpolated across each, in
+// double precision on the tracer's own tree. Back faces are passed through,
+// as the pass culls them.
+class MirrorMeshTracer {
+public:
+    explicit MirrorMeshTracer(const MirrorDesc& mirror) : mesh_(&mirror.mesh->mesh), model_(mirrorModel(mirror)) {
+        std::vector<BvhTriangle> triangles;
+        for (std::size_t t = 0; t < triangleCount(*mesh_); ++t) {
+            const Triangle tri = triangle(*mesh_, t);
+            triangles.push_back({place(tri.a), place(tri.b), place(tri.c)});
+        }
+        bvh_.emplace(std::move(triangles));
+    }
+
+    std::optional<Hit> hit(const Ray& ray) const {
+        const auto h = bvh_->nearest(ray.origin, ray.dir, std::numeric_limits<double>::infinity(),
+                                     [](const TriangleHit& hit) { return hit.front; });
+        if (!h) return std::nullopt;
+        const std::uint32_t* idx = &mesh_->indices[3 * std::size_t(h->triangle)];
+        const dvec3 n = (1.0 - h->u - h->v) * dvec3(mesh_->vertices[idx[0]].normal) +
+                        h->u * dvec3(mesh_->vertices[idx[1]].normal) + h->v * dvec3(mesh_->vertices[idx[2]].normal);
+        return Hit{h->t, glm::normalize(glm::dmat3(glm::mat3(model_)) * n)};
+    }
+
+private:
+    dvec3 place(glm::vec3 p) const { return dvec3(model_ * glm::vec4(p, 1.0f)); }
+
+    const Mesh* mesh_;
+    glm::mat4 model_;
+    std::optional<TriangleBvh> bvh_;
+};
+
 // The camera as glm::lookAt and glm::perspective build it.
 struct CameraRays {
     dvec3 origin, forward, right, up;
@@ -283,12 +318,17 @@ ReferenceFrame traceReference(const Scene& scene, int width, int height, double 
     const Tracer tracer(scene, timeS);
     const CameraRays camera(scene.camera, width, height);
     const bool ballPresent = includeBall && scene.mirrors[0].radius > 0.0f;
+    std::optional<MirrorMeshTracer> meshMirror;
+    if (ballPresent && scene.mirrors[0].mesh) meshMirror.emplace(scene.mirrors[0]);
     for (int y = 0; y < height; ++y) {
         for (int x = 0; x < width; ++x) {
             const std::size_t i = static_cast<std::size_t>(y) * width + x;
             const Ray ray = camera.through(x, y);
             std::optional<Hit> ball;
-            if (ballPresent) ball = hitSphere(ray, dvec3(scene.mirrors[0].center), scene.mirrors[0].radius);
+            if (meshMirror)
+                ball = meshMirror->hit(ray);
+            else if (ballPresent)
+                ball = hitSphere(ray, dvec3(scene.mirrors[0].center), scene.mirrors[0].radius);
             const std::optional<SceneHit> object = tracer.nearest(ray);
             glm::u8vec3 rgb;
             int id = -1;

@@ -4,7 +4,10 @@
 // lighting, sky, mirror ball) and nothing else, with analytic intersections
 // in double precision, one primary ray through each pixel centre and one
 // mirror bounce. The ball's normal map and tint are not modelled: the
-// reference ball is a perfect sphere, i.e. the "corrected" reflection.
+// reference ball is a perfect sphere, i.e. the "corrected" reflection. A
+// mesh mirror (MirrorDesc::mesh) is its triangles with interpolated normals.
+// Reflected rays never meet the mirror: a concave one would see itself, which
+// the renderer's cube cannot show either.
 
 #include "scene/scene.h"
 #include "support/image_compare.h"
