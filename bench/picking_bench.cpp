@@ -58,8 +58,7 @@ std::vector<Ray> projectileSteps() {
     return steps;
 }
 
-void runRays(benchmark::State& state, const std::vector<Ray>& rays, float tMax) {
-    const MeshBvh bvh(sphere());
+void runRays(benchmark::State& state, const MeshBvh& bvh, const std::vector<Ray>& rays, float tMax) {
     std::size_t i = 0, hits = 0;
     for (auto _ : state) {
         const auto hit = bvh.firstHit(rays[i++ % kRays], 0.0f, tMax);
@@ -70,6 +69,10 @@ void runRays(benchmark::State& state, const std::vector<Ray>& rays, float tMax) 
     state.counters["hit_fraction"] = double(hits) / double(state.iterations());
 }
 
+void runRays(benchmark::State& state, const std::vector<Ray>& rays, float tMax) {
+    runRays(state, MeshBvh(sphere()), rays, tMax);
+}
+
 void BM_FirstHitCameraRay(benchmark::State& state) { runRays(state, cameraRays(), INFINITY); }
 BENCHMARK(BM_FirstHitCameraRay);
 
@@ -78,6 +81,17 @@ BENCHMARK(BM_FirstHitMiss);
 
 void BM_FirstHitProjectileStep(benchmark::State& state) { runRays(state, projectileSteps(), 1.0f); }
 BENCHMARK(BM_FirstHitProjectileStep);
+
+// The crosshair's pick on a mesh mirror of a million triangles (a 1000 x 500
+// UV sphere), the README's figure against a frame's budget. The tree is
+// built once: the benchmark runs this function several times.
+void BM_FirstHitCameraRayMillionTriangles(benchmark::State& state) {
+    static const Mesh mesh = makeUvSphere(1000, 500);
+    static const MeshBvh bvh(mesh);
+    runRays(state, bvh, cameraRays(), INFINITY);
+    state.counters["triangles"] = double(triangleCount(mesh));
+}
+BENCHMARK(BM_FirstHitCameraRayMillionTriangles);
 
 void BM_BuildBvh(benchmark::State& state) {
     const int segments = static_cast<int>(state.range(0));
