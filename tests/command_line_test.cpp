@@ -79,11 +79,25 @@ Command withoutGivenFlags(Command c) {
 // option is left out: giving it changes nothing.
 TEST(CommandLine, AShownDefaultGivenExplicitlyChangesNothing) {
     // Defaults said in words ("the scene's", "none", "until closed"), and a flag.
-    const std::vector<std::string> describedInWords = {
-        "--scene",         "--normal-map",  "--reflections",     "--camera-position",      "--camera-target",
-        "--crater",        "--shoot-at",    "--save-normal-map", "--screenshot",           "--normal-map-size",
-        "--no-ball",       "--quality",     "window --size",     "window --crater-radius", "window --crater-depth",
-        "window --frames", "--camera-index"};
+    const std::vector<std::string> describedInWords = {"--scene",
+                                                       "--normal-map",
+                                                       "--reflections",
+                                                       "--camera-position",
+                                                       "--camera-target",
+                                                       "--crater",
+                                                       "--shoot-at",
+                                                       "--save-normal-map",
+                                                       "--screenshot",
+                                                       "--normal-map-size",
+                                                       "--no-ball",
+                                                       "--quality",
+                                                       "window --size",
+                                                       "window --crater-radius",
+                                                       "window --crater-depth",
+                                                       "window --frames",
+                                                       "--camera-index",
+                                                       "--mirror-mesh",
+                                                       "--save-gltf"};
     int checked = 0;
     for (const HelpEntry& e : helpEntries()) {
         const auto value = shownDefault(e);

@@ -148,6 +148,9 @@ void addCraterOptions(CLI::App& app, CraterOptions& o) {
     app.add_option("--save-normal-map", o.saveNormalMapPath,
                    withDefault("Write the dented normal map here (16-bit PNG)", "none"))
         ->check(kFilePath);
+    app.add_option("--save-gltf", o.saveGltfPath,
+                   withDefault("Write the mirror, dented, as a glTF binary (.glb) here", "none"))
+        ->check(kFilePath);
 }
 
 void addCubeSizeOption(CLI::App& app, int& cubeSize) {

@@ -26,6 +26,7 @@ struct CraterOptions {
     float gravity = 9.81f;             // --gravity, m/s^2 along -Y
     float projectileSpeed = 20.0f;     // --projectile-speed, m/s
     std::string saveNormalMapPath;
+    std::string saveGltfPath; // --save-gltf: the mirror as a .glb (render: after the frame; window: on exit)
     bool operator==(const CraterOptions&) const = default;
 };
 

@@ -88,6 +88,13 @@ Status checkNormalMapOutput(const std::string& path) {
     return Ok{};
 }
 
+Status checkMirrorGltfOutput(const std::string& path) {
+    if (auto writable = checkOutputPath(path); !writable) return writable;
+    if (lowerExtension(path) != ".glb")
+        return Error{fmt::format("{}: --save-gltf takes a .glb name: the mirror is written as one glTF binary", path)};
+    return Ok{};
+}
+
 Status writeOutputs(const PictureOutput& picture, std::span<const std::uint8_t> pictureBytes,
                     const std::string& mapPath, std::span<const std::uint8_t> mapBytes) {
     std::vector<FileBytes> files;

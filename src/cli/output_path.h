@@ -38,6 +38,8 @@ Result<PictureOutput> checkPictureOutput(const std::string& path, const PictureO
 // --save-normal-map: a .png (any case), its directory checked as a
 // picture's. Nothing else: JPEG's loss would bend the normals the edits made.
 Status checkNormalMapOutput(const std::string& path);
+// --save-gltf: a .glb (any case), its directory checked as a picture's.
+Status checkMirrorGltfOutput(const std::string& path);
 
 // The picture and, when mapPath is not empty, the normal map it was drawn
 // with: both files are written with writeFilesAtomic, or neither; a picture

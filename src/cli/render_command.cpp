@@ -9,6 +9,7 @@
 #include "gl/limits.h"
 #include "render/renderer.h"
 #include "render/surface_edits.h"
+#include "scene/mirror_export.h"
 
 #include <fmt/format.h>
 
@@ -77,6 +78,12 @@ int runRender(const RenderCommand& command) {
         if (sameFile(mapOut, command.outPath))
             return fail(Error{"--out and --save-normal-map both name " + mapOut + ": one would overwrite the other"});
     }
+    const std::string& gltfOut = command.craters.saveGltfPath;
+    if (!gltfOut.empty()) {
+        if (auto writable = checkMirrorGltfOutput(gltfOut); !writable) return fail(writable.error());
+        if (sameFile(gltfOut, command.outPath) || (!mapOut.empty() && sameFile(gltfOut, mapOut)))
+            return fail(Error{"--save-gltf " + gltfOut + " names a file another output writes"});
+    }
     auto headless = startHeadless(command.scene, command.cubeSize);
     if (!headless) return fail(headless.error());
     app::Session& session = headless->session;
@@ -109,6 +116,11 @@ int runRender(const RenderCommand& command) {
     const auto picture = app::encodeScreenshot(out->name(), target.target(), out->encoding);
     if (!picture) return fail(picture.error());
     if (auto written = writeOutputs(*out, *picture, mapOut, mapBytes); !written) return fail(written.error());
+    if (!gltfOut.empty())
+        if (auto saved = saveMirrorGlb(gltfOut, renderer.mirrorBvh(0).mesh(), mirrorModel(session.scene.mirrors[0]),
+                                       renderer.normalMap(0).download());
+            !saved)
+            return fail(saved.error());
     return 0;
 }
 

@@ -41,11 +41,13 @@ std::optional<MirrorPick> pickNearestMirror(std::span<const MirrorBody> mirrors,
 std::optional<MirrorHit> pickFromCentre(const MeshBvh& bvh, glm::vec3 direction, const glm::mat4& model) {
     const glm::vec3 along = glm::inverse(glm::mat3(model)) * direction;
     if (!(glm::length(along) > 0.0f) || !std::isfinite(glm::length(along))) return std::nullopt;
-    // From beyond the bounds, so the first hit is the outermost crossing.
-    const glm::vec3 lo = bvh.boundsMin(), hi = bvh.boundsMax();
-    const float outside = 2.0f * std::max(glm::length(lo), glm::length(hi)) + 1.0f;
-    const glm::vec3 start = glm::normalize(along) * outside;
-    const Ray ray{glm::vec3(model * glm::vec4(start, 1.0f)), glm::mat3(model) * -start};
+    // From beyond the bounds, so the first hit is the outermost crossing,
+    // towards their centre: the sphere's own, a mesh mirror's box centre,
+    // which need not be its object-space origin.
+    const glm::vec3 lo = bvh.boundsMin(), hi = bvh.boundsMax(), centre = 0.5f * (lo + hi);
+    const float outside = 2.0f * std::max(glm::length(lo - centre), glm::length(hi - centre)) + 1.0f;
+    const glm::vec3 offset = glm::normalize(along) * outside;
+    const Ray ray{glm::vec3(model * glm::vec4(centre + offset, 1.0f)), glm::mat3(model) * -offset};
     return pickMirror(bvh, ray, model);
 }
 

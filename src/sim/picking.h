@@ -39,8 +39,9 @@ struct MirrorPick {
 };
 std::optional<MirrorPick> pickNearestMirror(std::span<const MirrorBody> mirrors, const Ray& world);
 
-// Where the ray from the mirror's centre along `direction` (world space)
-// leaves its surface: cast from outside, back toward the centre. The
+// Where the ray from the mirror's centre (its mesh's bounding-box centre)
+// along `direction` (world space) leaves its surface: cast from outside,
+// back toward the centre. The
 // `--crater X,Y,Z` placement.
 std::optional<MirrorHit> pickFromCentre(const MeshBvh& bvh, glm::vec3 direction, const glm::mat4& model);
 
