@@ -84,6 +84,12 @@ TEST(MirrorExportCli, TheSphereExportsItsMeshAndABadNameWritesNothing) {
         {"render", "--size", "160x90", "--mirror-mesh", out.file("sphere.glb"), "--out", out.file("back.png")});
     EXPECT_EQ(back.status, 0) << back.err;
 
+    // The window takes the flag too; without a display it renders headless and exports.
+    const ProcessResult window =
+        runDimple({"--size", "160x90", "--screenshot", out.file("shot.png"), "--save-gltf", out.file("window.glb")});
+    EXPECT_EQ(window.status, 0) << window.err;
+    expectValid(out.file("window.glb"));
+
     TempDir empty;
     const ProcessResult bad =
         runDimple({"render", "--out", empty.file("x.png"), "--save-gltf", empty.file("mirror.gltf")});

@@ -5,6 +5,7 @@
 #include "app/window_state.h"
 #include "gl/debug.h"
 #include "gl/limits.h"
+#include "scene/mirror_export.h"
 
 #include <GLFW/glfw3.h>
 #include <fmt/format.h>
@@ -214,6 +215,11 @@ bool WindowApp::takeScreenshot(const render::RenderTarget& target, bool lastFram
     return true;
 }
 
+Status WindowApp::exportMirror(const std::string& path) {
+    return saveMirrorGlb(path, renderer_.mirrorBvh(0).mesh(), mirrorModel(session_.scene.mirrors[0]),
+                         renderer_.normalMap(0).download());
+}
+
 StoredSettings WindowApp::remembered() const {
     StoredSettings s = stored_;
     s.panelOpen = panel_.panelOpen;
@@ -259,7 +265,9 @@ int runWindowApp(Session session, const WindowSettings& settings) {
 
     WindowApp app(window, std::move(session), settings, stored);
     if (auto started = app.start(); !started) return fail(started.error());
-    const int status = app.run();
+    int status = app.run();
+    if (!settings.saveGltfPath.empty())
+        if (auto exported = app.exportMirror(settings.saveGltfPath); !exported) status = fail(exported.error());
     if (settingsPath.empty()) return status;
     if (auto saved = writeSettings(settingsPath, app.remembered()); !saved)
         std::fprintf(stderr, "dimple: warning: %s\n", saved.error().message.c_str());

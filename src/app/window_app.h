@@ -26,6 +26,7 @@ struct WindowSettings {
     std::vector<glm::vec3> craterDirections;
     CraterSize craterSize;
     std::string saveNormalMapPath;
+    std::string saveGltfPath; // --save-gltf: the mirror as a .glb when the window closes
     // Left-button shots, and those fired at time 0 toward these world points
     // (a point at the camera fails the start, as in `dimple render`).
     ProjectileSettings projectiles;

@@ -28,6 +28,8 @@ public:
     // Returns the exit status.
     int run();
     StoredSettings remembered() const;
+    // The mirror as it is now, dented, as a glTF binary (scene/mirror_export.h).
+    Status exportMirror(const std::string& path);
 
 private:
     void handleInput(const InputState& input, float dtS);

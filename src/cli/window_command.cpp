@@ -51,6 +51,8 @@ int runWindow(const WindowCommand& command) {
     // there would only surface as a failed save after the dents were made.
     if (const std::string& mapOut = command.craters.saveNormalMapPath; !mapOut.empty())
         if (auto ok = checkNormalMapOutput(mapOut); !ok) return fail(ok.error());
+    if (const std::string& gltfOut = command.craters.saveGltfPath; !gltfOut.empty())
+        if (auto ok = checkMirrorGltfOutput(gltfOut); !ok) return fail(ok.error());
     // Limits need a context; the window's own is checked when it opens.
     auto session = app::loadSession(command.scene, app::kWindowMaxTextureSize);
     if (!session) return fail(session.error());
@@ -68,6 +70,7 @@ int runWindow(const WindowCommand& command) {
     settings.craterDirections = command.craters.directions;
     settings.craterSize = {command.craters.radius, command.craters.depth};
     settings.saveNormalMapPath = command.craters.saveNormalMapPath;
+    settings.saveGltfPath = command.craters.saveGltfPath;
     settings.projectiles.speed = command.craters.projectileSpeed;
     settings.projectiles.gravity = command.craters.gravity;
     settings.shootAt = command.craters.shootAt;

@@ -17,19 +17,9 @@
 #include <fstream> // tinygltf's writer needs it even without its file system
 #include <map>
 
-// tinygltf is compiled here, and only here, without its file system (its
-// ExpandFilePath runs wordexp, a shell expansion) and without stb_image:
-// files come through preflightGltf, images through gltf_image.
+// tinygltf is compiled here, and only here (scene/tiny_gltf_config.h says how).
 #define TINYGLTF_IMPLEMENTATION
-#define TINYGLTF_NO_FS
-#define TINYGLTF_NO_STB_IMAGE
-#define TINYGLTF_NO_STB_IMAGE_WRITE
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wunused-parameter"
-#pragma GCC diagnostic ignored "-Wunused-function"
-#pragma GCC diagnostic ignored "-Wsign-compare"
-#include <tiny_gltf.h>
-#pragma GCC diagnostic pop
+#include "scene/tiny_gltf_config.h"
 
 namespace dimple {
 namespace {

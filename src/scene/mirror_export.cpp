@@ -3,17 +3,7 @@
 #include "core/atomic_file.h"
 #include "scene/png_image.h"
 
-// As gltf_file.cpp compiles tinygltf: without its file system and image
-// codecs, or the writer's defaults would name functions that are not there.
-#define TINYGLTF_NO_FS
-#define TINYGLTF_NO_STB_IMAGE
-#define TINYGLTF_NO_STB_IMAGE_WRITE
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wunused-parameter"
-#pragma GCC diagnostic ignored "-Wunused-function"
-#pragma GCC diagnostic ignored "-Wsign-compare"
-#include <tiny_gltf.h>
-#pragma GCC diagnostic pop
+#include "scene/tiny_gltf_config.h"
 
 #include <cmath>
 #include <sstream>
