@@ -48,9 +48,7 @@ Mesh roundedBox(glm::vec3 size, float round, int steps) {
         glm::vec3 normal(0.0f);
         normal[axis] = sign;
         const glm::vec3 v = axis == 1 ? glm::vec3(0.0f, 0.0f, -sign) : glm::vec3(0.0f, 1.0f, 0.0f);
-        const struct {
-            glm::vec3 normal, u, v;
-        } face{normal, glm::cross(v, normal), v};
+        const struct { glm::vec3 normal, u, v; } face{normal, glm::cross(v, normal), v};
         const auto base = std::uint32_t(mesh.vertices.size());
         // 3 x 2 islands with a margin, so the stamp's border texels stay apart.
         const glm::vec2 cell(float(f % 3) / 3.0f, float(f / 3) / 2.0f);
