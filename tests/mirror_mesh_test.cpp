@@ -5,12 +5,16 @@
 
 #include "app/session.h"
 #include "scene/mirror_mesh.h"
+#include "scene/png_image.h"
 #include "scene/scene_json.h"
 #include "support/mirror_shapes.h"
 #include "support/temp_dir.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
 
 namespace dimple {
 namespace {
@@ -159,6 +163,37 @@ TEST_F(MirrorMeshScene, TheCommandLinesMeshReplacesTheBallAndTakesANodeAfterACol
     const auto missing = app::loadSession(options, 4096);
     ASSERT_FALSE(missing.ok());
     EXPECT_EQ(missing.error().message.rfind("--mirror-mesh: ", 0), 0u) << missing.error().message;
+}
+
+TEST_F(MirrorMeshScene, TheMaterialsNormalTextureIsTheMapWithItsScaleApplied) {
+    // 2 x 2 texels: the top row leans +x (0.6, 0, 0.8), the bottom row is flat.
+    Image16 image{2, 2, 3, {}};
+    for (int y = 0; y < 2; ++y)
+        for (int x = 0; x < 2; ++x)
+            for (const float n : y == 0 ? std::array{0.6f, 0.0f, 0.8f} : std::array{0.0f, 0.0f, 1.0f})
+                image.pixels.push_back(std::uint16_t(std::lround((n * 0.5f + 0.5f) * 255.0f) * 257));
+    GltfBuilder b;
+    const std::vector<std::uint8_t> png = encodePng(image, 8);
+    b.json["images"] = {{{"bufferView", b.addView(png)}, {"mimeType", "image/png"}}};
+    b.json["textures"] = {{{"source", 0}}};
+    b.json["materials"] = {{{"normalTexture", {{"index", 0}, {"scale", 0.5}}}}};
+    const int mesh = test::addMirrorMesh(b, test::uvSphere(1.0f, 8, 4));
+    b.json["meshes"][mesh]["primitives"][0]["material"] = 0;
+    b.addRootNode({{"mesh", mesh}});
+    b.write(dir.file("mapped.glb"), true);
+
+    app::SceneOptions options;
+    options.mirrorMesh = dir.file("mapped.glb");
+    const auto session = app::loadSession(options, 4096);
+    ASSERT_TRUE(session.ok()) << session.error().message;
+    const NormalMapImage& map = session->normalMap;
+    ASSERT_EQ(map.width, 2);
+    ASSERT_EQ(map.height, 2);
+    // The map's rows run bottom to top: the image's top row is its last.
+    // glTF's scale stretches x and y: (0.3, 0, 0.8), made unit. 8 bits: 1/255.
+    const glm::vec3 leaning = glm::vec3(map.texels[2]), flat = glm::vec3(map.texels[0]);
+    EXPECT_NEAR(glm::distance(leaning, glm::normalize(glm::vec3(0.3f, 0.0f, 0.8f))), 0.0f, 0.01f);
+    EXPECT_NEAR(glm::distance(flat, glm::vec3(0.0f, 0.0f, 1.0f)), 0.0f, 0.01f);
 }
 
 } // namespace
