@@ -99,5 +99,21 @@ TEST(MirrorExportCli, TheSphereExportsItsMeshAndABadNameWritesNothing) {
     EXPECT_EQ(empty.entries(), std::vector<std::string>{});
 }
 
+TEST(MirrorExportCli, CtrlGInTheWindowExportsToTheNamedFileAndOnlyThere) {
+    ASSERT_TRUE(onPath("xvfb-run")) << kNoXvfb;
+    TempDir work;
+    const ProcessResult named = runInWindow(
+        {"--frames", "4", "--size", "160x90", "--save-gltf", work.file("mirror.glb")}, work.path(), "Ctrl+G@2");
+    ASSERT_EQ(named.status, 0) << named.err;
+    EXPECT_NE(named.out.find("exported the mirror to " + work.file("mirror.glb")), std::string::npos) << named.out;
+    expectValid(work.file("mirror.glb"));
+
+    TempDir unnamed;
+    const ProcessResult none = runInWindow({"--frames", "4", "--size", "160x90"}, unnamed.path(), "Ctrl+G@2");
+    EXPECT_EQ(none.status, 0) << none.err;
+    EXPECT_NE(none.err.find("start dimple with --save-gltf"), std::string::npos) << none.err;
+    for (const std::string& entry : unnamed.entries()) EXPECT_FALSE(entry.ends_with(".glb")) << entry;
+}
+
 } // namespace
 } // namespace dimple::test

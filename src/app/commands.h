@@ -36,6 +36,7 @@ enum class Action {
     LoadNormalMap,   // path
     LoadScene,       // path
     LoadDropped,     // path: a .png as the normal map, a .json as the scene
+    ExportGltf,      // the mirror, dented, to --save-gltf's file now
 };
 
 struct Command {

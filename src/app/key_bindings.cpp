@@ -25,6 +25,9 @@ std::optional<Action> actionForKey(const KeyEvent& key) {
     case GLFW_KEY_S:
         if (!ctrl) return std::nullopt; // S alone moves the camera back
         return Action::Save;
+    case GLFW_KEY_G:
+        if (!ctrl) return std::nullopt;
+        return Action::ExportGltf;
     case GLFW_KEY_N: return Action::ToggleNormals;
     case GLFW_KEY_C: return Action::ToggleReflections;
     case GLFW_KEY_TAB: return Action::TogglePanel;

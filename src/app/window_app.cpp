@@ -220,6 +220,13 @@ Status WindowApp::exportMirror(const std::string& path) {
                          renderer_.normalMap(0).download());
 }
 
+void WindowApp::exportGltf() {
+    if (settings_.saveGltfPath.empty())
+        return report("export: start dimple with --save-gltf F.glb to name the file", true);
+    if (auto exported = exportMirror(settings_.saveGltfPath); !exported) return report(exported.error().message, true);
+    report("exported the mirror to " + settings_.saveGltfPath, false);
+}
+
 StoredSettings WindowApp::remembered() const {
     StoredSettings s = stored_;
     s.panelOpen = panel_.panelOpen;

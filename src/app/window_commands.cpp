@@ -48,6 +48,7 @@ void WindowApp::apply(const Command& command) {
                            values_.craterSize.depthM),
                false);
         break;
+    case Action::ExportGltf: exportGltf(); break;
     case Action::Undo: editor_->undo(); break;
     case Action::Redo: editor_->redo(); break;
     case Action::Reset: editor_->reset(); break;

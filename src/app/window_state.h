@@ -49,6 +49,8 @@ private:
     bool keepEdits(const std::string& incoming);
     bool mayClose(int& status);
     void report(const std::string& text, bool error);
+    // Ctrl+G: only to the file --save-gltf named, so no key replaces a file nobody asked for.
+    void exportGltf();
     // A warning about what was loaded (a photo as the normal map, parts of a
     // glTF file ignored): on stderr and on screen, after the note that it loaded.
     void warn(const std::string& text);
