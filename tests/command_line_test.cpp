@@ -84,7 +84,7 @@ TEST(CommandLine, AShownDefaultGivenExplicitlyChangesNothing) {
         "--save-normal-map", "--screenshot", "--normal-map-size", "--no-ball", "--quality", "window --size",
         "window --crater-radius", "window --crater-depth", "window --frames", "--camera-index", "--quiet",
         // render's clip options: each needs --frames beside it.
-        "--fps", "--crf", "--video-codec"};
+        "--fps", "--crf", "--video-codec", "--mirror-mesh", "--save-gltf"};
     int checked = 0;
     for (const HelpEntry& e : helpEntries()) {
         const auto value = shownDefault(e);

@@ -5,6 +5,7 @@
 #include "app/window_state.h"
 #include "gl/debug.h"
 #include "gl/limits.h"
+#include "scene/mirror_export.h"
 
 #include <GLFW/glfw3.h>
 #include <fmt/format.h>
@@ -56,8 +57,9 @@ private:
 
 WindowApp::WindowApp(Window& window, Session session, const WindowSettings& settings, const StoredSettings& stored)
     : window_(window), session_(std::move(session)), settings_(settings), stored_(stored),
-      renderer_({settings.cubeSize}, session_.normalMap), gui_(window.handle()), camera_(initialCamera(session_.scene)),
-      gun_(settings.projectiles, renderer_), appliedCubeSize_(settings.cubeSize) {
+      renderer_({settings.cubeSize}, session_.normalMap, session_.scene.mirrors[0]), gui_(window.handle()),
+      camera_(initialCamera(session_.scene)), gun_(settings.projectiles, renderer_),
+      appliedCubeSize_(settings.cubeSize) {
     values_.reflections = session_.scene.mirrors[0].reflections;
     values_.tint = session_.scene.mirrors[0].tint;
     values_.autoCubeSize = settings.cubeSize == 0;
@@ -261,6 +263,18 @@ void WindowApp::stopRecording(const std::string& why) {
            false);
 }
 
+Status WindowApp::exportMirror(const std::string& path) {
+    return saveMirrorGlb(path, renderer_.mirrorBvh(0).mesh(), mirrorModel(session_.scene.mirrors[0]),
+                         renderer_.normalMap(0).download());
+}
+
+void WindowApp::exportGltf() {
+    if (settings_.saveGltfPath.empty())
+        return report("export: start dimple with --save-gltf F.glb to name the file", true);
+    if (auto exported = exportMirror(settings_.saveGltfPath); !exported) return report(exported.error().message, true);
+    report("exported the mirror to " + settings_.saveGltfPath, false);
+}
+
 StoredSettings WindowApp::remembered() const {
     StoredSettings s = stored_;
     s.panelOpen = panel_.panelOpen;
@@ -307,7 +321,9 @@ int runWindowApp(Session session, const WindowSettings& settings) {
 
     WindowApp app(window, std::move(session), settings, stored);
     if (auto started = app.start(); !started) return fail(started.error());
-    const int status = app.run();
+    int status = app.run();
+    if (!settings.saveGltfPath.empty())
+        if (auto exported = app.exportMirror(settings.saveGltfPath); !exported) status = fail(exported.error());
     if (settingsPath.empty()) return status;
     if (auto saved = writeSettings(settingsPath, app.remembered()); !saved)
         std::fprintf(stderr, "dimple: warning: %s\n", saved.error().message.c_str());

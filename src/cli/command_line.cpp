@@ -63,6 +63,10 @@ void addSceneOptions(CLI::App& app, SceneOptions& o, bool camera) {
     app.add_option("--normal-map", o.normalMapPath,
                    withDefault("Normal map PNG (8 or 16 bit, RGB or RGBA)", "the scene's ball.normal_map, else flat"))
         ->check(kFilePath);
+    app.add_option(
+           "--mirror-mesh", o.mirrorMesh,
+           withDefault("A glTF file's mesh as the mirror, FILE or FILE:NODE (a node's name)", "the scene's ball"))
+        ->type_name("FILE[:NODE]");
     const std::string size = fmt::format("{}x{}", o.size.x, o.size.y);
     app.add_option_function<std::string>(
         "--size", [&o](const std::string& s) { o.size = orThrow(parseSize(s), "--size"); },
@@ -144,6 +148,9 @@ void addCraterOptions(CLI::App& app, CraterOptions& o) {
     addBoundedFloat(app, "--crater-depth", o.depth, kCraterMetres, "Crater depth in metres", remembered(o.depth));
     app.add_option("--save-normal-map", o.saveNormalMapPath,
                    withDefault("Write the dented normal map here (16-bit PNG)", "none"))
+        ->check(kFilePath);
+    app.add_option("--save-gltf", o.saveGltfPath,
+                   withDefault("Write the mirror, dented, as a glTF binary (.glb) here", "none"))
         ->check(kFilePath);
 }
 

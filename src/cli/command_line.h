@@ -28,6 +28,7 @@ struct CraterOptions {
     float gravity = kStandardGravity;                // --gravity, along -Y
     float projectileSpeed = kDefaultProjectileSpeed; // --projectile-speed
     std::string saveNormalMapPath;
+    std::string saveGltfPath; // --save-gltf: the mirror as a .glb (render: after the frame; window: on exit)
     bool operator==(const CraterOptions&) const = default;
 };
 

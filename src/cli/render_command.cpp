@@ -13,6 +13,7 @@
 #include "render/renderer.h"
 #include "render/supersampler.h"
 #include "render/surface_edits.h"
+#include "scene/mirror_export.h"
 
 #include <fmt/format.h>
 
@@ -97,11 +98,18 @@ int runRender(const RenderCommand& command) {
     auto output = chooseFrameOutput(command);
     if (!output) return fail(output.error());
     if (auto map = checkMapOutput(command); !map) return fail(map.error());
+    const std::string& gltfOut = command.craters.saveGltfPath;
+    if (!gltfOut.empty()) {
+        if (auto writable = checkMirrorGltfOutput(gltfOut); !writable) return fail(writable.error());
+        const std::string& mapOut = command.craters.saveNormalMapPath;
+        if (sameFile(gltfOut, command.outPath) || (!mapOut.empty() && sameFile(gltfOut, mapOut)))
+            return fail(Error{"--save-gltf " + gltfOut + " names a file another output writes"});
+    }
     auto headless = startHeadless(command.scene, command.cubeSize);
     if (!headless) return fail(headless.error());
     const Scene& scene = headless->session.scene;
 
-    render::Renderer renderer({command.cubeSize}, headless->session.normalMap);
+    render::Renderer renderer({command.cubeSize}, headless->session.normalMap, scene.mirrors[0]);
     // The window's edits, without the history nobody here could use.
     render::SurfaceEdits edits(renderer, render::History::None);
     const CraterOptions& craters = command.craters;
@@ -146,6 +154,12 @@ int runRender(const RenderCommand& command) {
         mapBytes = std::move(encoded).value();
     }
     if (auto finished = (*output)->finish(mapOut, mapBytes); !finished) return fail(finished.error());
+    // The mirror as the last frame left it, dents and all, even when Ctrl+C cut the clip short.
+    if (!gltfOut.empty())
+        if (auto saved = saveMirrorGlb(gltfOut, renderer.mirrorBvh(0).mesh(), mirrorModel(scene.mirrors[0]),
+                                       renderer.normalMap(0).download());
+            !saved)
+            return fail(saved.error());
     if (done == command.frames) return 0;
     const std::string kept = (*output)->kept(done);
     std::fprintf(stderr, "dimple: interrupted after %d of %d frames: %s\n", done, command.frames,

@@ -4,6 +4,7 @@
 #include "core/cube_size.h"
 #include "core/hash.h"
 #include "gl/fenced_time.h"
+#include "scene/mirror_mesh.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -37,11 +38,14 @@ View cameraView(const CameraPose& camera, glm::ivec2 size, glm::vec2 jitterPx) {
     return makeView(camera.position, lookAlong(camera.position, camera.forward), proj, 0, size.y);
 }
 
-Renderer::Mirror::Mirror(int cubeSize, const NormalMapImage& normalMap)
-    : mesh(makeUvSphere(kMirrorSegments, kMirrorRings)), bvh(mesh), normalMap(normalMap),
-      capture(std::make_unique<CubeCapture>(cubeSize)) {}
+Renderer::Mirror::Mirror(int cubeSize, const NormalMapImage& normalMap, const MirrorDesc* body)
+    : mesh(body && body->mesh ? body->mesh->mesh : makeUvSphere(kMirrorSegments, kMirrorRings)), bvh(mesh),
+      normalMap(normalMap), capture(std::make_unique<CubeCapture>(cubeSize)) {
+    if (body && body->mesh) surface.emplace(mesh, "mirror mesh");
+}
 
-Renderer::Renderer(const RendererOptions& options, std::span<const NormalMapImage> normalMaps)
+Renderer::Renderer(const RendererOptions& options, std::span<const NormalMapImage> normalMaps,
+                   std::span<const MirrorDesc> bodies)
     : views_("view uniforms", ScenePass::kMaxViews), sceneUniforms_(gl::Buffer::create("scene uniforms")),
       autoCubeSize_(options.cubeSize <= 0),
       mirrorPass_(options.mirrorSearchScale), queries_{gl::Query::create(GL_TIME_ELAPSED, "capture time"),
@@ -53,8 +57,9 @@ Renderer::Renderer(const RendererOptions& options, std::span<const NormalMapImag
     glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
     glNamedBufferStorage(sceneUniforms_.id(), sizeof(SceneBlock), nullptr, GL_DYNAMIC_STORAGE_BIT);
     mirrors_.reserve(normalMaps.size());
-    for (const NormalMapImage& map : normalMaps)
-        mirrors_.emplace_back(options.cubeSize > 0 ? options.cubeSize : kMinAutoCubeSize, map);
+    for (std::size_t m = 0; m < normalMaps.size(); ++m)
+        mirrors_.emplace_back(options.cubeSize > 0 ? options.cubeSize : kMinAutoCubeSize, normalMaps[m],
+                              m < bodies.size() ? &bodies[m] : nullptr);
 }
 
 MirrorParams Renderer::mirrorParams(const MirrorDesc& mirror) {
@@ -173,9 +178,13 @@ void Renderer::drawMirror(Mirror& m, const MirrorParams& mirror, const FrameCont
     const bool reused = !jittered && m.reuse.restore(inputs, mainColor_.id(), mainDepth_.id());
     stats_.mirrorReused = stats_.mirrorReused && reused;
     if (reused) return;
-    const bool drawn =
-        mirrorPass_.draw(camera, views_, inputs.mirror, m.capture->texture(), m.capture->distanceTexture(),
-                         m.normalMap.texture(), mainFramebuffer_.id(), frame.size, stats_);
+    bool drawn = true;
+    if (m.surface)
+        mirrorMeshPass_.draw(camera, views_, inputs.mirror, *m.surface, m.mesh.indices.size(), m.capture->texture(),
+                             m.capture->distanceTexture(), m.normalMap.texture(), stats_);
+    else
+        drawn = mirrorPass_.draw(camera, views_, inputs.mirror, m.capture->texture(), m.capture->distanceTexture(),
+                                 m.normalMap.texture(), mainFramebuffer_.id(), frame.size, stats_);
     if (jittered) return;
     const PixelRect rect =
         drawn ? pixelBounds(camera.viewProj, {mirror.captureCenter, mirror.radius}, frame.size) : PixelRect{};
