@@ -18,10 +18,6 @@ vec3 srgbToLinear(vec3 c) {
     return mix(c / 12.92, pow((c + 0.055) / 1.055, vec3(2.4)), greaterThan(c, vec3(0.04045)));
 }
 
-vec3 linearToSrgb(vec3 c) {
-    return mix(c * 12.92, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, greaterThan(c, vec3(0.0031308)));
-}
-
 // Mixed in sRGB, as the scene format says, then taken to linear light.
 vec3 skyRadiance(vec3 dir) {
     float t = clamp(0.5 * (normalize(dir).y + 1.0), 0.0, 1.0);

@@ -17,7 +17,9 @@
 namespace dimple::render {
 
 // The main target's formats: the copies need the kept textures to match.
-inline constexpr GLenum kMainColorFormat = GL_RGBA16F;
+// Colour holds display codes: the passes shade in linear light and
+// GL_FRAMEBUFFER_SRGB encodes each write (render/present_pass.h).
+inline constexpr GLenum kMainColorFormat = GL_SRGB8_ALPHA8;
 inline constexpr GLenum kMainDepthFormat = GL_DEPTH_COMPONENT32F;
 
 // Everything the mirror pass reads. The revisions count changes to the

@@ -192,6 +192,8 @@ void Renderer::render(const FrameContext& frame, const RenderTarget& target) {
     const ViewBlock cameraBlock = viewBlock(camera);
     views_.write(camera.uniformSlot, cameraBlock);
     glBindFramebuffer(GL_FRAMEBUFFER, mainFramebuffer_.id());
+    // Every pass into the main target writes linear light; the target stores sRGB codes.
+    glEnable(GL_FRAMEBUFFER_SRGB);
     glViewport(0, 0, frame.size.x, frame.size.y);
     glDisable(GL_SCISSOR_TEST);
     const GLfloat black[4] = {0, 0, 0, 0};
@@ -208,7 +210,7 @@ void Renderer::render(const FrameContext& frame, const RenderTarget& target) {
         });
     // The normals view shows the mirror alone, on black.
     if (shaded) timed(kMain, [&] { stats_.triangles = scene_.draw(camera, views_, stats_); });
-    timed(kPresent, [&] { present_.draw(mainColor_.id(), target.framebuffer, target.width, target.height); });
+    timed(kPresent, [&] { present_.draw(mainFramebuffer_.id(), target.framebuffer, target.width, target.height); });
     ++stats_.drawCalls;
     readQueries();
 }

@@ -3,7 +3,7 @@
 //   capture (the environment around the mirror, the faces that changed),
 //   mirror (the reflective body, or last frame's pixels of it when nothing
 //   it shows changed), main (the scene, behind the mirror's depth), present
-//   (linear -> sRGB into the target).
+//   (the frame, already sRGB codes, copied into the target).
 // Crater stamps run between frames, when commands ask for them.
 
 #include "render/cube_capture.h"
