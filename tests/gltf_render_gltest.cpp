@@ -562,6 +562,30 @@ TEST_F(GltfRender, BlendDrawsBackToFrontOverTheOpaque) {
     for (int k = 0; k < 3; ++k) EXPECT_NEAR(got[k], expected[k], 1.0f) << "channel " << k;
 }
 
+// With nothing opaque behind it, a half-transparent quad blends over the
+// sky, which must not be drawn over it afterwards.
+TEST_F(GltfRender, BlendShowsTheSkyThrough) {
+    GltfBuilder b;
+    useUnlit(b);
+    json material = unlitMaterial({1, 0, 0});
+    material["pbrMetallicRoughness"]["baseColorFactor"][3] = 0.5;
+    material["alphaMode"] = "BLEND";
+    b.json["materials"] = {material};
+    b.addRootNode({{"mesh", addQuad(b)}});
+    const Scene scene = withModel(quadScene(), decoded(b), modelObject(0));
+    const FrameRequest request{{160, 90}};
+    const RgbImage frame = renderFrame(scene, request);
+    const glm::vec3 linear = 0.5f * glm::vec3(1, 0, 0) + 0.5f * srgbToLinear(scene.sky.top);
+    const glm::vec3 expected = linearToSrgb(linear) * 255.0f;
+    const glm::ivec2 at = projectToPixel(scene, {0, 0, 0}, request.size);
+    const glm::ivec3 got(frame.at(at.x, at.y));
+    // The sky is stored as a code before the quad blends over it, and
+    // llvmpipe's encode under blending rounds to within a code, not always
+    // to the nearest: a code and a half. The sky drawn over the quad would
+    // show grey, 95 codes off in red.
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(got[k], expected[k], 1.5f) << "channel " << k;
+}
+
 // --- Texture sets, transforms, emission, normal maps --------------------------
 
 std::vector<std::uint8_t> solidPng(glm::ivec3 texel) {

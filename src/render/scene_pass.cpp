@@ -75,7 +75,7 @@ std::size_t ScenePass::stage(const View& view) {
     return region;
 }
 
-long long ScenePass::drawItems(std::size_t first, FrameStats& stats) {
+long long ScenePass::drawItems(std::size_t first, std::size_t begin, std::size_t end, FrameStats& stats) {
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
     glDepthMask(GL_TRUE);
@@ -86,7 +86,8 @@ long long ScenePass::drawItems(std::size_t first, FrameStats& stats) {
     GLuint program = 0;
     bool blending = false;
     long long triangles = 0;
-    for (const DrawItem& item : draws_.items()) {
+    for (std::size_t i = begin; i < end; ++i) {
+        const DrawItem& item = draws_.items()[i];
         const bool model = item.mesh >= kBuiltinMeshCount;
         const GLuint wanted = model ? modelProgram_.id() : objectProgram_.id();
         if (wanted != program) glUseProgram(program = wanted);
@@ -128,24 +129,40 @@ long long ScenePass::drawItems(std::size_t first, FrameStats& stats) {
     return triangles;
 }
 
-long long ScenePass::draw(const View& view, const gl::UniformSlots<ViewBlock>& views, FrameStats& stats) {
+long long ScenePass::draw(const View& view, const gl::UniformSlots<ViewBlock>& views, FrameStats& stats,
+                          ColorStore store) {
     views.bind(UBO_VIEW, view.uniformSlot);
-    const long long triangles = drawItems(stage(view), stats);
-    drawSky(view, views, stats);
+    const std::size_t first = stage(view);
+    const std::vector<DrawItem>& items = draws_.items();
+    const auto blended = std::find_if(items.begin(), items.end(), [](const DrawItem& item) { return item.blended; });
+    const auto opaqueEnd = std::size_t(blended - items.begin());
+    // The sky between the opaque and the blended: after the opaque, so that
+    // it shades only the pixels they left, and before the blended, which
+    // show it through them.
+    long long triangles = drawItems(first, 0, opaqueEnd, stats);
+    drawSky(store, stats);
+    triangles += drawItems(first, opaqueEnd, items.size(), stats);
     return triangles;
 }
 
-void ScenePass::drawSky(const View& view, const gl::UniformSlots<ViewBlock>& views, FrameStats& stats) {
-    views.bind(UBO_VIEW, view.uniformSlot);
-    // Last, on the far plane: it shades only the pixels no object covered.
+void ScenePass::drawSky(ColorStore store, FrameStats& stats) {
+    // On the far plane: it shades only the pixels no object covered.
     glEnable(GL_DEPTH_TEST);
     glDisable(GL_CULL_FACE);
+    glDisable(GL_BLEND);
     glDepthFunc(GL_LEQUAL);
     glDepthMask(GL_FALSE);
     glUseProgram(skyProgram_.id());
+    // The sky is mixed in sRGB, as the scene format says. Into a store of
+    // codes it writes that mix as it is, with the encode off: the codes come
+    // out exact and no pixel pays for the curve there and back.
+    const bool codes = store == ColorStore::SrgbCodes;
+    glProgramUniform1ui(skyProgram_.id(), 0, codes ? 1u : 0u);
+    if (codes) glDisable(GL_FRAMEBUFFER_SRGB);
     glBindVertexArray(emptyVao_.id());
     glDrawArrays(GL_TRIANGLES, 0, 3);
     ++stats.drawCalls;
+    if (codes) glEnable(GL_FRAMEBUFFER_SRGB);
     glDepthMask(GL_TRUE);
     glDepthFunc(GL_LESS);
 }

@@ -42,9 +42,15 @@ public:
     // Changes with anything in the light list, which lights every face.
     std::uint64_t lightsLook() const;
 
+    // What the bound framebuffer's colour holds: linear light (the capture's
+    // cube), or sRGB codes that GL_FRAMEBUFFER_SRGB encodes on each write
+    // (the main target).
+    enum class ColorStore { Linear, SrgbCodes };
+
     // Draws into the bound framebuffer, whose viewport is already set;
     // returns the triangles it drew.
-    long long draw(const View& view, const gl::UniformSlots<ViewBlock>& views, FrameStats& stats);
+    long long draw(const View& view, const gl::UniformSlots<ViewBlock>& views, FrameStats& stats,
+                   ColorStore store = ColorStore::Linear);
 
     // Milliseconds the models' uploads took, all of them.
     double modelUploadMs() const { return models_.uploadMs(); }
@@ -53,10 +59,10 @@ private:
     // Culls into draws_ and uploads the survivors' indices to the next
     // region of the visible-index buffer; returns the region's first entry.
     std::size_t stage(const View& view);
-    // The staged items, built-in meshes with the object program and models
-    // with the model program. Returns the triangles.
-    long long drawItems(std::size_t first, FrameStats& stats);
-    void drawSky(const View& view, const gl::UniformSlots<ViewBlock>& views, FrameStats& stats);
+    // The staged items from `begin` to `end`, built-in meshes with the
+    // object program and models with the model program. Returns the triangles.
+    long long drawItems(std::size_t first, std::size_t begin, std::size_t end, FrameStats& stats);
+    void drawSky(ColorStore store, FrameStats& stats);
     void rebuildDraws();
     const GpuMesh& mesh(std::uint32_t index) const;
 
