@@ -18,8 +18,8 @@ vec3 srgbToLinear(vec3 c) {
     return mix(c / 12.92, pow((c + 0.055) / 1.055, vec3(2.4)), greaterThan(c, vec3(0.04045)));
 }
 
-// The sky's sRGB colour, mixed in sRGB as the scene format says.
-vec3 skyColor(vec3 dir) {
+// Mixed in sRGB, as the scene format says, then taken to linear light.
+vec3 skyRadiance(vec3 dir) {
     float t = clamp(0.5 * (normalize(dir).y + 1.0), 0.0, 1.0);
-    return mix(u_scene.skyBottom.rgb, u_scene.skyTop.rgb, t);
+    return srgbToLinear(mix(u_scene.skyBottom.rgb, u_scene.skyTop.rgb, t));
 }

@@ -210,7 +210,7 @@ void Renderer::render(const FrameContext& frame, const RenderTarget& target) {
         });
     // The normals view shows the mirror alone, on black.
     if (shaded)
-        timed(kMain, [&] { stats_.triangles = scene_.draw(camera, views_, stats_, ScenePass::ColorStore::SrgbCodes); });
+        timed(kMain, [&] { stats_.triangles = scene_.draw(camera, views_, stats_); });
     timed(kPresent, [&] { present_.draw(mainFramebuffer_.id(), target.framebuffer, target.width, target.height); });
     ++stats_.drawCalls;
     readQueries();

@@ -129,8 +129,7 @@ long long ScenePass::drawItems(std::size_t first, std::size_t begin, std::size_t
     return triangles;
 }
 
-long long ScenePass::draw(const View& view, const gl::UniformSlots<ViewBlock>& views, FrameStats& stats,
-                          ColorStore store) {
+long long ScenePass::draw(const View& view, const gl::UniformSlots<ViewBlock>& views, FrameStats& stats) {
     views.bind(UBO_VIEW, view.uniformSlot);
     const std::size_t first = stage(view);
     const std::vector<DrawItem>& items = draws_.items();
@@ -140,12 +139,12 @@ long long ScenePass::draw(const View& view, const gl::UniformSlots<ViewBlock>& v
     // it shades only the pixels they left, and before the blended, which
     // show it through them.
     long long triangles = drawItems(first, 0, opaqueEnd, stats);
-    drawSky(store, stats);
+    drawSky(stats);
     triangles += drawItems(first, opaqueEnd, items.size(), stats);
     return triangles;
 }
 
-void ScenePass::drawSky(ColorStore store, FrameStats& stats) {
+void ScenePass::drawSky(FrameStats& stats) {
     // On the far plane: it shades only the pixels no object covered.
     glEnable(GL_DEPTH_TEST);
     glDisable(GL_CULL_FACE);
@@ -153,16 +152,9 @@ void ScenePass::drawSky(ColorStore store, FrameStats& stats) {
     glDepthFunc(GL_LEQUAL);
     glDepthMask(GL_FALSE);
     glUseProgram(skyProgram_.id());
-    // The sky is mixed in sRGB, as the scene format says. Into a store of
-    // codes it writes that mix as it is, with the encode off: the codes come
-    // out exact and no pixel pays for the curve there and back.
-    const bool codes = store == ColorStore::SrgbCodes;
-    glProgramUniform1ui(skyProgram_.id(), 0, codes ? 1u : 0u);
-    if (codes) glDisable(GL_FRAMEBUFFER_SRGB);
     glBindVertexArray(emptyVao_.id());
     glDrawArrays(GL_TRIANGLES, 0, 3);
     ++stats.drawCalls;
-    if (codes) glEnable(GL_FRAMEBUFFER_SRGB);
     glDepthMask(GL_TRUE);
     glDepthFunc(GL_LESS);
 }

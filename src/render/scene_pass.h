@@ -42,15 +42,9 @@ public:
     // Changes with anything in the light list, which lights every face.
     std::uint64_t lightsLook() const;
 
-    // What the bound framebuffer's colour holds: linear light (the capture's
-    // cube), or sRGB codes that GL_FRAMEBUFFER_SRGB encodes on each write
-    // (the main target).
-    enum class ColorStore { Linear, SrgbCodes };
-
     // Draws into the bound framebuffer, whose viewport is already set;
     // returns the triangles it drew.
-    long long draw(const View& view, const gl::UniformSlots<ViewBlock>& views, FrameStats& stats,
-                   ColorStore store = ColorStore::Linear);
+    long long draw(const View& view, const gl::UniformSlots<ViewBlock>& views, FrameStats& stats);
 
     // Milliseconds the models' uploads took, all of them.
     double modelUploadMs() const { return models_.uploadMs(); }
@@ -62,7 +56,7 @@ private:
     // The staged items from `begin` to `end`, built-in meshes with the
     // object program and models with the model program. Returns the triangles.
     long long drawItems(std::size_t first, std::size_t begin, std::size_t end, FrameStats& stats);
-    void drawSky(ColorStore store, FrameStats& stats);
+    void drawSky(FrameStats& stats);
     void rebuildDraws();
     const GpuMesh& mesh(std::uint32_t index) const;
 
