@@ -209,8 +209,7 @@ void Renderer::render(const FrameContext& frame, const RenderTarget& target) {
                 drawMirror(mirrors_[m], mirrorParams(scene.mirrors[m]), frame, camera, cameraBlock);
         });
     // The normals view shows the mirror alone, on black.
-    if (shaded)
-        timed(kMain, [&] { stats_.triangles = scene_.draw(camera, views_, stats_); });
+    if (shaded) timed(kMain, [&] { stats_.triangles = scene_.draw(camera, views_, stats_); });
     timed(kPresent, [&] { present_.draw(mainFramebuffer_.id(), target.framebuffer, target.width, target.height); });
     ++stats_.drawCalls;
     readQueries();
