@@ -53,10 +53,10 @@ private:
     // Culls into draws_ and uploads the survivors' indices to the next
     // region of the visible-index buffer; returns the region's first entry.
     std::size_t stage(const View& view);
-    // The staged items, built-in meshes with the object program and models
-    // with the model program. Returns the triangles.
-    long long drawItems(std::size_t first, FrameStats& stats);
-    void drawSky(const View& view, const gl::UniformSlots<ViewBlock>& views, FrameStats& stats);
+    // The staged items from `begin` to `end`, built-in meshes with the
+    // object program and models with the model program. Returns the triangles.
+    long long drawItems(std::size_t first, std::size_t begin, std::size_t end, FrameStats& stats);
+    void drawSky(FrameStats& stats);
     void rebuildDraws();
     const GpuMesh& mesh(std::uint32_t index) const;
 
