@@ -51,19 +51,24 @@ Result<std::unique_ptr<EncodedFile>> EncodedFile::prepare(const EncoderSetup& se
         c.color_range = AVCOL_RANGE_MPEG;
     }
     if (muxer->flags & AVFMT_GLOBALHEADER) c.flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
+    // x264 and x265 refuse an odd size in 4:2:0 (VP9 and AV1 take it), and
+    // leave what they had allocated behind when they do: asked here instead.
+    const std::string_view name = setup.codec->name;
+    const bool odd = setup.format == AV_PIX_FMT_YUV420P && (setup.size.x % 2 != 0 || setup.size.y % 2 != 0);
+    const auto cannot = [&](const std::string& why) {
+        return Error{fmt::format("{}: {} cannot encode {}x{} at {}/{} fps: {}", setup.path, setup.codec->name,
+                                 setup.size.x, setup.size.y, setup.frameRate.num, setup.frameRate.den, why)};
+    };
+    constexpr const char* kEvenSizes = "its 4:2:0 colour needs an even width and height";
+    if (odd && (name == "libx264" || name == "libx265")) return cannot(kEvenSizes);
     AVDictionary* options = nullptr;
     for (const auto& [key, value] : setup.options) av_dict_set(&options, key.c_str(), value.c_str(), 0);
     const int opened = avcodec_open2(&c, setup.codec, &options);
     const AVDictionaryEntry* unused = av_dict_get(options, "", nullptr, AV_DICT_IGNORE_SUFFIX);
     const std::string unusedKey = unused ? unused->key : "";
     av_dict_free(&options);
-    if (opened < 0) {
-        // The usual cause, which the library's own words do not name.
-        const bool odd = setup.format == AV_PIX_FMT_YUV420P && (setup.size.x % 2 != 0 || setup.size.y % 2 != 0);
-        return Error{fmt::format("{}: {} cannot encode {}x{} at {}/{} fps: {}", setup.path, setup.codec->name,
-                                 setup.size.x, setup.size.y, setup.frameRate.num, setup.frameRate.den,
-                                 odd ? "its 4:2:0 colour needs an even width and height" : avError(opened))};
-    }
+    // An odd size is the usual cause, which the library's own words do not name.
+    if (opened < 0) return cannot(odd ? kEvenSizes : avError(opened));
     // An option the encoder ignored would be a setting silently not applied.
     if (!unusedKey.empty())
         return Error{fmt::format("{}: {} takes no option {}", setup.path, setup.codec->name, unusedKey)};
