@@ -2,6 +2,7 @@
 
 #include "bindings.h"
 #include "gl/program.h"
+#include "render/mirror_pass.h"
 
 namespace dimple::render {
 
@@ -14,12 +15,7 @@ MirrorMeshPass::MirrorMeshPass()
 void MirrorMeshPass::draw(const View& view, const gl::UniformSlots<ViewBlock>& views, const MirrorBlock& block,
                           const GpuMesh& mesh, std::size_t indexCount, GLuint environment, GLuint distances,
                           GLuint normalMap, FrameStats& stats) {
-    glNamedBufferSubData(uniforms_.id(), 0, sizeof(block), &block);
-    views.bind(UBO_VIEW, view.uniformSlot);
-    glBindBufferBase(GL_UNIFORM_BUFFER, UBO_MIRROR, uniforms_.id());
-    glBindTextureUnit(TEX_ENVIRONMENT, environment);
-    glBindTextureUnit(TEX_DISTANCE, distances);
-    glBindTextureUnit(TEX_NORMAL_MAP, normalMap);
+    bindMirrorInputs(view, views, uniforms_.id(), block, environment, distances, normalMap);
 
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);

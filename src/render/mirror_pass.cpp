@@ -46,6 +46,16 @@ MirrorPass::MirrorPass(int searchScale)
     glNamedBufferStorage(uniforms_.id(), sizeof(MirrorBlock), nullptr, GL_DYNAMIC_STORAGE_BIT);
 }
 
+void bindMirrorInputs(const View& view, const gl::UniformSlots<ViewBlock>& views, GLuint uniforms,
+                      const MirrorBlock& block, GLuint environment, GLuint distances, GLuint normalMap) {
+    glNamedBufferSubData(uniforms, 0, sizeof(block), &block);
+    views.bind(UBO_VIEW, view.uniformSlot);
+    glBindBufferBase(GL_UNIFORM_BUFFER, UBO_MIRROR, uniforms);
+    glBindTextureUnit(TEX_ENVIRONMENT, environment);
+    glBindTextureUnit(TEX_DISTANCE, distances);
+    glBindTextureUnit(TEX_NORMAL_MAP, normalMap);
+}
+
 bool MirrorPass::draw(const View& view, const gl::UniformSlots<ViewBlock>& views, const MirrorBlock& block,
                       GLuint environment, GLuint distances, GLuint normalMap, GLuint target, glm::ivec2 size,
                       FrameStats& stats) {
@@ -58,12 +68,7 @@ bool MirrorPass::draw(const View& view, const gl::UniformSlots<ViewBlock>& views
         radiusPx(view, glm::vec3(block.centerRadius), block.centerRadius.w) >= kReducedRateRadiusPx;
     MirrorBlock drawn = block;
     drawn.search.x = reducedRate ? float(searchScale_) : 1.0f;
-    glNamedBufferSubData(uniforms_.id(), 0, sizeof(drawn), &drawn);
-    views.bind(UBO_VIEW, view.uniformSlot);
-    glBindBufferBase(GL_UNIFORM_BUFFER, UBO_MIRROR, uniforms_.id());
-    glBindTextureUnit(TEX_ENVIRONMENT, environment);
-    glBindTextureUnit(TEX_DISTANCE, distances);
-    glBindTextureUnit(TEX_NORMAL_MAP, normalMap);
+    bindMirrorInputs(view, views, uniforms_.id(), drawn, environment, distances, normalMap);
     glDisable(GL_CULL_FACE);
     glDisable(GL_BLEND);
     glBindVertexArray(emptyVao_.id());

@@ -25,6 +25,12 @@ struct MirrorParams {
 // Pixels a side of a block that shares one corrected search.
 inline constexpr int kMirrorSearchScale = 2;
 
+// What both mirror passes (the sphere's, MirrorMeshPass) read: the view,
+// the mirror's block (written into `uniforms`), its cube, its distances and
+// its normal map.
+void bindMirrorInputs(const View& view, const gl::UniformSlots<ViewBlock>& views, GLuint uniforms,
+                      const MirrorBlock& block, GLuint environment, GLuint distances, GLuint normalMap);
+
 class MirrorPass {
 public:
     // searchScale 1: every pixel searches itself, no reduced-rate pass.
